@@ -1,0 +1,260 @@
+"""cffi binding of the generated C (out-of-line API mode), built once and cached.
+
+`load(model)` renders the C for a model, compiles exactly those files into an
+extension module and imports it.  The module's name is a digest of the sources,
+the compiler flags and the interpreter, so building unchanged sources again only
+imports the cached module, and several variants (double, float, other
+configurations) can be loaded side by side in one process.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import shutil
+import sys
+import sysconfig
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import cffi
+import numpy as np
+
+from .block import Block
+from .generate import CBackend, Model, build_model, cdef, render_files
+
+# No FMA contraction and no fast-math: each C statement rounds as CasADi's
+# evaluator does, which is what makes the C-vs-CasADi check bit-exact.
+CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fno-fast-math")
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("MARC_CODEGEN_CACHE")
+    if root:
+        return Path(root)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "marc-codegen"
+
+
+@dataclass(frozen=True)
+class Extension:
+    ffi: object
+    lib: object
+    model: Model
+    backend: CBackend
+    path: Path
+
+    @property
+    def dtype(self):
+        return np.float64 if self.backend.precision == "double" else np.float32
+
+
+def _digest(files: dict[str, str], decls: str) -> str:
+    h = hashlib.sha256()
+    for name in sorted(files):
+        h.update(name.encode() + b"\0" + files[name].encode() + b"\0")
+    h.update(decls.encode())
+    h.update(repr((CFLAGS, sys.version, cffi.__version__, sysconfig.get_platform())).encode())
+    return h.hexdigest()[:20]
+
+
+def _import(name: str, path: Path):
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    sys.modules[name] = module
+    return module
+
+
+def build(files: dict[str, str], decls: str, *, verbose: bool = False) -> tuple[str, Path]:
+    """Compile the files into a cached extension; returns (module name, path)."""
+    name = f"_marc_{_digest(files, decls)}"
+    target_dir = cache_dir() / name
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    target = target_dir / f"{name}{suffix}"
+    if target.exists():
+        return name, target
+    cache_dir().mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f"{name}.", dir=cache_dir()))
+    try:
+        src = work / "src"
+        src.mkdir()
+        for fname, text in files.items():
+            (src / fname).write_text(text, encoding="utf-8")
+        sources = sorted(str(src / f) for f in files if f.endswith(".c"))
+        headers = "".join(f'#include "{f}"\n' for f in sorted(files) if f.endswith(".h"))
+        ffi = cffi.FFI()
+        ffi.cdef(decls)
+        ffi.set_source(name, headers, sources=sources, include_dirs=[str(src)],
+                       extra_compile_args=list(CFLAGS))
+        built = Path(ffi.compile(tmpdir=str(work / "build"), verbose=verbose))
+        stage = work / "out"
+        stage.mkdir()
+        shutil.copy2(built, stage / target.name)
+        for fname in files:   # keep the exact sources beside the module
+            shutil.copy2(src / fname, stage / fname)
+        try:
+            os.replace(stage, target_dir)
+        except OSError:
+            if not target.exists():   # another process won the race: fine; else fail
+                raise
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return name, target
+
+
+def load(model: Model | None = None, backend: CBackend = CBackend(), *,
+         files: dict[str, str] | None = None, verbose: bool = False) -> Extension:
+    """Compile (or take from the cache) and import the extension for a model.
+
+    files: the generated sources, if already rendered (e.g. those just written to
+    an output folder); otherwise they are rendered here.
+    """
+    if model is None:
+        from .config import load as load_config
+        model = build_model(load_config())
+    if files is None:
+        files = render_files(model, backend)
+    files = {n: t for n, t in files.items() if n.endswith((".c", ".h"))}
+    decls = cdef(model, backend)
+    name, path = build(files, decls, verbose=verbose)
+    module = _import(name, path)
+    return Extension(ffi=module.ffi, lib=module.lib, model=model, backend=backend, path=path)
+
+
+class _Structs:
+    """numpy <-> C struct arrays for one block (all fields are marc_real_t)."""
+
+    def __init__(self, ext: Extension, block: Block):
+        self.ext, self.block = ext, block
+        self.ffi, self.lib = ext.ffi, ext.lib
+        size = np.dtype(ext.dtype).itemsize
+        for group, ctype in (("params", "params"), ("state", "state"), ("inputs", "inputs"),
+                             ("outputs", "outputs")):
+            n = len(getattr(block, group))
+            if self.ffi.sizeof(f"{block.name}_{ctype}_t") != n * size:
+                raise RuntimeError(f"{block.name}_{ctype}_t is padded; cannot map it to numpy")
+
+    def array(self, ptr, n_fields: int, count: int = 1) -> np.ndarray:
+        buf = self.ffi.buffer(ptr, count * n_fields * np.dtype(self.ext.dtype).itemsize)
+        return np.frombuffer(buf, dtype=self.ext.dtype).reshape(count, n_fields)
+
+
+class Controller:
+    """A generated block driven from Python: numpy in, numpy out.
+
+    c = Controller(ext, "marc"); y = c.step([F_d, F, v_rel]); Y = c.run(U)  (U: n x inputs)
+    Parameters are the C struct's runtime values: c.params["c1"] = 120.0.
+    """
+
+    def __init__(self, ext: Extension, name: str, params: dict[str, float] | None = None):
+        self.ext = ext
+        self.block = ext.model.block(name)
+        self._s = _Structs(ext, self.block)
+        ffi, lib = ext.ffi, ext.lib
+        self._p = ffi.new(f"{name}_params_t *")
+        self._x = ffi.new(f"{name}_state_t *")
+        getattr(lib, f"{name}_init")(self._p, self._x)
+        self._step = getattr(lib, f"{name}_step")
+        self._run = getattr(lib, f"{name}_run")
+        self._reset = getattr(lib, f"{name}_reset")
+        self.params = _FieldView(self._p, self.block.names("params"))
+        if params:
+            for k, v in params.items():
+                self.params[k] = v
+            self.reset()
+
+    @property
+    def input_names(self) -> list[str]:
+        return self.block.names("inputs")
+
+    @property
+    def output_names(self) -> list[str]:
+        return self.block.names("outputs")
+
+    @property
+    def state(self) -> dict[str, float]:
+        return {n: float(getattr(self._x, n)) for n in self.block.names("state")}
+
+    def reset(self) -> None:
+        self._reset(self._p, self._x)
+
+    def step(self, u) -> np.ndarray:
+        u = np.ascontiguousarray(u, dtype=self.ext.dtype).reshape(len(self.input_names))
+        y = self.ext.ffi.new(f"{self.block.name}_outputs_t *")
+        cu = self.ext.ffi.cast(f"{self.block.name}_inputs_t *", self.ext.ffi.from_buffer(u))
+        self._step(self._p, self._x, cu, y)
+        return self._s.array(y, len(self.output_names))[0].copy()
+
+    def run(self, U) -> np.ndarray:
+        """Run len(U) steps inside C; U has one row per step, columns input_names."""
+        U = np.ascontiguousarray(U, dtype=self.ext.dtype)
+        if U.ndim != 2 or U.shape[1] != len(self.input_names):
+            raise ValueError(f"inputs must be (n, {len(self.input_names)}): {self.input_names}")
+        n = U.shape[0]
+        Y = np.zeros((n, len(self.output_names)), dtype=self.ext.dtype)
+        ffi, name = self.ext.ffi, self.block.name
+        self._run(self._p, self._x, ffi.cast(f"{name}_inputs_t *", ffi.from_buffer(U)),
+                  ffi.cast(f"{name}_outputs_t *", ffi.from_buffer(Y, require_writable=True)), n)
+        return Y
+
+
+class _FieldView:
+    """dict-like access to the fields of a C struct."""
+
+    def __init__(self, ptr, names: list[str]):
+        self._ptr, self._names = ptr, names
+
+    def __getitem__(self, key: str) -> float:
+        self._check(key)
+        return float(getattr(self._ptr, key))
+
+    def __setitem__(self, key: str, value: float) -> None:
+        self._check(key)
+        setattr(self._ptr, key, float(value))
+
+    def _check(self, key: str) -> None:
+        if key not in self._names:
+            raise KeyError(f"{key!r} is not a parameter (known: {', '.join(self._names)})")
+
+    def as_dict(self) -> dict[str, float]:
+        return {n: self[n] for n in self._names}
+
+
+class ClosedLoop:
+    """The generated closed-loop simulator of one controller on the rig, in C."""
+
+    def __init__(self, ext: Extension, controller: str):
+        self.ext = ext
+        self.loop = ext.model.loop(controller)
+        self.plant = Controller(ext, self.loop.plant.name)
+        self.controller = Controller(ext, controller)
+        self._run = getattr(ext.lib, f"{self.loop.name}_run")
+
+    @property
+    def exo_names(self) -> list[str]:
+        return [s.name for s in self.loop.exo]
+
+    @property
+    def log_names(self) -> list[str]:
+        return self.loop.log_names()
+
+    def reset(self) -> None:
+        self.plant.reset()
+        self.controller.reset()
+
+    def run(self, E) -> np.ndarray:
+        """Simulate len(E) samples; E has columns exo_names; returns rows of log_names."""
+        E = np.ascontiguousarray(E, dtype=self.ext.dtype)
+        if E.ndim != 2 or E.shape[1] != len(self.exo_names):
+            raise ValueError(f"exogenous record must be (n, {len(self.exo_names)}): {self.exo_names}")
+        n = E.shape[0]
+        log = np.zeros((n, len(self.log_names)), dtype=self.ext.dtype)
+        ffi, name = self.ext.ffi, self.loop.name
+        self._run(self.plant._p, self.plant._x, self.controller._p, self.controller._x,
+                  ffi.cast(f"{name}_exo_t *", ffi.from_buffer(E)),
+                  ffi.cast(f"{name}_log_t *", ffi.from_buffer(log, require_writable=True)), n)
+        return log

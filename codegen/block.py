@@ -1,0 +1,138 @@
+"""A discrete-time block written once in CasADi, with named scalar signals.
+
+A block is what the code generator turns into one C module (typed structs for
+parameters, state, inputs and outputs; init, reset and step functions) and what
+the simulator evaluates symbolically.  Its maths is three CasADi functions:
+
+    reset(params) -> state                      initial state
+    step(params, state, inputs) -> (outputs, next state)
+and, for blocks whose outputs are needed before their inputs are known (the
+plant in a closed loop), the two halves of step as output() and update().
+
+Outputs at step k use the state at the start of step k and the inputs of step k.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Mapping
+
+import casadi as ca
+
+
+@dataclass(frozen=True)
+class Signal:
+    name: str
+    unit: str = "-"
+    doc: str = ""
+    default: float = 0.0     # parameters: the configured value
+
+
+@dataclass(frozen=True)
+class Block:
+    name: str
+    doc: str
+    params: tuple[Signal, ...]
+    state: tuple[Signal, ...]
+    inputs: tuple[Signal, ...]
+    outputs: tuple[Signal, ...]
+    reset: ca.Function
+    step: ca.Function
+    output: ca.Function
+    update: ca.Function
+
+    def names(self, group: str) -> list[str]:
+        return [s.name for s in getattr(self, group)]
+
+    def defaults(self) -> dict[str, float]:
+        return {s.name: s.default for s in self.params}
+
+    def signal(self, group: str, name: str) -> Signal:
+        return next(s for s in getattr(self, group) if s.name == name)
+
+
+@dataclass
+class Builder:
+    """Collects named symbols and expressions, then freezes them into a Block."""
+
+    name: str
+    doc: str = ""
+    _params: dict[str, tuple[Signal, ca.SX]] = field(default_factory=dict)
+    _state: dict[str, tuple[Signal, ca.SX, object]] = field(default_factory=dict)
+    _inputs: dict[str, tuple[Signal, ca.SX]] = field(default_factory=dict)
+    _outputs: dict[str, tuple[Signal, ca.SX]] = field(default_factory=dict)
+    _next: dict[str, ca.SX] = field(default_factory=dict)
+
+    def _check_new(self, name: str) -> None:
+        if name in self._params or name in self._state or name in self._inputs:
+            raise ValueError(f"{self.name}: signal {name!r} defined twice")
+
+    def param(self, name: str, default: float, unit: str = "-", doc: str = "") -> ca.SX:
+        self._check_new(name)
+        sym = ca.SX.sym(name)
+        self._params[name] = (Signal(name, unit, doc, float(default)), sym)
+        return sym
+
+    def params_from(self, values: Mapping[str, float], units: Mapping[str, str],
+                    names: Iterable[str], docs: Mapping[str, str] | None = None,
+                    rename: Mapping[str, str] | None = None) -> dict[str, ca.SX]:
+        """Parameters taken from a configuration section; returns {config key: symbol}."""
+        docs, rename = docs or {}, rename or {}
+        return {k: self.param(rename.get(k, k), float(values[k]), units.get(k, "-"), docs.get(k, ""))
+                for k in names}
+
+    def state(self, name: str, init, unit: str = "-", doc: str = "") -> ca.SX:
+        """A state variable and its initial value (an expression of the parameters)."""
+        self._check_new(name)
+        sym = ca.SX.sym(name)
+        self._state[name] = (Signal(name, unit, doc), sym, init)
+        return sym
+
+    def input(self, name: str, unit: str = "-", doc: str = "") -> ca.SX:
+        self._check_new(name)
+        sym = ca.SX.sym(name)
+        self._inputs[name] = (Signal(name, unit, doc), sym)
+        return sym
+
+    def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
+        if name in self._outputs:
+            raise ValueError(f"{self.name}: output {name!r} defined twice")
+        self._outputs[name] = (Signal(name, unit, doc), ca.SX(expr))
+
+    def next(self, name: str, expr) -> None:
+        if name not in self._state:
+            raise ValueError(f"{self.name}: {name!r} is not a state")
+        self._next[name] = ca.SX(expr)
+
+    def build(self) -> Block:
+        missing = [n for n in self._state if n not in self._next]
+        if missing:
+            raise ValueError(f"{self.name}: no update for state {missing}")
+        P = [s for _, s in self._params.values()]
+        X = [s for _, s, _ in self._state.values()]
+        U = [s for _, s in self._inputs.values()]
+        xn = list(self._state)
+        # CasADi wants I/O names unique across inputs and outputs: prefix by group.
+        pn = ["p_" + n for n in self._params]
+        xs = ["x_" + n for n in xn]
+        un = ["u_" + n for n in self._inputs]
+        yn = ["y_" + n for n in self._outputs]
+        nn = ["xn_" + n for n in xn]
+        reset = ca.Function(f"{self.name}_reset", P, [ca.SX(i) for _, _, i in self._state.values()],
+                            pn, nn)
+        output = ca.Function(f"{self.name}_output", P + X + U, [e for _, e in self._outputs.values()],
+                             pn + xs + un, yn)
+        update = ca.Function(f"{self.name}_update", P + X + U, [self._next[n] for n in xn],
+                             pn + xs + un, nn)
+        step = ca.Function(f"{self.name}_step", P + X + U,
+                           [e for _, e in self._outputs.values()] + [self._next[n] for n in xn],
+                           pn + xs + un, yn + nn)
+        for f in (reset, step):
+            if f.has_free():
+                raise ValueError(f"{f.name()}: free symbols {f.get_free()}")
+        return Block(
+            name=self.name, doc=self.doc,
+            params=tuple(s for s, _ in self._params.values()),
+            state=tuple(s for s, _, _ in self._state.values()),
+            inputs=tuple(s for s, _ in self._inputs.values()),
+            outputs=tuple(s for s, _ in self._outputs.values()),
+            reset=reset, step=step, output=output, update=update)

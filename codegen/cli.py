@@ -1,0 +1,99 @@
+"""The marc-codegen command line."""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from . import binding, config, generate, verify
+from .replay import LogError, replay
+
+EXIT_BAD_INPUT = 2
+
+
+def _load_config(args) -> config.Config:
+    return config.load(args.config)
+
+
+def _verify_all(ext: binding.Extension) -> bool:
+    ok = True
+    for c in ext.model.controllers:
+        rep = verify.verify_loop(ext, c.name)
+        print(verify.format_report(rep))
+        ok &= rep.ok
+    return ok
+
+
+def cmd_build(args) -> int:
+    cfg = _load_config(args)
+    t0 = time.perf_counter()
+    model = generate.build_model(cfg)
+    backend = generate.CBackend(precision=args.precision)
+    files = generate.render_files(model, backend)
+    written = generate.write_atomic(files, Path(args.out))
+    print(f"generated {len(written)} files in {args.out}/ from the {cfg.source} configuration "
+          f"({args.precision} precision)")
+    ext = binding.load(model, backend, files=files)
+    print(f"compiled the generated C into {ext.path.name} (cffi, {' '.join(binding.CFLAGS)})")
+    if backend.precision != "double":
+        print("verification in closed loop is defined for double precision; skipped for float")
+        return 0
+    ok = _verify_all(ext)
+    print(f"build {'OK' if ok else 'FAILED: generated C differs from the symbolic model'} "
+          f"in {time.perf_counter() - t0:.1f} s")
+    return 0 if ok else 1
+
+
+def cmd_verify(args) -> int:
+    cfg = _load_config(args)
+    ext = binding.load(generate.build_model(cfg))
+    return 0 if _verify_all(ext) else 1
+
+
+def cmd_replay(args) -> int:
+    cfg = _load_config(args)
+    ext = binding.load(generate.build_model(cfg))
+    n = replay(ext, args.controller, Path(args.input), Path(args.output))
+    print(f"replayed {n} samples through the generated {args.controller} controller -> {args.output}")
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    def with_config(p):
+        p.add_argument("--config", metavar="FILE", help="TOML file overriding the paper's rig defaults")
+        return p
+
+    b = with_config(sub.add_parser("build", help="generate C, compile it, verify it in closed loop"))
+    b.add_argument("--out", default="generated", metavar="DIR", help="output folder (default: generated)")
+    b.add_argument("--precision", choices=("double", "float"), default="double")
+    b.set_defaults(func=cmd_build)
+
+    v = with_config(sub.add_parser("verify", help="closed-loop check of the generated C against CasADi"))
+    v.set_defaults(func=cmd_verify)
+
+    r = with_config(sub.add_parser("replay", help="run a measurement log through a generated controller"))
+    r.add_argument("--controller", choices=("arc", "marc"), required=True)
+    r.add_argument("--input", required=True, metavar="LOG.csv")
+    r.add_argument("--output", required=True, metavar="OUT.csv")
+    r.set_defaults(func=cmd_replay)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (config.ConfigError, LogError) as exc:
+        print(f"marc-codegen: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except FileExistsError as exc:
+        print(f"marc-codegen: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

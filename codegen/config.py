@@ -1,0 +1,179 @@
+"""Configuration: the packaged defaults (Table I, Appendix A) merged with a user's TOML file.
+
+The defaults file is the schema: every key it holds is a key a user may set, its
+value's type is the type a user must give, and the comment beside it names the
+unit.  The rules below (positivity, ordering of bounds) are the only other
+knowledge of the configuration in the code.
+"""
+from __future__ import annotations
+
+import math
+import re
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any, Mapping
+
+DEFAULTS_RESOURCE = "defaults.toml"
+
+
+class ConfigError(ValueError):
+    """A configuration that breaks a rule; the message names the key and the rule."""
+
+
+# Keys that must be > 0 (masses, areas, volumes, bulk moduli, sample period, gains, ...).
+POSITIVE = {
+    "suspension": {"m_s", "m_us", "k_s", "k_us"},
+    "actuator": {"A_p", "V", "beta", "k_as", "K_xd", "P_s", "tau", "K_sv", "x_sp_max", "dp_min"},
+    "rig": {"beta", "substeps"},
+    "sample": {"T"},
+    "arc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa"},
+    "marc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa",
+             "P1_0", "P2_0", "m_1"},
+}
+# Keys that must be >= 0.
+NON_NEGATIVE = {
+    "suspension": {"c_s", "c_us"},
+    "actuator": {"k_p"},
+    "rig": {"k_f"},
+    "arc": {"d_M", "gamma_1"},
+    "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2"},
+}
+
+_UNIT = re.compile(r"^\s*(\w+)\s*=\s*[^#]*#\s*(\S+)")
+
+
+@dataclass(frozen=True)
+class Config:
+    """A validated configuration: ``cfg["arc"]["c1"]`` or ``cfg.get("arc.c1")``."""
+
+    values: Mapping[str, Mapping[str, Any]]
+    units: Mapping[str, Mapping[str, str]]
+    source: str
+
+    def __getitem__(self, section: str) -> Mapping[str, Any]:
+        return self.values[section]
+
+    def get(self, dotted: str) -> Any:
+        section, key = dotted.split(".")
+        return self.values[section][key]
+
+    def section(self, name: str) -> dict[str, Any]:
+        return dict(self.values[name])
+
+
+def _defaults_text() -> str:
+    return resources.files("codegen").joinpath(DEFAULTS_RESOURCE).read_text(encoding="utf-8")
+
+
+def _units(text: str) -> dict[str, dict[str, str]]:
+    units: dict[str, dict[str, str]] = {}
+    section = ""
+    for line in text.splitlines():
+        head = re.match(r"^\[(\w+)\]", line)
+        if head:
+            section = head.group(1)
+            units[section] = {}
+            continue
+        m = _UNIT.match(line)
+        if m and section:
+            units[section][m.group(1)] = m.group(2)
+    return units
+
+
+def _type_name(value: Any) -> str:
+    return {bool: "a boolean", int: "an integer", float: "a number"}.get(type(value), type(value).__name__)
+
+
+def _check_type(key: str, default: Any, value: Any) -> Any:
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ConfigError(f"{key}: must be a boolean (true/false), got {value!r}")
+        return value
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{key}: must be an integer, got {value!r}")
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{key}: must be a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ConfigError(f"{key}: must be finite, got {value!r}")
+    return value
+
+
+def _check_rules(values: dict[str, dict[str, Any]]) -> None:
+    for section, keys in POSITIVE.items():
+        for key in sorted(keys):
+            if not values[section][key] > 0:
+                raise ConfigError(f"{section}.{key}: must be > 0, got {values[section][key]!r}")
+    for section, keys in NON_NEGATIVE.items():
+        for key in sorted(keys):
+            if not values[section][key] >= 0:
+                raise ConfigError(f"{section}.{key}: must be >= 0, got {values[section][key]!r}")
+    for law in ("arc", "marc"):
+        s = values[law]
+        if not s["theta_1m"] < s["theta_1M"]:
+            raise ConfigError(f"{law}.theta_1m: must be < {law}.theta_1M "
+                              f"({s['theta_1m']!r} >= {s['theta_1M']!r})")
+        if not s["theta_1m"] <= s["theta_hat0"] <= s["theta_1M"]:
+            raise ConfigError(f"{law}.theta_hat0: must lie in [{law}.theta_1m, {law}.theta_1M] = "
+                              f"[{s['theta_1m']!r}, {s['theta_1M']!r}], got {s['theta_hat0']!r}")
+    if values["actuator"]["dp_min"] >= values["actuator"]["P_s"]:
+        raise ConfigError("actuator.dp_min: must be < actuator.P_s")
+
+
+def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
+          inherit: bool = True) -> dict[str, dict[str, Any]]:
+    """Merge a user's table into the defaults, checking keys and types."""
+    merged = {s: dict(v) for s, v in defaults.items()}
+    for section, table in user.items():
+        if section == "inherit":
+            continue
+        if section not in defaults:
+            raise ConfigError(f"{section}: unknown section (known: {', '.join(defaults)})")
+        if not isinstance(table, dict):
+            raise ConfigError(f"{section}: must be a table [{section}], got {table!r}")
+        for key, value in table.items():
+            if key not in defaults[section]:
+                raise ConfigError(f"{section}.{key}: unknown key (known in [{section}]: "
+                                  f"{', '.join(defaults[section])})")
+            merged[section][key] = _check_type(f"{section}.{key}", defaults[section][key], value)
+    if not inherit:
+        for section, table in defaults.items():
+            for key in table:
+                if key not in user.get(section, {}):
+                    raise ConfigError(f"{section}.{key}: missing key (the file sets inherit = false, "
+                                      "so every key must be given)")
+    return merged
+
+
+def load(path: str | Path | None = None, overrides: Mapping[str, Any] | None = None) -> Config:
+    """Load the defaults, then a user's file (if any), then in-memory overrides (if any)."""
+    text = _defaults_text()
+    defaults = tomllib.loads(text)
+    values = {s: dict(v) for s, v in defaults.items()}
+    source = "defaults"
+    if path is not None:
+        path = Path(path)
+        try:
+            user = tomllib.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise ConfigError(f"{path}: no such configuration file") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+        inherit = user.get("inherit", True)
+        if not isinstance(inherit, bool):
+            raise ConfigError(f"inherit: must be a boolean (true/false), got {inherit!r}")
+        values = merge(defaults, user, inherit=inherit)
+        source = str(path)
+    if overrides:
+        values = merge(values, overrides)
+    _check_rules(values)
+    return Config(values=values, units=_units(text), source=source)
+
+
+def load_dict(user: Mapping[str, Any]) -> Config:
+    """Defaults overridden by a table given in memory (tests, experiments)."""
+    return load(None, user)

@@ -1,0 +1,81 @@
+"""Closed loops: how a controller block and the rig block are wired together.
+
+The wiring is data, read twice: by the C template of the closed-loop simulator
+and by the symbolic reference (simulate.py), so both run the same loop.
+
+Within step k: the rig's outputs from its state x_k and the exogenous inputs,
+then the controller's step on its measurements, then the rig's update over the
+sample period with the spool command held.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .block import Block, Signal
+
+# Exogenous record of the force-loop simulator, one row per sample period.
+FORCE_EXO = (
+    Signal("F_d", "N", "force command"),
+    Signal("xr_dot", "m/s", "road velocity"),
+    Signal("d", "N/s", "disturbance on F_a'"),
+    Signal("n_F", "N", "noise on the force measurement"),
+    Signal("n_v", "m/s", "noise on the deflection-rate measurement"),
+)
+
+
+@dataclass(frozen=True)
+class Term:
+    source: str   # "exo", "plant" (plant output) or "ctrl" (controller output)
+    name: str
+
+
+@dataclass(frozen=True)
+class Loop:
+    name: str
+    doc: str
+    plant: Block
+    controller: Block
+    exo: tuple[Signal, ...]
+    # controller input -> sum of terms (plant outputs and exogenous signals)
+    controller_inputs: tuple[tuple[str, tuple[Term, ...]], ...]
+    # plant input -> one term (exogenous, or a controller output)
+    plant_inputs: tuple[tuple[str, Term], ...]
+
+    def log_names(self) -> list[str]:
+        """Column names of one record row, in memory order."""
+        return ([f"x.{n}" for n in self.plant.names("state")]
+                + [f"plant.{n}" for n in self.plant.names("outputs")]
+                + [f"ctrl.{n}" for n in self.controller.names("outputs")])
+
+    # --- C text for the template -------------------------------------------------
+    def _c_term(self, t: Term) -> str:
+        return {"exo": "e->", "plant": "r->plant.", "ctrl": "r->ctrl."}[t.source] + t.name
+
+    def c_lines(self, zero: str) -> dict[str, list[str]]:
+        """Statements of one step, in the three places the template puts them."""
+        direct = [f"pu.{dst} = {self._c_term(t) if t.source == 'exo' else zero};"
+                  for dst, t in self.plant_inputs]
+        ctrl = [f"cu.{dst} = {' + '.join(self._c_term(t) for t in terms)};"
+                for dst, terms in self.controller_inputs]
+        feedback = [f"pu.{dst} = {self._c_term(t)};" for dst, t in self.plant_inputs
+                    if t.source == "ctrl"]
+        return {"c_plant_direct": direct, "c_controller_inputs": ctrl, "c_plant_feedback": feedback}
+
+
+def force_loop(plant: Block, controller: Block) -> Loop:
+    """A force-loop controller on the rig: force command and road as inputs."""
+    return Loop(
+        name=f"sim_{controller.name}",
+        doc=f"{controller.name.upper()} force loop on the simulated rig",
+        plant=plant, controller=controller, exo=FORCE_EXO,
+        controller_inputs=(
+            ("F_d", (Term("exo", "F_d"),)),
+            ("F", (Term("plant", "F_m"), Term("exo", "n_F"))),
+            ("v_rel", (Term("plant", "v_rel"), Term("exo", "n_v"))),
+        ),
+        plant_inputs=(
+            ("xr_dot", Term("exo", "xr_dot")),
+            ("d", Term("exo", "d")),
+            ("x_sp_cmd", Term("ctrl", "x_sp")),
+        ),
+    )

@@ -1,0 +1,26 @@
+"""Command filter, Eq. (18), with unit DC gain (see README, "Gaps in the paper").
+
+x' = a_f (F_d - x), F_df = x, dF_df = a_f (F_d - x): F_df / F_d = a_f / (s + a_f).
+Discretised exactly for a command held over the sample period (zero-order hold).
+dF_df is the filter's mean slope over the coming sample, (x+ - x) / T, which tends
+to a_f (F_d - x) as T -> 0: it is the rate the force must have for the sampled
+loop to land on F_df at the next sample.
+"""
+from __future__ import annotations
+
+import casadi as ca
+
+
+def zoh_increment(a_f, T, x, F_d):
+    """x+ - x = (1 - exp(-a_f T)) (F_d - x), with expm1 for accuracy."""
+    return -ca.expm1(-a_f * T) * (F_d - x)
+
+
+def outputs(a_f, T, x, F_d):
+    """(F_df, dF_df) at the start of the sample."""
+    return x, zoh_increment(a_f, T, x, F_d) / T
+
+
+def zoh_step(a_f, T, x, F_d):
+    """x at the next sample."""
+    return x + zoh_increment(a_f, T, x, F_d)

@@ -1,0 +1,176 @@
+"""The blocks the toolkit generates, assembled from the paper's equations.
+
+- force-loop controllers: ARC (Eq. 7-9) and MARC (ARC law + identifier, Eq. 11-23),
+  each with the command filter of Eq. (18);
+- the rig: quarter car (Eq. 1-3) + actuator (Eq. 4) + valve lag, friction, a true
+  bulk modulus, a disturbance and the spool limit; simulation only.
+"""
+from __future__ import annotations
+
+import casadi as ca
+
+from .block import Block, Builder
+from .config import Config
+from .discretise import rk4
+from .models import actuator, arc, command_filter, marc, projection, suspension
+
+LAWS = ("arc", "marc")
+ACTUATOR_NOMINAL = ("A_p", "V", "beta", "k_as", "k_p", "K_xd", "P_s", "K_sv", "x_sp_max", "dp_min")
+LAW_COMMON = ("c1", "eps11", "eps12", "d_M", "theta_1m", "theta_1M", "a_f", "gamma_1", "pi_delta",
+              "kappa")
+MARC_ONLY = ("gamma_2", "p_1", "p_2", "m_1")
+
+DOCS = {
+    "beta": "nominal bulk modulus beta_nom; theta_1 = beta_true / beta_nom",
+    "T": "sample period",
+    "adapt": "1: adaptation on, 0: estimates frozen",
+    "Pi_1": "bound |theta_1 - pi(theta_hat)| < Pi_1 used by u_1s",
+}
+
+
+def _flag(value) -> float:
+    return 1.0 if value else 0.0
+
+
+def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str, ca.SX]:
+    """Add an ARC or MARC force loop to a builder; returns its signals by name.
+
+    F is the measured force (the load cell reads F_m = F_a + k_f v_rel on the rig).
+    """
+    if law not in LAWS:
+        raise ValueError(f"unknown force law {law!r} (known: {', '.join(LAWS)})")
+    s = cfg[law]
+    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ACTUATOR_NOMINAL, DOCS)
+    p |= b.params_from(s, cfg.units[law], LAW_COMMON, DOCS)
+    p["T"] = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
+    p["adapt"] = b.param("adapt", _flag(s["adapt"]), "-", DOCS["adapt"])
+    Pi_1 = s["theta_1M"] - s["theta_1m"]
+    p["Pi_1"] = b.param("Pi_1", Pi_1, "1", DOCS["Pi_1"])
+    if law == "marc":
+        p |= b.params_from(s, cfg.units[law], MARC_ONLY)
+    theta_hat0 = b.param("theta_hat0", s["theta_hat0"], "1", "theta_hat(t0)")
+
+    # started = 0 until the first step: the command filter then starts at F_d(t0)
+    # (no start-up transient) and Omega_0(t0) = -z1(t0) as Eq. (13) asks.
+    started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
+    xf = b.state("x_f", 0.0, "N", "command filter state, Eq. (18)")
+    theta_hat = b.state("theta_hat", theta_hat0, "1", "estimate of theta_1 = beta / beta_nom")
+    xf_now = ca.if_else(started > 0.5, xf, F_d)
+    F_df, dF_df = command_filter.outputs(p["a_f"], p["T"], xf_now, F_d)
+
+    theta_pi = projection.pi_smooth(theta_hat, p["theta_1m"], p["theta_1M"], p["pi_delta"])
+    c = arc.control(p, theta_pi, F_df, dF_df, F, v_rel)
+    x_sp, u_applied = arc.spool(p, c["u"], F)
+
+    b.next("started", 1.0)
+    b.next("x_f", command_filter.zoh_step(p["a_f"], p["T"], xf_now, F_d))
+    sig = {"x_sp": x_sp, "u": c["u"], "u_applied": u_applied, "u1a": c["u1a"], "u1s": c["u1s"],
+           "F_df": F_df, "dF_df": dF_df, "z1": c["z1"], "theta_hat": theta_hat, "theta_hat_pi": theta_pi}
+
+    if law == "arc":
+        b.next("theta_hat", arc.update(p, theta_hat, c["z1"], c["phi1"], p["adapt"]))
+    else:
+        P1_0 = b.param("P1_0", s["P1_0"], cfg.units[law]["P1_0"], "P_1(t0)")
+        P2_0 = b.param("P2_0", s["P2_0"], cfg.units[law]["P2_0"], "P_2(t0)")
+        k_f_hat0 = b.param("k_f_hat0", s["k_f_hat0"], "N/(m/s)", "k_f_hat(t0)")
+        st = {"theta_hat": theta_hat,
+              "P1": b.state("P1", P1_0, cfg.units[law]["P1_0"], "covariance of theta_hat, Eq. (22)"),
+              "Omega": b.state("Omega", 0.0, "N", "regressor filter, Eq. (12)"),
+              "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13)"),
+              "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
+              "P2": b.state("P2", P2_0, cfg.units[law]["P2_0"], "covariance of k_f_hat, Eq. (23)")}
+        Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
+        e1 = marc.prediction_error(c["z1"], st["Omega"], Omega_0, theta_hat, st["k_f_hat"], v_rel)
+        new = marc.update(p, st, e1, v_rel, p["adapt"])
+        Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
+        w1 = c["a"] + c["b"] * u_applied
+        for name in ("theta_hat", "P1", "k_f_hat", "P2"):
+            b.next(name, new[name])
+        b.next("Omega", marc.filter_step(Az, p["T"], st["Omega"], w1))
+        b.next("Omega_0", marc.filter_step(Az, p["T"], Omega_0, w1 * theta_pi))
+        sig |= {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"]}
+    sig["i_sv"] = x_sp / p["K_sv"]
+    return sig
+
+
+FORCE_LOOP_OUTPUTS = (
+    ("x_sp", "m", "spool position command"),
+    ("i_sv", "A", "servo-valve current command, x_sp / K_sv"),
+    ("u", "N^0.5", "virtual control u = u_1a + u_1s, Eq. (7)-(8)"),
+    ("F_df", "N", "filtered force command, Eq. (18)"),
+    ("dF_df", "N/s", "its derivative"),
+    ("z1", "N", "force tracking error F - F_df"),
+    ("theta_hat", "1", "estimate of theta_1 (state at the start of the step)"),
+    ("theta_hat_pi", "1", "pi(theta_hat), used by the control law"),
+)
+MARC_OUTPUTS = (
+    ("e1", "N", "prediction error, Eq. (19)"),
+    ("k_f_hat", "N/(m/s)", "friction estimate"),
+    ("P1", "1/(N^2 s)", "covariance of theta_hat"),
+)
+
+
+def force_loop_block(cfg: Config, law: str) -> Block:
+    b = Builder(law, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)")
+    F_d = b.input("F_d", "N", "desired force from the main loop")
+    F = b.input("F", "N", "measured actuator force (load cell)")
+    v_rel = b.input("v_rel", "m/s", "suspension deflection rate x_w' - x_c'")
+    sig = add_force_loop(b, cfg, law, F_d, F, v_rel)
+    for name, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ()):
+        b.output(name, sig[name], unit, doc)
+    return b.build()
+
+
+PLANT_STATE = (
+    ("tyre", "m", "x_r - x_w, tyre deflection"),
+    ("v_w", "m/s", "x_w', wheel velocity"),
+    ("stroke", "m", "x_w - x_c, suspension stroke"),
+    ("v_c", "m/s", "x_c', body velocity"),
+    ("F_a", "N", "actuator (fluid) force"),
+    ("x_sp", "m", "spool position"),
+)
+
+
+def plant_block(cfg: Config) -> Block:
+    """The rig, for simulation only: integrated by RK4 with sub-steps, inputs held."""
+    b = Builder("plant", "quarter-car rig with electro-hydraulic actuator (simulation only)")
+    p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys())
+    p |= b.params_from(cfg["actuator"], cfg.units["actuator"],
+                       ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau", "x_sp_max"))
+    p["beta"] = b.param("beta", cfg["rig"]["beta"], "Pa", "true bulk modulus of the rig")
+    p["k_f"] = b.param("k_f", cfg["rig"]["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
+    p["valve_lag"] = b.param("valve_lag", _flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau")
+    T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
+    X = [b.state(n, 0.0, u, d) for n, u, d in PLANT_STATE]
+    x_sp_cmd = b.input("x_sp_cmd", "m", "spool command")
+    xr_dot = b.input("xr_dot", "m/s", "road velocity x_r'")
+    d = b.input("d", "N/s", "additive disturbance on F_a'")
+
+    cmd = actuator.clip(x_sp_cmd, p["x_sp_max"])
+    lag = p["valve_lag"]
+
+    def rhs(x):
+        v_rel = x[1] - x[3]
+        x_sp = lag * x[5] + (1 - lag) * cmd
+        F_m = x[4] + p["k_f"] * v_rel
+        dX = suspension.state_derivative(p, x[:4], F_m, xr_dot)
+        return dX + [actuator.force_rate(p, p["beta"], v_rel, x[4], x_sp) + d,
+                     lag * actuator.spool_rate(p, x[5], cmd)]
+
+    x_next = rk4(rhs, X, T, cfg["rig"]["substeps"])
+    for (n, _, _), e in zip(PLANT_STATE, x_next):
+        b.next(n, e)
+
+    v_rel = X[1] - X[3]
+    F_m = X[4] + p["k_f"] * v_rel
+    acc_c, acc_w = suspension.accelerations(p, X[:4], F_m, xr_dot)
+    for name, e, unit, doc in (
+            ("F_m", F_m, "N", "force between the masses, what the load cell reads"),
+            ("v_rel", v_rel, "m/s", "x_w' - x_c'"),
+            ("stroke", X[2], "m", "x_w - x_c"),
+            ("acc_w", acc_w, "m/s^2", "x_w''"),
+            ("acc_c", acc_c, "m/s^2", "x_c''"),
+            ("tyre", X[0], "m", "x_r - x_w"),
+            ("F_a", X[4], "N", "fluid force")):
+        b.output(name, e, unit, doc)
+    return b.build()

@@ -1,0 +1,87 @@
+"""Closed-loop verification: the compiled generated C against CasADi's evaluation
+of the symbolic blocks, on the same scenario."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import simulate
+from .binding import ClosedLoop, Extension
+from .loops import Loop
+
+# Double precision: the C performs CasADi's operations in CasADi's order with
+# -ffp-contract=off, so anything beyond the last bits is a defect.
+REL_TOL = {"double": 1e-12}
+
+
+def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.ndarray:
+    """A force command, a road input, a disturbance and sensor noise (fixed seed)."""
+    n = int(round(duration / T))
+    t = np.arange(n) * T
+    rng = np.random.default_rng(seed)
+    cols = {
+        "F_d": 800 * np.sin(2 * np.pi * 2 * t) + 400 * np.sin(2 * np.pi * 7 * t) + 300 * (t > 0.5 * duration),
+        "xr_dot": 0.08 * np.sin(2 * np.pi * 1.5 * t) + 0.03 * np.sin(2 * np.pi * 11 * t),
+        "d": 50 * np.sin(2 * np.pi * 3 * t),
+        "n_F": 5.0 * rng.standard_normal(n),
+        "n_v": 1e-3 * rng.standard_normal(n),
+    }
+    return np.column_stack([cols[s.name] for s in loop.exo])
+
+
+@dataclass(frozen=True)
+class Row:
+    signal: str
+    max_ref: float
+    max_abs: float
+    max_rel: float
+
+
+@dataclass(frozen=True)
+class Report:
+    loop: str
+    precision: str
+    steps: int
+    rows: tuple[Row, ...]
+    tolerance: float
+
+    @property
+    def worst_rel(self) -> float:
+        return max(r.max_rel for r in self.rows)
+
+    @property
+    def ok(self) -> bool:
+        return all(np.isfinite(r.max_rel) and r.max_rel <= self.tolerance for r in self.rows)
+
+
+def compare(names: list[str], c: np.ndarray, ref: np.ndarray) -> tuple[Row, ...]:
+    rows = []
+    for j, name in enumerate(names):
+        a, r = c[:, j].astype(float), ref[:, j]
+        scale = float(np.max(np.abs(r)))
+        err = float(np.max(np.abs(a - r))) if np.all(np.isfinite(a)) else float("inf")
+        rows.append(Row(name, scale, err, err / scale if scale > 0 else (0.0 if err == 0 else float("inf"))))
+    return tuple(rows)
+
+
+def verify_loop(ext: Extension, controller: str, duration: float = 2.0) -> Report:
+    sim = ClosedLoop(ext, controller)
+    loop = sim.loop
+    T = loop.controller.defaults()["T"]
+    E = scenario(loop, T, duration)
+    sim.reset()
+    c = sim.run(E)
+    ref = simulate.reference_run(loop, E, sim.plant.params.as_dict(), sim.controller.params.as_dict())
+    prec = ext.backend.precision
+    return Report(loop.name, prec, E.shape[0], compare(loop.log_names(), c, ref), REL_TOL.get(prec, 0.0))
+
+
+def format_report(rep: Report) -> str:
+    lines = [f"{rep.loop}: generated C ({rep.precision}) vs CasADi, {rep.steps} steps "
+             f"-> {'OK' if rep.ok else 'MISMATCH'} (worst relative {rep.worst_rel:.3g}, "
+             f"tolerance {rep.tolerance:g})",
+             f"  {'signal':<22}{'max |ref|':>14}{'max abs diff':>16}{'max rel diff':>16}"]
+    for r in rep.rows:
+        lines.append(f"  {r.signal:<22}{r.max_ref:>14.6g}{r.max_abs:>16.3g}{r.max_rel:>16.3g}")
+    return "\n".join(lines)
