@@ -61,6 +61,8 @@ class Builder:
     _inputs: dict[str, tuple[Signal, ca.SX]] = field(default_factory=dict)
     _outputs: dict[str, tuple[Signal, ca.SX]] = field(default_factory=dict)
     _next: dict[str, ca.SX] = field(default_factory=dict)
+    _guards: list[tuple[str, ca.SX]] = field(default_factory=list)
+    _on_fault: dict[str, ca.SX] = field(default_factory=dict)
 
     def _check_new(self, name: str) -> None:
         if name in self._params or name in self._state or name in self._inputs:
@@ -93,6 +95,47 @@ class Builder:
         self._inputs[name] = (Signal(name, unit, doc), sym)
         return sym
 
+    def guard(self, name: str, limit) -> None:
+        """Declare |input| <= limit as the input's validity; NaN and inf fail it too."""
+        if name not in self._inputs:
+            raise ValueError(f"{self.name}: {name!r} is not an input")
+        self._guards.append((name, ca.SX(limit)))
+
+    def on_fault(self, output: str, expr) -> None:
+        """What an output is while any guarded input is invalid (default: computed
+        from the sanitised inputs)."""
+        self._on_fault[output] = ca.SX(expr)
+
+    def _apply_guards(self) -> None:
+        """Fault handling, the same for every block that declares guards.
+
+        fault = sum of 2^i over the guarded inputs i that are invalid (a bit mask).
+        On a fault: each invalid input is replaced by 0 before any maths sees it,
+        the state is held (nothing is updated from a bad sample), and outputs with
+        an on_fault value take it.
+        """
+        if not self._guards:
+            return
+        syms, safe, fault = [], [], ca.SX(0)
+        for i, (name, limit) in enumerate(self._guards):
+            u = self._inputs[name][1]
+            ok = ca.fabs(u) <= limit          # false for NaN and for +-inf
+            syms.append(u)
+            safe.append(ca.if_else(ok, u, 0.0))
+            fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
+        sub = lambda e: ca.substitute([e], syms, safe)[0]  # noqa: E731
+        bad = fault > 0.5
+        for n, (sig, e) in list(self._outputs.items()):
+            e = sub(e)
+            if n in self._on_fault:
+                e = ca.if_else(bad, sub(self._on_fault[n]), e)
+            self._outputs[n] = (sig, e)
+        for n, e in list(self._next.items()):
+            self._next[n] = ca.if_else(bad, self._state[n][1], sub(e))
+        self.output("fault", fault, "-", "bit i set: guarded input i invalid (" +
+                    ", ".join(f"{2 ** i}={n}" for i, (n, _) in enumerate(self._guards)) +
+                    "); state held, spool 0")
+
     def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
         if name in self._outputs:
             raise ValueError(f"{self.name}: output {name!r} defined twice")
@@ -104,6 +147,7 @@ class Builder:
         self._next[name] = ca.SX(expr)
 
     def build(self) -> Block:
+        self._apply_guards()
         missing = [n for n in self._state if n not in self._next]
         if missing:
             raise ValueError(f"{self.name}: no update for state {missing}")

@@ -28,6 +28,7 @@ POSITIVE = {
     "actuator": {"A_p", "V", "beta", "k_as", "K_xd", "P_s", "tau", "K_sv", "x_sp_max", "dp_min"},
     "rig": {"beta", "substeps"},
     "sample": {"T"},
+    "limits": {"F_max", "v_max", "x_max", "a_max"},
     "arc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa"},
     "marc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa",
              "P1_0", "P2_0", "m_1"},

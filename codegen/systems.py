@@ -110,14 +110,26 @@ MARC_OUTPUTS = (
 )
 
 
+def add_limits(b: Builder, cfg: Config, names) -> dict[str, ca.SX]:
+    """Plausibility limits of measurements (config [limits]) as parameters."""
+    return b.params_from(cfg["limits"], cfg.units["limits"], names,
+                         {n: "largest plausible |measurement|; beyond it, a fault" for n in names})
+
+
 def force_loop_block(cfg: Config, law: str) -> Block:
     b = Builder(law, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)")
     F_d = b.input("F_d", "N", "desired force from the main loop")
     F = b.input("F", "N", "measured actuator force (load cell)")
     v_rel = b.input("v_rel", "m/s", "suspension deflection rate x_w' - x_c'")
+    lim = add_limits(b, cfg, ("F_max", "v_max"))
     sig = add_force_loop(b, cfg, law, F_d, F, v_rel)
     for name, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ()):
         b.output(name, sig[name], unit, doc)
+    b.guard("F_d", lim["F_max"])
+    b.guard("F", lim["F_max"])
+    b.guard("v_rel", lim["v_max"])
+    b.on_fault("x_sp", 0.0)
+    b.on_fault("i_sv", 0.0)
     return b.build()
 
 
