@@ -47,7 +47,7 @@ def linear_matrices(p) -> dict[str, np.ndarray]:
     r = ca.SX.sym("xr_dot")
     xdot = ca.vertcat(*state_derivative(p, X, F, r))
     y = ca.vertcat(*measured(p, X, F, r))
-    jac = ca.Function("jac", [X, F, r], [ca.jacobian(xdot, X), ca.jacobian(xdot, F),
+    jac = ca.Function("linearised", [X, F, r], [ca.jacobian(xdot, X), ca.jacobian(xdot, F),
                                          ca.jacobian(xdot, r), ca.jacobian(y, X),
                                          ca.jacobian(y, F), ca.jacobian(y, r)])
     A, B, G, C, D, E = (np.array(m) for m in jac(np.zeros(4), 0.0, 0.0))
