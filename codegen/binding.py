@@ -118,7 +118,8 @@ def load(model: Model | None = None, backend: CBackend = CBackend(), *,
         model = build_model(load_config())
     if files is None:
         files = render_files(model, backend)
-    files = {n: t for n, t in files.items() if n.endswith((".c", ".h"))}
+    files = {n: t for n, t in files.items()
+             if n.endswith((".c", ".h")) and n not in backend.target_only}
     decls = cdef(model, backend)
     name, path = build(files, decls, verbose=verbose)
     module = _import(name, path)

@@ -36,9 +36,6 @@ def cmd_build(args) -> int:
           f"({args.precision} precision)")
     ext = binding.load(model, backend, files=files)
     print(f"compiled the generated C into {ext.path.name} (cffi, {' '.join(binding.CFLAGS)})")
-    if backend.precision != "double":
-        print("verification in closed loop is defined for double precision; skipped for float")
-        return 0
     ok = _verify_all(ext)
     print(f"build {'OK' if ok else 'FAILED: generated C differs from the symbolic model'} "
           f"in {time.perf_counter() - t0:.1f} s")

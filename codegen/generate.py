@@ -16,7 +16,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import __version__, emit_c, loops, systems
+from . import __version__, emit_c, loops, sample_check, systems
 from .block import Block
 from .config import Config
 from .render import render
@@ -34,7 +34,11 @@ class CBackend:
                                                 ("block.c.jinja", "{name}.c"))
     common_files: tuple[tuple[str, str], ...] = (("marc_real.h.jinja", "marc_real.h"),
                                                  ("sim.h.jinja", "sim.h"),
-                                                 ("sim.c.jinja", "sim.c"))
+                                                 ("sim.c.jinja", "sim.c"),
+                                                 ("Makefile.jinja", "Makefile"),
+                                                 ("example_main.c.jinja", "example_main.c"))
+    # Files for the target build only, not compiled into the host binding.
+    target_only: tuple[str, ...] = ("Makefile", "example_main.c")
 
     def __post_init__(self) -> None:
         if self.precision not in emit_c.PRECISIONS:
@@ -124,6 +128,7 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
 
 def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]:
     """All generated files as {relative name: text}; pure, writes nothing."""
+    sample_check.check(model.config)   # refuses (ConfigError) or warns on the sample period
     prec = backend.precision
     head = banner(model.config, prec)
     files: dict[str, str] = {}
@@ -138,9 +143,16 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
     loop_ctx = [dict(name=L.name, doc=L.doc, exo=L.exo, plant=L.plant.name,
                      controller=L.controller.name, lines=L.c_lines(zero)) for L in model.loops]
     includes = [f"{b.name}.h" for b in model.blocks]
+    names = [c.name for c in model.controllers]
+    example = model.block("marc" if "marc" in names else names[0])
+    target = dict(banner_plain="\n# ".join(line.strip(" /*") for line in head.splitlines()),
+                  precision=prec, lib="marc", zero=zero, c=example,
+                  command="i_sv" if "i_sv" in example.names("outputs") else "x_sp",
+                  ctrl_sources=[f"{n}.c" for n in names],
+                  sim_sources=sorted({f"{model.plant.name}.c", "sim.c"}))
     for template, name in backend.common_files:
         files[name] = render(template, banner=head, ctype=backend.ctype, loops=loop_ctx,
-                             includes=includes)
+                             includes=includes, **target)
     return files
 
 

@@ -1,0 +1,126 @@
+"""Sample-period check: is the configured T usable for the configured gains?
+
+Called once at generation (`check(cfg)` from generate.render_files); it raises
+ConfigError when the discretised loop would be unstable and warns (SampleWarning,
+with the numbers) when it would be a poor approximation of the continuous design.
+The bounds (docs/embedded.md, "Sample-period check"):
+
+Controller, per force law (arc, marc), T = [sample] T:
+  * kappa caps the error gain per sample, (c1 + theta b s1) T <= kappa.  The
+    sampled error loop z1+ = (1 - (c1 + theta b s1) T) z1 (and the MARC filters
+    Omega, Omega_0, Euler with the same A_z) is stable only for a gain < 2:
+        kappa >= 2           -> error (unstable by construction)
+        kappa > 1            -> warning (error changes sign every sample)
+  * the cap is (kappa / T - c1) / (theta b): it must leave room for c1 itself:
+        c1 T >= kappa        -> error (the robust gain s1 would turn negative)
+        c1 T > kappa / 2     -> warning (less than half of the budget for s1)
+  * the command filter is discretised exactly (ZOH) and stable for any T, but
+    dF_df is its mean slope over the sample, (1 - exp(-a_f T)) / (a_f T) times
+    the continuous one, i.e. about 1 - a_f T / 2:
+        a_f T > 0.2          -> warning (dF_df more than 10 % low)
+  * the rig's wheel-hop mode w_wh = sqrt((k_s + k_us) / m_us) must be sampled
+    well: w_wh T > pi / 10 (fewer than 20 samples per period) -> warning.
+
+Rig model (simulation only), RK4 with h = T / substeps:
+  * RK4's stability interval on the negative real axis is h |lambda| < 2.785
+    and on the imaginary axis h |lambda| < 2.828; we use 2.78 for both, with
+    lambda the fastest modes: the valve lag 1 / tau (when valve_lag is on), the
+    wheel hop (|lambda| = sqrt(k/m) for the lightly damped mode, and the damping
+    rate (c_s + c_us) / m_us), and the oil-column mode
+    sqrt(beta k_as A_p^2 / V (1/m_us + 1/m_s)).
+        h |lambda| >= 2.78   -> error (the simulated rig diverges)
+        h |lambda| > 0.5     -> warning (RK4 relative error per step > ~1e-3)
+"""
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+from .config import Config, ConfigError
+
+RK4_STABLE = 2.78          # h |lambda| beyond which RK4 diverges on these modes
+RK4_ACCURATE = 0.5         # h |lambda| up to which RK4 is accurate to ~1e-3 per step
+KAPPA_STABLE = 2.0
+KAPPA_MONOTONE = 1.0
+FILTER_ACCURATE = 0.2
+SAMPLES_PER_MODE = 20      # w T <= 2 pi / 20
+
+
+class SampleWarning(UserWarning):
+    """The sample period works but approximates the continuous design poorly."""
+
+
+@dataclass(frozen=True)
+class Finding:
+    severity: str          # "error" or "warning"
+    key: str               # what it concerns, e.g. "marc.kappa"
+    message: str
+
+
+def findings(cfg: Config) -> list[Finding]:
+    """All problems of the configuration's sample period, errors and warnings."""
+    T = float(cfg["sample"]["T"])
+    out: list[Finding] = []
+    err = lambda k, m: out.append(Finding("error", k, m))      # noqa: E731
+    warn = lambda k, m: out.append(Finding("warning", k, m))   # noqa: E731
+
+    for law in ("arc", "marc"):
+        s = cfg[law]
+        kappa, c1, a_f = float(s["kappa"]), float(s["c1"]), float(s["a_f"])
+        if kappa >= KAPPA_STABLE:
+            err(f"{law}.kappa", f"{law}.kappa = {kappa:g} >= {KAPPA_STABLE:g}: the sampled error loop "
+                "z1+ = (1 - (c1 + theta b s1) T) z1 is unstable at that gain per sample")
+        elif kappa > KAPPA_MONOTONE:
+            warn(f"{law}.kappa", f"{law}.kappa = {kappa:g} > {KAPPA_MONOTONE:g}: the tracking error "
+                 "changes sign every sample (stable, but not a continuous-time-like response)")
+        if c1 * T >= kappa:
+            err(f"{law}.c1", f"{law}.c1 * T = {c1:g} * {T:g} = {c1 * T:.4g} >= kappa = {kappa:g}: "
+                f"the sample period is too long for c1 (need T < {kappa / c1:.4g} s); the robust "
+                "gain s1 would be capped below zero")
+        elif c1 * T > kappa / 2:
+            warn(f"{law}.c1", f"{law}.c1 * T = {c1 * T:.4g} > kappa / 2 = {kappa / 2:.4g}: c1 uses "
+                 "more than half of the per-sample gain budget, little is left for the robust term")
+        if a_f * T > FILTER_ACCURATE:
+            warn(f"{law}.a_f", f"{law}.a_f * T = {a_f * T:.4g} > {FILTER_ACCURATE:g}: the command "
+                 f"filter's dF_df is {100 * (1 - (-math.expm1(-a_f * T)) / (a_f * T)):.1f} % below "
+                 "its continuous value")
+
+    sus, act, rig = cfg["suspension"], cfg["actuator"], cfg["rig"]
+    m_us, m_s = float(sus["m_us"]), float(sus["m_s"])
+    w_wh = math.sqrt((float(sus["k_s"]) + float(sus["k_us"])) / m_us)
+    if w_wh * T > 2 * math.pi / SAMPLES_PER_MODE:
+        warn("sample.T", f"wheel hop {w_wh / (2 * math.pi):.3g} Hz is sampled {2 * math.pi / (w_wh * T):.3g} "
+             f"times per period (< {SAMPLES_PER_MODE}) at T = {T:g} s")
+
+    modes = {
+        "wheel hop sqrt((k_s + k_us) / m_us)": w_wh,
+        "wheel damping (c_s + c_us) / m_us": (float(sus["c_s"]) + float(sus["c_us"])) / m_us,
+        "oil column sqrt(beta k_as A_p^2 / V (1/m_us + 1/m_s))":
+            math.sqrt(float(rig["beta"]) * float(act["k_as"]) * float(act["A_p"]) ** 2 / float(act["V"])
+                      * (1 / m_us + 1 / m_s)),
+    }
+    if rig["valve_lag"]:
+        modes["valve lag 1 / tau"] = 1.0 / float(act["tau"])
+    h = T / int(rig["substeps"])
+    for name, lam in modes.items():
+        x = h * lam
+        if x >= RK4_STABLE:
+            err("rig.substeps", f"rig RK4 step h = T / substeps = {h:.3g} s against the {name} mode "
+                f"|lambda| = {lam:.4g} 1/s: h |lambda| = {x:.3g} >= {RK4_STABLE} (RK4 unstable); "
+                f"use substeps >= {math.ceil(T * lam / RK4_ACCURATE)}")
+        elif x > RK4_ACCURATE:
+            warn("rig.substeps", f"rig RK4 step h = {h:.3g} s against the {name} mode |lambda| = "
+                 f"{lam:.4g} 1/s: h |lambda| = {x:.3g} > {RK4_ACCURATE} (inaccurate simulation)")
+    return out
+
+
+def check(cfg: Config) -> list[Finding]:
+    """Raise ConfigError listing every error; warn once per warning; return the findings."""
+    found = findings(cfg)
+    errors = [f for f in found if f.severity == "error"]
+    if errors:
+        raise ConfigError("sample period: " + "; ".join(f.message for f in errors))
+    for f in found:
+        warnings.warn(f.message, SampleWarning, stacklevel=2)
+    return found
