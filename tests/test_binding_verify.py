@@ -1,0 +1,82 @@
+"""The cffi binding and the closed-loop C-vs-CasADi equivalence."""
+import numpy as np
+import pytest
+
+from codegen import binding, simulate, verify
+
+
+def test_build_is_cached(model, ext, monkeypatch):
+    def no_compile(*a, **k):
+        raise AssertionError("recompiled unchanged sources")
+    monkeypatch.setattr(binding.cffi.FFI, "compile", no_compile)
+    again = binding.load(model)
+    assert again.path == ext.path
+
+
+@pytest.mark.parametrize("law", ["arc", "marc"])
+def test_step_and_batch_agree_with_casadi_step(model, ext, law):
+    c = binding.Controller(ext, law)
+    rng = np.random.default_rng(3)
+    n = 400
+    U = np.column_stack([1000 * np.sin(np.arange(n) * 0.05), 900 * np.sin(np.arange(n) * 0.05 - 0.2)
+                         + rng.normal(0, 20, n), rng.normal(0, 0.1, n)])
+    Y_batch = c.run(U)
+    c.reset()
+    Y_steps = np.array([c.step(u) for u in U])
+    np.testing.assert_array_equal(Y_batch, Y_steps)
+    # Independent: CasADi's own evaluation of the symbolic step, state carried in Python.
+    b = model.block(law)
+    p = [b.defaults()[n] for n in b.names("params")]
+    x = list(simulate.initial_state(b, b.defaults()))
+    ny = len(b.outputs)
+    for k in range(n):
+        res = [float(v) for v in b.step(*p, *x, *U[k])]
+        np.testing.assert_array_equal(Y_batch[k], res[:ny])
+        x = res[ny:]
+
+
+def test_parameters_are_runtime_values(ext):
+    a, b = binding.Controller(ext, "arc"), binding.Controller(ext, "arc", params={"c1": 400.0})
+    u = [50.0, 0.0, 0.0]
+    ya, yb = a.step(u), b.step(u)
+    i = a.output_names.index("u")
+    assert yb[i] > 1.2 * ya[i] > 0      # a stiffer error gain, a larger correction
+    with pytest.raises(KeyError):
+        a.params["nonsense"] = 1.0
+
+
+@pytest.mark.parametrize("law", ["arc", "marc"])
+def test_closed_loop_c_matches_casadi(ext, law):
+    rep = verify.verify_loop(ext, law, duration=1.0)
+    assert rep.ok, verify.format_report(rep)
+    assert rep.worst_rel <= 1e-12
+    assert {r.signal for r in rep.rows} >= {"x.F_a", "ctrl.x_sp", "ctrl.theta_hat"}
+
+
+def test_verification_detects_a_difference(ext):
+    """The check can fail: a parameter changed in the C only must show up."""
+    sim = binding.ClosedLoop(ext, "marc")
+    loop = sim.loop
+    E = verify.scenario(loop, loop.controller.defaults()["T"], 0.3)
+    sim.controller.params["c1"] = sim.controller.params["c1"] * (1 + 1e-9)
+    sim.reset()
+    c = sim.run(E)
+    ref = simulate.reference_run(loop, E)
+    rows = verify.compare(loop.log_names(), c, ref)
+    assert max(r.max_rel for r in rows) > 1e-12
+
+
+def test_closed_loop_tracks_and_stays_finite(ext):
+    sim = binding.ClosedLoop(ext, "arc")
+    sim.plant.params["k_f"] = 0.0      # friction's k_f a_rel is a disturbance the law does not model
+    T = sim.controller.params["T"]
+    t = np.arange(int(2.0 / T)) * T
+    E = np.zeros((t.size, 5))
+    E[:, 0] = 1000 * np.sin(2 * np.pi * 2 * t)
+    log = sim.run(E)
+    assert np.all(np.isfinite(log))
+    n = sim.log_names
+    F, F_df = log[:, n.index("plant.F_m")], log[:, n.index("ctrl.F_df")]
+    late = t > 1.0
+    # A 2 Hz command is tracked within a few percent of its amplitude.
+    assert np.sqrt(np.mean((F - F_df)[late] ** 2)) < 0.05 * 1000
