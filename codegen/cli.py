@@ -56,6 +56,12 @@ def cmd_replay(args) -> int:
     return 0
 
 
+def cmd_sample_study(args) -> int:
+    from . import sample_study
+    print(sample_study.format_rows(sample_study.study(cfg_path=args.config)))
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -77,6 +83,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--input", required=True, metavar="LOG.csv")
     r.add_argument("--output", required=True, metavar="OUT.csv")
     r.set_defaults(func=cmd_replay)
+
+    s = with_config(sub.add_parser("sample-study", help="ARC tracking on the rig against the sample period"))
+    s.set_defaults(func=cmd_sample_study)
     return ap
 
 

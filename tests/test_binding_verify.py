@@ -80,3 +80,25 @@ def test_closed_loop_tracks_and_stays_finite(ext):
     late = t > 1.0
     # A 2 Hz command is tracked within a few percent of its amplitude.
     assert np.sqrt(np.mean((F - F_df)[late] ** 2)) < 0.05 * 1000
+
+
+def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
+    """The README's claim for kappa: Appendix A.2's robust gain, uncapped, is unstable
+    at the default sample period; capped (default kappa) the loop tracks."""
+    def run(kappa):
+        sim = binding.ClosedLoop(ext, "marc")
+        sim.controller.params["kappa"] = kappa
+        sim.reset()
+        T = sim.controller.params["T"]
+        t = np.arange(int(1.0 / T)) * T
+        E = np.zeros((t.size, len(sim.exo_names)))
+        E[:, 0] = 1000 * np.sin(2 * np.pi * 5 * t)
+        log = sim.run(E)
+        n = sim.log_names
+        err = log[t > 0.5, n.index("plant.F_m")] - log[t > 0.5, n.index("ctrl.F_df")]
+        sat = np.mean(np.abs(log[:, n.index("ctrl.x_sp")]) >= sim.controller.params["x_sp_max"])
+        return np.sqrt(np.nanmean(err ** 2)) if np.all(np.isfinite(err)) else np.inf, sat
+    rms_capped, sat_capped = run(0.5)
+    rms_free, sat_free = run(1e9)
+    assert rms_capped < 0.2 * 1000 and sat_capped == 0.0
+    assert rms_free > 3 * rms_capped and sat_free > 0.1

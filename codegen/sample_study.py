@@ -1,0 +1,53 @@
+"""Why the default sample period: ARC force tracking on the rig against T.
+
+For each sample period, the generated ARC loop (Appendix A.1, with the rig's
+valve lag, friction and bulk-modulus error) tracks 1000 N sines at 5 and 10 Hz;
+the steady response is fitted by a sinusoid (gain, phase) and the RMS of
+F - F_df is reported.  `marc-codegen sample-study` prints the table.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import binding, config, generate
+
+PERIODS = (1e-4, 2e-4, 5e-4, 1e-3, 2e-3)
+FREQS = (5.0, 10.0)
+
+
+def fit_sine(t: np.ndarray, y: np.ndarray, f: float) -> tuple[float, float]:
+    """Least-squares a sin + b cos + c; returns (amplitude, phase in degrees)."""
+    M = np.column_stack([np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t), np.ones_like(t)])
+    a, b, _ = np.linalg.lstsq(M, y, rcond=None)[0]
+    return float(np.hypot(a, b)), float(np.degrees(np.arctan2(b, a)))
+
+
+def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: float = 4.0,
+          cfg_path=None) -> list[dict]:
+    rows = []
+    for T in periods:
+        cfg = config.load(cfg_path, {"sample": {"T": T}})
+        sim = binding.ClosedLoop(binding.load(generate.build_model(cfg)), "arc")
+        for f in freqs:
+            n = int(round(duration / T))
+            t = np.arange(n) * T
+            E = np.zeros((n, len(sim.exo_names)))
+            E[:, sim.exo_names.index("F_d")] = amplitude * np.sin(2 * np.pi * f * t)
+            sim.reset()
+            log = sim.run(E)
+            late = t >= duration / 2
+            F = log[late, sim.log_names.index("plant.F_m")]
+            err = F - log[late, sim.log_names.index("ctrl.F_df")]
+            amp, ph = fit_sine(t[late], F, f)
+            rows.append({"T": T, "f": f, "gain_db": 20 * np.log10(amp / amplitude), "phase_deg": ph,
+                         "rms_error": float(np.sqrt(np.mean(err ** 2)))})
+    return rows
+
+
+def format_rows(rows: list[dict]) -> str:
+    lines = ["| T (s) | rate (kHz) | f (Hz) | gain (dB) | phase (deg) | RMS F - F_df (N) |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['T']:g} | {1e-3 / r['T']:g} | {r['f']:g} | {r['gain_db']:.2f} | "
+                     f"{r['phase_deg']:.1f} | {r['rms_error']:.1f} |")
+    return "\n".join(lines)
