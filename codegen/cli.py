@@ -62,6 +62,18 @@ def cmd_sample_study(args) -> int:
     return 0
 
 
+def cmd_bench(args) -> int:
+    from . import bench   # imported here: only this subcommand needs it
+    res = bench.run(Path(args.out), quick=args.quick, cfg=_load_config(args))
+    print((Path(args.out) / "bench.md").read_text())
+    print(f"wrote {args.out}/bench.json and {args.out}/bench.md")
+    errors = [f"{c}.{k}" for c, r in res["controllers"].items() for k, v in r.items()
+              if isinstance(v, dict) and "error" in v]
+    if errors:
+        print(f"marc-codegen: bench: failed sections: {', '.join(errors)}", file=sys.stderr)
+    return 1 if errors else 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -86,6 +98,13 @@ def parser() -> argparse.ArgumentParser:
 
     s = with_config(sub.add_parser("sample-study", help="ARC tracking on the rig against the sample period"))
     s.set_defaults(func=cmd_sample_study)
+
+    be = with_config(sub.add_parser("bench", help="loop-timing benchmark: host C, cffi, CasADi, "
+                                                  "callgrind and Cortex-M4F counts"))
+    be.add_argument("--out", default="bench/results", metavar="DIR",
+                    help="folder for bench.json and bench.md (default: bench/results)")
+    be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
+    be.set_defaults(func=cmd_bench)
     return ap
 
 
