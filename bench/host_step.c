@@ -11,8 +11,8 @@
  *   MODE time : warm-up pass, then PASSES passes over the record.  Every
  *               step is timed on its own with clock_gettime(CLOCK_MONOTONIC)
  *               and the timer's own cost (median of empty intervals) is
- *               subtracted; a second set of passes is timed as a whole
- *               (throughput).  Prints one JSON object.
+ *               subtracted; then every pass is timed as a whole, and the
+ *               median pass gives the throughput (batch_ns).  Prints JSON.
  *   MODE count: PASSES passes over the record, no timing (for callgrind with
  *               --toggle-collect=<ctrl>_step).  Prints one JSON object.
  * The state is reset before every pass (outside the timed region), so every
@@ -81,7 +81,7 @@ int main(int argc, char **argv)
     inputs_t *u;
     outputs_t *y;
     size_t rows, passes, k, j, n_samples, n_empty = 20000;
-    double *dt, *empty, overhead, t0, t1, sum0;
+    double *dt, *empty, *pass_ns, overhead, t0, t1, sum0;
     FILE *f;
     int timing;
 
@@ -129,7 +129,8 @@ int main(int argc, char **argv)
     empty = malloc(n_empty * sizeof *empty);
     n_samples = rows * passes;
     dt = malloc(n_samples * sizeof *dt);
-    if (!empty || !dt) {
+    pass_ns = malloc(passes * sizeof *pass_ns);
+    if (!empty || !dt || !pass_ns) {
         return 2;
     }
     for (k = 0; k < n_empty; ++k) {
@@ -161,15 +162,18 @@ int main(int argc, char **argv)
         fprintf(stderr, "checksum changed between passes\n");
         return 1;
     }
-    /* Throughput: the same passes timed as a whole (reset included, it is tiny). */
-    t0 = now_ns();
+    /* Throughput: each pass timed as a whole (reset included, it is tiny);
+       the median pass, so that a preempted pass does not count. */
     for (j = 0; j < passes; ++j) {
+        t0 = now_ns();
         CTRL_RESET(&p, &x);
         for (k = 0; k < rows; ++k) {
             CTRL_STEP(&p, &x, &u[k], &y[k]);
         }
+        t1 = now_ns();
+        pass_ns[j] = (t1 - t0) / (double)rows;
     }
-    t1 = now_ns();
+    qsort(pass_ns, passes, sizeof *pass_ns, cmp_double);
     if (checksum(y, rows) != sum0) {
         fprintf(stderr, "checksum changed between passes\n");
         return 1;
@@ -179,8 +183,9 @@ int main(int argc, char **argv)
            "\"median_ns\": %.3f, \"p99_ns\": %.3f, \"max_ns\": %.3f, \"min_ns\": %.3f, "
            "\"batch_ns\": %.3f, \"timer_overhead_ns\": %.3f, \"checksum\": %.17g}\n",
            STR(CTRL), n_samples, quantile(dt, n_samples, 0.5), quantile(dt, n_samples, 0.99),
-           dt[n_samples - 1], dt[0], (t1 - t0) / (double)n_samples, overhead, sum0);
+           dt[n_samples - 1], dt[0], quantile(pass_ns, passes, 0.5), overhead, sum0);
     free(dt);
+    free(pass_ns);
     free(empty);
     free(u);
     free(y);

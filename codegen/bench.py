@@ -64,7 +64,7 @@ JIT_OPTS = {"jit": True, "compiler": "shell",
 SIZES = {
     # rows of the input record, host passes, Python per-call steps,
     # closed-loop steps, callgrind rows, Cortex-M4F rows
-    True: dict(rows=1000, passes=5, py_steps=300, cl_steps=2000, cg_rows=200, m4_rows=100),
+    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100),
     False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000),
 }
 
@@ -119,6 +119,18 @@ def _median_time(fn, repeats: int) -> float:
         fn()
         ts.append(time.perf_counter() - t0)
     return statistics.median(ts)
+
+
+def _chunked(step, n: int, chunk: int = 20) -> float:
+    """ns per call of step(k) for k in range(n): the median over chunks of `chunk`
+    consecutive calls, so that a chunk hit by preemption does not count."""
+    per = []
+    for k0 in range(0, n - chunk + 1, chunk):
+        t0 = time.perf_counter()
+        for k in range(k0, k0 + chunk):
+            step(k)
+        per.append((time.perf_counter() - t0) / chunk * 1e9)
+    return statistics.median(per)
 
 
 def scenario(loop, T: float, duration: float) -> np.ndarray:
@@ -214,10 +226,7 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
     # cffi per call: the Controller wrapper (numpy in, numpy out) and the raw call.
     c = binding.Controller(ext, name)
     c.reset()
-    t0 = time.perf_counter()
-    for k in range(py_steps):
-        c.step(Up[k])
-    res["cffi_step"] = {"ns_per_step": (time.perf_counter() - t0) / py_steps * 1e9,
+    res["cffi_step"] = {"ns_per_step": _chunked(lambda k: c.step(Up[k]), py_steps),
                         "steps": py_steps, "what": "binding.Controller.step(u) per step"}
     ffi, lib = ext.ffi, ext.lib
     uc = ffi.new(f"{name}_inputs_t[]", py_steps)
@@ -226,10 +235,7 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
     step = getattr(lib, f"{name}_step")
     c.reset()
     p, x = c._p, c._x
-    t0 = time.perf_counter()
-    for k in range(py_steps):
-        step(p, x, uc + k, yc)
-    res["cffi_raw_step"] = {"ns_per_step": (time.perf_counter() - t0) / py_steps * 1e9,
+    res["cffi_raw_step"] = {"ns_per_step": _chunked(lambda k: step(p, x, uc + k, yc), py_steps),
                             "steps": py_steps, "what": "lib.<ctrl>_step(p, x, u+k, y) on cdata"}
 
     def batch():
@@ -246,11 +252,11 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
 
     def per_call(fn):
         xs = list(x0)
-        t0 = time.perf_counter()
-        for k in range(py_steps):
+
+        def one(k):
             out = fn(*pv, *xs, *Up[k])
-            xs = [float(v) for v in out[ny:]]
-        return (time.perf_counter() - t0) / py_steps * 1e9
+            xs[:] = [float(v) for v in out[ny:]]
+        return _chunked(one, py_steps)
     res["casadi_call"] = {"ns_per_step": per_call(f), "steps": py_steps,
                           "what": "block.step(*p, *x, *u) from Python (SX virtual machine)"}
 
@@ -396,7 +402,11 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
 
 
 # --------------------------------------------------------------------------------
+SECTION_TIMES: dict[str, float] = {}
+
+
 def _section(fn, *args, **kw):
+    t0 = time.perf_counter()
     try:
         return fn(*args, **kw)
     except subprocess.CalledProcessError as exc:
@@ -404,6 +414,8 @@ def _section(fn, *args, **kw):
                          f"{(exc.stderr or '')[-800:]}"}
     except Exception as exc:   # recorded, reported and made visible in the table
         return {"error": f"{type(exc).__name__}: {exc}"}
+    finally:
+        SECTION_TIMES[fn.__name__] = SECTION_TIMES.get(fn.__name__, 0.0) + time.perf_counter() - t0
 
 
 def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dict:
@@ -452,8 +464,8 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
                 for v in c.run(U).ravel().tolist():   # the harness's order of summation
                     s += v
                 ch["checksum_matches_cffi"] = s == ch["checksum"]
-            # Ratios against the harness's throughput (batch mean), which is what
-            # the other paths measure (a mean over the record).
+            # Ratios against the harness's throughput (median pass, ns/step), which
+            # is what the other paths measure (time over a record / steps).
             base = ch.get("batch_ns")
             r["ratios_to_c"] = {k: v["ns_per_step"] / base for k, v in r.items()
                                        if isinstance(v, dict) and "ns_per_step" in v and base}
@@ -468,6 +480,8 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
                                _section(m4_count, model, files_f, name, U[:sz["m4_rows"]], T, work))
             result["controllers"][name] = r
     result["elapsed_s"] = time.perf_counter() - t_start
+    result["section_s"] = dict(SECTION_TIMES)
+    SECTION_TIMES.clear()
     (out / "bench.json").write_text(json.dumps(result, indent=2, sort_keys=True) + "\n")
     (out / "bench.md").write_text(markdown(result))
     return result
@@ -510,7 +524,7 @@ def markdown(res: dict) -> str:
          + (f" ({m['hypervisor_vendor']} guest)" if m.get("hypervisor_vendor") else "")
          + f"; {m['platform']}; {m['gcc']}; Python {m['python']}.",
          "",
-         "### Host, ns per step (lower is better; (xN) = N times the generated C harness's batch mean)",
+         "### Host, ns per step (lower is better; (xN) = N times the generated C harness's batch figure)",
          "",
          "| path | " + " | ".join(names) + " |",
          "| --- | " + " | ".join("---" for _ in names) + " |"]
@@ -539,7 +553,7 @@ def markdown(res: dict) -> str:
         return _status(d) or _fmt(d[field])
     row("generated C, harness, median", lambda r: c_cell(r, "median_ns"))
     row("generated C, harness, p99", lambda r: c_cell(r, "p99_ns"))
-    row("generated C, harness, batch mean", lambda r: c_cell(r, "batch_ns"))
+    row("generated C, harness, batch (median pass)", lambda r: c_cell(r, "batch_ns"))
     for key, label in (("cffi_run", "cffi, batch `Controller.run`"),
                        ("cffi_raw_step", "cffi, raw `lib.<ctrl>_step` per call"),
                        ("cffi_step", "cffi, `Controller.step` per call"),
@@ -600,7 +614,9 @@ def markdown(res: dict) -> str:
           f"Sample period T = {', '.join(f'{t:g} s ({1 / t:g} Hz)' for t in Ts)} from the parameters. "
           f"Host C: `gcc {res['host_cflags']}`, each step timed alone with clock_gettime (timer "
           f"cost subtracted), {res['sizes']['passes']} passes over a {res['sizes']['rows']}-step "
-          "closed-loop input record after 2 warm-up passes. Python paths: mean over the record. "
+          "closed-loop input record after 2 warm-up passes; batch = median pass. Python per-call "
+          f"paths: median over chunks of 20 calls ({res['sizes']['py_steps']} calls); batch and "
+          "mapaccum paths: median of repeated runs over the record. "
           f"callgrind: `--toggle-collect=<ctrl>_step`, `GLIBC_TUNABLES={GLIBC_TUNABLES}` "
           "(baseline libm variants), `LD_BIND_NOW=1`. "
           f"Cortex-M4F: `{M4_FLAGS}`, QEMU mps2-an386 + insn_count plugin, window overhead "
