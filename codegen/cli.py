@@ -74,6 +74,19 @@ def cmd_bench(args) -> int:
     return 1 if errors else 0
 
 
+def cmd_design(args) -> int:
+    from .mainloop import report    # scipy / python-control only when asked for
+    r = report.design_report(_load_config(args))
+    print(report.to_json(r) if args.json else report.format_report(r))
+    return 0
+
+
+def cmd_experiments(args) -> int:
+    from .experiments.runner import run_all   # matplotlib only when asked for
+    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -90,6 +103,10 @@ def parser() -> argparse.ArgumentParser:
     v = with_config(sub.add_parser("verify", help="closed-loop check of the generated C against CasADi"))
     v.set_defaults(func=cmd_verify)
 
+    d = with_config(sub.add_parser("design", help="LQ / LQG main-loop design report (gains, poles, L)"))
+    d.add_argument("--json", action="store_true", help="print the report as JSON")
+    d.set_defaults(func=cmd_design)
+
     r = with_config(sub.add_parser("replay", help="run a measurement log through a generated controller"))
     r.add_argument("--controller", choices=("arc", "marc"), required=True)
     r.add_argument("--input", required=True, metavar="LOG.csv")
@@ -105,6 +122,11 @@ def parser() -> argparse.ArgumentParser:
                     help="folder for bench.json and bench.md (default: bench/results)")
     be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
     be.set_defaults(func=cmd_bench)
+    x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
+                                                       "figures, JSON, Markdown report"))
+    x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
+    x.add_argument("--quick", action="store_true", help="fewer frequencies and short runs (< 30 s)")
+    x.set_defaults(func=cmd_experiments)
     return ap
 
 

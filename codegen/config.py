@@ -29,6 +29,7 @@ POSITIVE = {
     "rig": {"beta", "substeps"},
     "sample": {"T"},
     "limits": {"F_max", "v_max", "x_max", "a_max"},
+    "mainloop": {"zeta_passive", "f_ideal"},
     "arc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa"},
     "marc": {"c1", "eps11", "eps12", "theta_1m", "theta_1M", "a_f", "pi_delta", "kappa",
              "P1_0", "P2_0", "m_1"},
@@ -40,6 +41,14 @@ NON_NEGATIVE = {
     "rig": {"k_f"},
     "arc": {"d_M", "gamma_1"},
     "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2"},
+    # r1, r2, r3 and Q, R are checked as matrices by codegen.mainloop (DesignError).
+    "mainloop": {"kp", "kd"},
+}
+
+# String keys and the values they may take.
+CHOICES = {
+    "mainloop.gain": ("published", "computed"),
+    "mainloop.observer": ("published", "computed"),
 }
 
 _UNIT = re.compile(r"^\s*(\w+)\s*=\s*[^#]*#\s*(\S+)")
@@ -88,6 +97,18 @@ def _type_name(value: Any) -> str:
 
 
 def _check_type(key: str, default: Any, value: Any) -> Any:
+    # Arrays (gains, covariance matrices): the default fixes the length of every
+    # level; elements are checked against the default's element at that place.
+    if isinstance(default, list):
+        if not isinstance(value, list) or len(value) != len(default):
+            raise ConfigError(f"{key}: must be an array of {len(default)} "
+                              f"{'arrays' if default and isinstance(default[0], list) else 'numbers'}"
+                              f", got {value!r}")
+        return [_check_type(f"{key}[{i}]", d, v) for i, (d, v) in enumerate(zip(default, value))]
+    if isinstance(default, str):
+        if not isinstance(value, str):
+            raise ConfigError(f"{key}: must be a string, got {value!r}")
+        return value
     if isinstance(default, bool):
         if not isinstance(value, bool):
             raise ConfigError(f"{key}: must be a boolean (true/false), got {value!r}")
@@ -123,6 +144,11 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
                               f"[{s['theta_1m']!r}, {s['theta_1M']!r}], got {s['theta_hat0']!r}")
     if values["actuator"]["dp_min"] >= values["actuator"]["P_s"]:
         raise ConfigError("actuator.dp_min: must be < actuator.P_s")
+    for key, allowed in CHOICES.items():
+        section, name = key.split(".")
+        if values[section][name] not in allowed:
+            raise ConfigError(f"{key}: must be one of {', '.join(repr(a) for a in allowed)}, "
+                              f"got {values[section][name]!r}")
 
 
 def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,

@@ -72,9 +72,11 @@ class Model:
 
 def build_model(cfg: Config) -> Model:
     plant = systems.plant_block(cfg)
-    controllers = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS)
-    return Model(controllers=controllers, plant=plant,
-                 loops=tuple(loops.force_loop(plant, c) for c in controllers), config=cfg)
+    force = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS)
+    full = tuple(systems.full_system_block(cfg, name) for name in systems.FULL_SYSTEMS)
+    return Model(controllers=force + full, plant=plant,
+                 loops=tuple(loops.force_loop(plant, c) for c in force)
+                 + tuple(loops.full_loop(plant, c) for c in full), config=cfg)
 
 
 def config_digest(cfg: Config) -> str:

@@ -23,6 +23,26 @@ FORCE_EXO = (
 )
 
 
+# Exogenous record of the full-system simulator: road input, disturbance and noise
+# on each measurement (the LQ variants add noise on the full state they are fed).
+FULL_EXO = (
+    Signal("xr_dot", "m/s", "road velocity (road displacement is implied: the rig's state "
+                            "holds the tyre deflection x_r - x_w)"),
+    Signal("d", "N/s", "disturbance on F_a'"),
+    Signal("n_stroke", "m", "noise on the stroke measurement"),
+    Signal("n_acc_w", "m/s^2", "noise on the wheel acceleration"),
+    Signal("n_acc_c", "m/s^2", "noise on the body acceleration"),
+    Signal("n_F", "N", "noise on the force measurement"),
+    Signal("n_v", "m/s", "noise on the deflection-rate measurement"),
+)
+FULL_STATE_EXO = (
+    Signal("n_X1", "m", "noise on the tyre deflection fed to LQ"),
+    Signal("n_X2", "m/s", "noise on the wheel velocity fed to LQ"),
+    Signal("n_X3", "m", "noise on the stroke fed to LQ as X3"),
+    Signal("n_X4", "m/s", "noise on the body velocity fed to LQ"),
+)
+
+
 @dataclass(frozen=True)
 class Term:
     source: str   # "exo", "plant" (plant output) or "ctrl" (controller output)
@@ -73,6 +93,32 @@ def force_loop(plant: Block, controller: Block) -> Loop:
             ("F", (Term("plant", "F_m"), Term("exo", "n_F"))),
             ("v_rel", (Term("plant", "v_rel"), Term("exo", "n_v"))),
         ),
+        plant_inputs=(
+            ("xr_dot", Term("exo", "xr_dot")),
+            ("d", Term("exo", "d")),
+            ("x_sp_cmd", Term("ctrl", "x_sp")),
+        ),
+    )
+
+
+# controller input of a full system -> the rig output it measures
+FULL_MEASURED = (("stroke", "stroke"), ("acc_w", "acc_w"), ("acc_c", "acc_c"), ("F", "F_m"),
+                 ("v_rel", "v_rel"))
+FULL_STATE_MEASURED = (("X1", "tyre"), ("X2", "v_w"), ("X3", "stroke"), ("X4", "v_c"))
+
+
+def full_loop(plant: Block, controller: Block) -> Loop:
+    """A full system (main loop + force loop) on the rig: the whole quarter car on a road."""
+    lq = "X1" in controller.names("inputs")
+    noise = {"stroke": "n_stroke", "acc_w": "n_acc_w", "acc_c": "n_acc_c", "F": "n_F", "v_rel": "n_v",
+             "X1": "n_X1", "X2": "n_X2", "X3": "n_X3", "X4": "n_X4"}
+    wiring = FULL_MEASURED + (FULL_STATE_MEASURED if lq else ())
+    return Loop(
+        name=f"sim_{controller.name}",
+        doc=f"{controller.name.upper().replace('_', '-')} full system on the simulated quarter car",
+        plant=plant, controller=controller, exo=FULL_EXO + (FULL_STATE_EXO if lq else ()),
+        controller_inputs=tuple((dst, (Term("plant", src), Term("exo", noise[dst])))
+                                for dst, src in wiring),
         plant_inputs=(
             ("xr_dot", Term("exo", "xr_dot")),
             ("d", Term("exo", "d")),

@@ -2,6 +2,8 @@
 
 - force-loop controllers: ARC (Eq. 7-9) and MARC (ARC law + identifier, Eq. 11-23),
   each with the command filter of Eq. (18);
+- the PD force loop (the paper's benchmark) and the full systems: LQ or LQG main
+  loop (Section 3.1) + ARC, MARC or PD force loop, one block each;
 - the rig: quarter car (Eq. 1-3) + actuator (Eq. 4) + valve lag, friction, a true
   bulk modulus, a disturbance and the spool limit; simulation only.
 """
@@ -183,6 +185,117 @@ def plant_block(cfg: Config) -> Block:
             ("acc_w", acc_w, "m/s^2", "x_w''"),
             ("acc_c", acc_c, "m/s^2", "x_c''"),
             ("tyre", X[0], "m", "x_r - x_w"),
-            ("F_a", X[4], "N", "fluid force")):
+            ("F_a", X[4], "N", "fluid force"),
+            ("v_w", X[1], "m/s", "x_w', wheel velocity (full state for the LQ main loop)"),
+            ("v_c", X[3], "m/s", "x_c', body velocity (full state for the LQ main loop)")):
         b.output(name, e, unit, doc)
+    return b.build()
+
+
+# --- PD force loop and the full systems (main loop + force loop) -------------------
+
+FORCE_LAWS = LAWS + ("pd",)
+MAIN_LOOPS = ("lq", "lqg")
+FULL_SYSTEMS = tuple(f"{m}_{f}" for m in MAIN_LOOPS for f in FORCE_LAWS)
+
+
+def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
+    """The paper's PD benchmark: x_sp = kp e + kd e', e = F_d - F, within the stroke limit.
+
+    e' is the backward difference over the sample period (0 on the first step,
+    so a nonzero start does not kick the spool).
+    """
+    s = cfg["mainloop"]
+    kp = b.param("kp", s["kp"], cfg.units["mainloop"]["kp"], "PD proportional gain")
+    kd = b.param("kd", s["kd"], cfg.units["mainloop"]["kd"], "PD derivative gain")
+    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max", "K_sv"))
+    T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
+    started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
+    e_prev = b.state("e_prev", 0.0, "N", "force error of the previous step")
+    e = F_d - F
+    de = ca.if_else(started > 0.5, (e - e_prev) / T, 0.0)
+    x_sp = actuator.clip(kp * e + kd * de, p["x_sp_max"])
+    b.next("started", 1.0)
+    b.next("e_prev", e)
+    return {"x_sp": x_sp, "i_sv": x_sp / p["K_sv"], "e": e, "de": de}
+
+
+PD_OUTPUTS = (
+    ("x_sp", "m", "spool position command"),
+    ("i_sv", "A", "servo-valve current command, x_sp / K_sv"),
+    ("e", "N", "force error F_d - F"),
+    ("de", "N/s", "its backward difference"),
+)
+
+# Measurements of the rig (Section 3.1, 4.2) and the limit that guards each.
+MEASUREMENTS = (
+    ("stroke", "m", "suspension stroke x_w - x_c", "x_max"),
+    ("acc_w", "m/s^2", "wheel acceleration x_w''", "a_max"),
+    ("acc_c", "m/s^2", "body acceleration x_c''", "a_max"),
+    ("F", "N", "measured actuator force (load cell)", "F_max"),
+    ("v_rel", "m/s", "suspension deflection rate x_w' - x_c'", "v_max"),
+)
+# The full state X of Eq. (3), an input of the LQ variants only.
+FULL_STATE = (
+    ("X1", "m", "X1 = x_r - x_w, tyre deflection", "x_max"),
+    ("X2", "m/s", "X2 = x_w', wheel velocity", "v_max"),
+    ("X3", "m", "X3 = x_w - x_c, suspension stroke", "x_max"),
+    ("X4", "m/s", "X4 = x_c', body velocity", "v_max"),
+)
+
+
+def full_system_block(cfg: Config, name: str) -> Block:
+    """Measurements -> LQ or LQG main loop -> F_d = -K X (or -K X_hat) -> force loop -> spool.
+
+    The gains are runtime parameters (scalars K1..K4; for LQG the sampled observer
+    Phi, Gam_F, L_d of codegen.mainloop.kalman), computed here from the configuration.
+    """
+    from .mainloop import kalman, lq   # numpy/scipy design; only the numbers enter the block
+    main, law = name.split("_", 1)
+    if main not in MAIN_LOOPS or law not in FORCE_LAWS:
+        raise ValueError(f"unknown full system {name!r} (known: {', '.join(FULL_SYSTEMS)})")
+    b = Builder(name, f"{main.upper()} main loop + {law.upper()} force loop "
+                      "(Chantranuwathana & Peng 2004, Section 3.1 and 4.2)")
+    inputs = MEASUREMENTS + (FULL_STATE if main == "lq" else ())
+    u = {n: b.input(n, unit, doc) for n, unit, doc, _ in inputs}
+    lim = add_limits(b, cfg, ("F_max", "v_max", "x_max", "a_max"))
+
+    K_used = lq.design(cfg)["K"].ravel()
+    K = [b.param(f"K{i + 1}", K_used[i], "N/[X]", f"main-loop gain, F_d = -K X ({cfg['mainloop']['gain']})")
+         for i in range(4)]
+    if main == "lq":
+        X = [u[n] for n, *_ in FULL_STATE]
+    else:
+        obs = kalman.design(cfg)["sampled"]
+        Phi = [[b.param(f"Phi{i + 1}{j + 1}", obs.Phi[i, j], "-",
+                        "sampled observer: expm((A - L C) T)") for j in range(4)] for i in range(4)]
+        GF = [b.param(f"GF{i + 1}", obs.Gam_F[i, 0], "[X]/N",
+                      "sampled observer: force input, ZOH of B - L D") for i in range(4)]
+        Ld = [[b.param(f"Ld{i + 1}{j + 1}", obs.L_d[i, j], "[X]/[Y]",
+                       "sampled observer: measurement input, ZOH of L (discrete L)")
+               for j in range(3)] for i in range(4)]
+        X = [b.state(f"X_hat{i + 1}", 0.0, unit, "estimate of " + doc)
+             for i, (_, unit, doc, _) in enumerate(FULL_STATE)]
+        Y = [u["stroke"], u["acc_w"], u["acc_c"]]       # order of suspension.OUTPUTS
+        for i in range(4):
+            b.next(f"X_hat{i + 1}", sum(Phi[i][j] * X[j] for j in range(4)) + GF[i] * u["F"]
+                   + sum(Ld[i][j] * Y[j] for j in range(3)))
+    F_d = -sum(K[i] * X[i] for i in range(4))
+
+    if law == "pd":
+        sig = add_pd_force_loop(b, cfg, F_d, u["F"])
+        outs = PD_OUTPUTS
+    else:
+        sig = add_force_loop(b, cfg, law, F_d, u["F"], u["v_rel"])
+        outs = FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ())
+    for n, unit, doc in outs:
+        b.output(n, sig[n], unit, doc)
+    b.output("F_d", F_d, "N", "desired force of the main loop, -K X" + ("_hat" if main == "lqg" else ""))
+    if main == "lqg":
+        for i in range(4):
+            b.output(f"X_hat{i + 1}", X[i], FULL_STATE[i][1], "state estimate at the start of the step")
+    for n, _, _, limit in inputs:
+        b.guard(n, lim[limit])
+    b.on_fault("x_sp", 0.0)
+    b.on_fault("i_sv", 0.0)
     return b.build()

@@ -34,6 +34,14 @@ def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.n
         "d": 50 * np.sin(2 * np.pi * 3 * t),
         "n_F": 5.0 * rng.standard_normal(n),
         "n_v": 1e-3 * rng.standard_normal(n),
+        # full systems: noise on the stroke, the accelerations and the full state
+        "n_stroke": 1e-4 * rng.standard_normal(n),
+        "n_acc_w": 0.2 * rng.standard_normal(n),
+        "n_acc_c": 0.05 * rng.standard_normal(n),
+        "n_X1": 1e-5 * rng.standard_normal(n),
+        "n_X2": 1e-3 * rng.standard_normal(n),
+        "n_X3": 1e-4 * rng.standard_normal(n),
+        "n_X4": 1e-3 * rng.standard_normal(n),
     }
     return np.column_stack([cols[s.name] for s in loop.exo])
 
