@@ -81,6 +81,12 @@ def cmd_design(args) -> int:
     return 0
 
 
+def cmd_experiments(args) -> int:
+    from .experiments.runner import run_all   # matplotlib only when asked for
+    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -116,6 +122,11 @@ def parser() -> argparse.ArgumentParser:
                     help="folder for bench.json and bench.md (default: bench/results)")
     be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
     be.set_defaults(func=cmd_bench)
+    x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
+                                                       "figures, JSON, Markdown report"))
+    x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
+    x.add_argument("--quick", action="store_true", help="fewer frequencies and short runs (< 30 s)")
+    x.set_defaults(func=cmd_experiments)
     return ap
 
 

@@ -1,0 +1,122 @@
+"""Experiment 2, Section 4.2 (Figures 9-10): the complete system on a road.
+
+Gains from the road velocity x_r' to x_c'' and to x_r - x_w (0.5-20 Hz) of the
+main-loop + force-loop systems of the toolkit (lq_arc, lqg_arc, lq_pd, lqg_pd,
+generated C on the rig), against the passive suspension (35 % damping) and
+LQ-ideal (LQ with an ideal 10 Hz force loop), both linear and exact.  Then the
+ride / packaging / road-holding indices on an ISO 8608 class C road at 20 m/s.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import linear, metrics, plots, signals
+from .rig import Rig, disturbance, noise
+
+SYSTEMS = ("lq_arc", "lqg_arc", "lq_pd", "lqg_pd")
+LABEL = {"lq_arc": "LQ-ARC", "lqg_arc": "LQG-ARC", "lq_pd": "LQ-PD", "lqg_pd": "LQG-PD"}
+ROAD_AMPLITUDE = 0.05     # m/s, the prescribed input level of the sweep
+OUTPUTS = {"acc_c": "x_c'' / x_r' (dB, 1/s)", "tyre": "(x_r - x_w) / x_r' (dB, s)"}
+
+
+def lq_gain(cfg):
+    try:
+        from ..mainloop import lq
+        return [float(k) for k in lq.design(cfg)["K"].ravel()]
+    except Exception:   # main-loop design not available: the published gains
+        return list(linear.PUBLISHED_K)
+
+
+def settings(quick: bool) -> dict:
+    if quick:
+        return dict(freqs=signals.sweep_frequencies(0.5, 20, 4, (5.0,)), road_s=2.0,
+                    settle_periods=2, measure_periods=2, min_settle=0.5, min_measure=0.2)
+    return dict(freqs=signals.sweep_frequencies(0.5, 20, 18, (1.0, 2.0, 5.0, 10.0)), road_s=30.0,
+                settle_periods=3, measure_periods=4, min_settle=2.0, min_measure=0.5)
+
+
+def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dict:
+    s = settings(quick)
+    cfg, T = rig.cfg, rig.T
+    f = s["freqs"]
+    sus = cfg["suspension"]
+    K = lq_gain(cfg)
+    pas = linear.passive(sus, 0.35)
+    ideal = linear.lq_ideal(sus, K, 10.0)
+    G = {o: {"passive": np.abs(pas.frequency_response(f)[o]),
+             "LQ-ideal": np.abs(ideal.frequency_response(f)[o])} for o in OUTPUTS}
+    available = [n for n in SYSTEMS if rig.has(n)]
+    missing = [n for n in SYSTEMS if n not in available]
+    params = {n: (dict(pd_gains) if n.endswith("_pd") else {}) for n in available}
+    x_max = cfg["actuator"]["x_sp_max"]
+    sat, noise_used = {}, {}
+    for name in available:
+        sat[name] = []
+
+        def simulate(t, u, name=name):
+            nz, used = noise(rig.sim(name).exo_names, len(u), 21)
+            noise_used.update(used)
+            log = rig.run(name, {"xr_dot": u, "d": disturbance(t), **nz}, len(u),
+                          ctrl_params=params[name])
+            sat[name].append(float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max)))
+            return {o: log[o] for o in OUTPUTS}
+
+        progress(f"  sweep {LABEL[name]}: {len(f)} frequencies")
+        sw = signals.frequency_sweep(simulate, f, T, ROAD_AMPLITUDE, settle_periods=s["settle_periods"],
+                                     measure_periods=s["measure_periods"], min_settle=s["min_settle"],
+                                     min_measure=s["min_measure"])
+        for o in OUTPUTS:
+            G[o][LABEL[name]] = sw.gain[o]
+
+    bands = {}
+    for name in available:
+        lab = LABEL[name]
+        bands[lab] = {o: {"within_3dB_of_LQ_ideal": metrics.within_db(f, G[o][lab], G[o]["LQ-ideal"]),
+                          "below_passive": metrics.below(f, G[o][lab], G[o]["passive"])}
+                      for o in OUTPUTS}
+    bands["LQ-ideal"] = {o: {"below_passive": metrics.below(f, G[o]["LQ-ideal"], G[o]["passive"])}
+                         for o in OUTPUTS}
+    figs = []
+    for fig, names, title in (("fig9_lq_lqg_arc.png", ("LQ-ARC", "LQG-ARC"), "LQ/LQG-ARC (Figure 9)"),
+                              ("fig10_lq_lqg_pd.png", ("LQ-PD", "LQG-PD"), "LQ/LQG-PD (Figure 10)")):
+        panels = {lab: {k: v for k, v in G[o].items() if k in ("passive", "LQ-ideal") + names}
+                  for o, lab in OUTPUTS.items()}
+        figs.append(plots.gains_two(out / fig, f, panels, title + " - gains from x_r'"))
+
+    # random road
+    progress(f"  ISO 8608 class C road at 20 m/s, {s['road_s']:g} s")
+    n = int(round(s["road_s"] / T))
+    r = signals.iso8608_velocity(s["road_s"], T, "C", 20.0, seed=5)
+    t = np.arange(n) * T
+    skip = int(round(min(2.0, 0.2 * s["road_s"]) / T))    # start-up transient left out
+    idx = {}
+    for lab, sysl in (("passive", pas), ("LQ-ideal", ideal)):
+        y = sysl.simulate(r, T)
+        idx[lab] = metrics.ride_indices(y["acc_c"][skip:], y["stroke"][skip:], y["tyre"][skip:],
+                                        sus["k_us"], sus["m_s"], sus["m_us"])
+    road_sat = {}
+    for name in available:
+        nz, _ = noise(rig.sim(name).exo_names, n, 22)
+        log = rig.run(name, {"xr_dot": r, "d": disturbance(t), **nz}, n, ctrl_params=params[name])
+        idx[LABEL[name]] = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
+                                                sus["k_us"], sus["m_s"], sus["m_us"])
+        road_sat[LABEL[name]] = float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max))
+    vs_passive = {k: {m: v[m] / idx["passive"][m] for m in v} for k, v in idx.items()}
+    return {
+        "available": [LABEL[n] for n in available],
+        "not_available": [LABEL[n] for n in missing],
+        "K": K,
+        "road_amplitude_m_per_s": ROAD_AMPLITUDE,
+        "noise_std": noise_used,
+        "freq_Hz": f.tolist(),
+        "gain": {o: {k: v.tolist() for k, v in G[o].items()} for o in OUTPUTS},
+        "bands": bands,
+        "spool_saturated_fraction": {LABEL[k]: v for k, v in sat.items()},
+        "road": {"kind": "ISO 8608 class C, 20 m/s, white x_r' in 0.22-56.6 Hz",
+                 "psd_m2_s2_per_Hz": signals.iso8608_velocity_psd("C", 20.0),
+                 "duration_s": s["road_s"], "skipped_s": skip * T, "rms_xr_dot": metrics.rms(r),
+                 "indices": idx, "vs_passive": vs_passive, "spool_saturated_fraction": road_sat},
+        "figures": [p.name for p in figs],
+    }

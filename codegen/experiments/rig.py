@@ -1,0 +1,98 @@
+"""The compiled closed loops the experiments run: the toolkit's model (whatever
+generate.build_model provides: ARC, MARC and, once they exist, the main-loop
+systems) plus the PD force loop of pd_force, all through the cffi binding."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+import numpy as np
+
+from .. import binding, generate, loops
+from ..config import Config
+from . import pd_force, signals
+
+# Disturbance on F_a' (N/s): small and unmodelled, within A.1's bound d_M = 50 N/s.
+DISTURBANCE = ((30.0, 1.3), (20.0, 4.7))     # (amplitude N/s, frequency Hz)
+
+
+def disturbance(t: np.ndarray) -> np.ndarray:
+    return sum(a * np.sin(2 * np.pi * f * t) for a, f in DISTURBANCE)
+
+
+def build_models(cfg: Config) -> generate.Model:
+    """The toolkit's model with the PD force loop added (unless a block of that name exists)."""
+    m = generate.build_model(cfg)
+    if any(c.name == pd_force.NAME for c in m.controllers):
+        return m
+    pd = pd_force.pd_force_block(cfg)
+    return generate.Model(controllers=m.controllers + (pd,), plant=m.plant,
+                          loops=m.loops + (loops.force_loop(m.plant, pd),), config=cfg)
+
+
+@dataclass
+class Rig:
+    """All compiled loops of one configuration; run(name, exo) -> {log name: samples}."""
+    cfg: Config
+    ext: binding.Extension
+    _sims: dict = field(default_factory=dict)
+
+    @classmethod
+    def load(cls, cfg: Config) -> "Rig":
+        return cls(cfg, binding.load(build_models(cfg)))
+
+    @property
+    def T(self) -> float:
+        return float(self.cfg["sample"]["T"])
+
+    def names(self) -> list[str]:
+        return [L.controller.name for L in self.ext.model.loops]
+
+    def has(self, name: str) -> bool:
+        return name in self.names()
+
+    def sim(self, name: str) -> binding.ClosedLoop:
+        if name not in self._sims:
+            self._sims[name] = binding.ClosedLoop(self.ext, name)
+        return self._sims[name]
+
+    def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
+            ctrl_params: Mapping[str, float] | None = None,
+            plant_params: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+        """Reset the loop (with parameters set first) and run n samples.
+        Parameters not given take the block's configured defaults; exogenous
+        inputs not given are zero."""
+        sim = self.sim(name)
+        for k, v in self.ext.model.loop(name).controller.defaults().items():
+            sim.controller.params[k] = v
+        for k, v in self.ext.model.loop(name).plant.defaults().items():
+            sim.plant.params[k] = v
+        for k, v in (ctrl_params or {}).items():
+            sim.controller.params[k] = v
+        for k, v in (plant_params or {}).items():
+            sim.plant.params[k] = v
+        sim.reset()
+        E = np.zeros((n, len(sim.exo_names)))
+        for j, en in enumerate(sim.exo_names):
+            if en in exo:
+                E[:, j] = exo[en]
+        log = sim.run(E)
+        return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
+                for i, ln in reversed(list(enumerate(sim.log_names)))} | \
+               {ln: log[:, i] for i, ln in enumerate(sim.log_names)}
+
+    def defaults(self, name: str) -> dict[str, float]:
+        return self.ext.model.loop(name).controller.defaults()
+
+
+def noise(exo_names, n: int, seed: int, scale: float = 1.0) -> tuple[dict[str, np.ndarray], dict]:
+    """White sensor noise for every exogenous n_<signal> input with a known std;
+    returns (records, {name: std used or None})."""
+    rng = np.random.default_rng(seed)
+    out, used = {}, {}
+    for en in exo_names:
+        s = signals.noise_for(en)
+        used[en] = s if en.startswith("n_") else None
+        if s is not None:
+            out[en] = scale * s * rng.standard_normal(n)
+    return out, {k: v for k, v in used.items() if k.startswith("n_")}

@@ -1,0 +1,60 @@
+"""`marc-codegen experiments`: run the three experiment sets, write figures, JSON, report."""
+from __future__ import annotations
+
+import json
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import config as config_mod
+from . import complete_system, estimation, force_loop, report
+from .rig import Rig
+
+
+def _clean(x):
+    if isinstance(x, dict):
+        return {str(k): _clean(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_clean(v) for v in x]
+    if isinstance(x, (np.floating, float)):
+        return None if not np.isfinite(x) else float(x)
+    if isinstance(x, np.integer):
+        return int(x)
+    if isinstance(x, np.ndarray):
+        return _clean(x.tolist())
+    return x
+
+
+def run_all(out: Path, quick: bool = False, cfg=None, progress=print) -> dict:
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cfg = cfg or config_mod.load()
+    t0 = time.perf_counter()
+    progress("compiling the generated C (cffi, cached after the first time) ...")
+    rig = Rig.load(cfg)
+    t_load = time.perf_counter() - t0
+    progress(f"  loops: {', '.join(rig.names())} ({t_load:.1f} s)")
+    res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T}
+    timing = {"compile_s": t_load}
+    for key, title, fn in (
+            ("force_loop", "1/3 force loop (Section 4.1)", lambda: force_loop.run(rig, out, quick, progress)),
+            ("complete_system", "2/3 complete system (Section 4.2)",
+             lambda: complete_system.run(rig, out, quick, {k: res["force_loop"]["pd_search"][k]
+                                                           for k in ("kp", "kd")}, progress)),
+            ("estimation", "3/3 parameter estimation (Section 4.3)", lambda: estimation.run(rig, out, quick, progress))):
+        progress(title)
+        t1 = time.perf_counter()
+        res[key] = fn()
+        timing[key + "_s"] = time.perf_counter() - t1
+    timing["total_s"] = time.perf_counter() - t0
+    res["timing"] = timing
+    res["machine"] = {"python": platform.python_version(), "machine": platform.machine(),
+                      "cpus": __import__("os").cpu_count()}
+    res = _clean(res)
+    (out / "experiments.json").write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    (out / "REPORT.md").write_text(report.markdown(res), encoding="utf-8")
+    progress(f"wrote {out}/experiments.json, {out}/REPORT.md and {len(list(out.glob('*.png')))} figures "
+             f"in {timing['total_s']:.1f} s")
+    return res

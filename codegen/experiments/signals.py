@@ -1,0 +1,228 @@
+"""Signals of the experiments: sinusoid fit, frequency sweep, roads, sensor noise.
+
+Conventions: one-sided power spectral densities (a signal's variance is the
+integral of its PSD over 0..fs/2), SI units, samples at a fixed period T.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+
+# --- least-squares sinusoid --------------------------------------------------------
+@dataclass(frozen=True)
+class SineFit:
+    amplitude: float     # A of A sin(2 pi f t + phase) + offset
+    phase: float         # rad
+    offset: float
+    rms_residual: float  # RMS of what the sinusoid does not explain
+
+    @property
+    def complex(self) -> complex:
+        """Phasor A e^{j phase} (sine reference)."""
+        return self.amplitude * complex(math.cos(self.phase), math.sin(self.phase))
+
+
+def sine_fit(t: np.ndarray, y: np.ndarray, f: float) -> SineFit:
+    """The least-squares sinusoidal equivalent at frequency f of a response y(t):
+    y ~ a sin(w t) + b cos(w t) + c, amplitude sqrt(a^2 + b^2), phase atan2(b, a)."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    w = 2 * np.pi * f
+    M = np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])
+    (a, b, c), *_ = np.linalg.lstsq(M, y, rcond=None)
+    res = y - M @ np.array([a, b, c])
+    return SineFit(float(math.hypot(a, b)), float(math.atan2(b, a)), float(c),
+                   float(np.sqrt(np.mean(res ** 2))))
+
+
+def gain_phase(t, u, y, f: float) -> tuple[float, float]:
+    """Gain |Y|/|U| and phase angle(Y/U) in degrees (-180, 180] of the fitted sinusoids."""
+    fu, fy = sine_fit(t, u, f), sine_fit(t, y, f)
+    ratio = fy.complex / fu.complex
+    return abs(ratio), math.degrees(math.atan2(ratio.imag, ratio.real))
+
+
+# --- frequency sweep ----------------------------------------------------------------
+@dataclass
+class Sweep:
+    """Gains and phases (deg, unwrapped over frequency) of named outputs vs frequency."""
+    freqs: np.ndarray
+    gain: dict[str, np.ndarray] = field(default_factory=dict)
+    phase: dict[str, np.ndarray] = field(default_factory=dict)
+    records: dict[float, dict[str, np.ndarray]] = field(default_factory=dict)  # kept on request
+
+    def to_json(self) -> dict:
+        return {"freq_Hz": self.freqs.tolist(),
+                "gain": {k: v.tolist() for k, v in self.gain.items()},
+                "phase_deg": {k: v.tolist() for k, v in self.phase.items()}}
+
+
+def sweep_window(f: float, T: float, settle_periods: float = 3, measure_periods: float = 4,
+                 min_settle: float = 1.0, min_measure: float = 0.5) -> tuple[int, int]:
+    """(samples to settle, samples to measure) at frequency f: whole periods, at least
+    min_settle / min_measure seconds."""
+    per = 1.0 / f
+    settle = max(settle_periods, math.ceil(min_settle / per)) * per
+    measure = max(measure_periods, math.ceil(min_measure / per)) * per
+    return int(round(settle / T)), int(round(measure / T))
+
+
+def frequency_sweep(simulate: Callable[[np.ndarray, np.ndarray], Mapping[str, np.ndarray]],
+                    freqs: Sequence[float], T: float, amplitude: float, *,
+                    settle_periods: float = 3, measure_periods: float = 4,
+                    min_settle: float = 1.0, min_measure: float = 0.5,
+                    keep: Sequence[float] = (), progress: Callable[[str], None] | None = None) -> Sweep:
+    """Drive simulate(t, u) with u = amplitude sin(2 pi f t) from rest at each frequency;
+    simulate returns {output name: samples}.  Each output's steady part (after the
+    settling window) is replaced by its least-squares sinusoid against u's.
+    keep: frequencies whose whole records are kept in Sweep.records."""
+    freqs = np.asarray(freqs, float)
+    out = Sweep(freqs)
+    gains: dict[str, list] = {}
+    phases: dict[str, list] = {}
+    for f in freqs:
+        ns, nm = sweep_window(f, T, settle_periods, measure_periods, min_settle, min_measure)
+        t = np.arange(ns + nm) * T
+        u = amplitude * np.sin(2 * np.pi * f * t)
+        ys = simulate(t, u)
+        for name, y in ys.items():
+            y = np.asarray(y, float)
+            if not np.all(np.isfinite(y[ns:])):
+                g, p = float("nan"), float("nan")
+            else:
+                g, p = gain_phase(t[ns:], u[ns:], y[ns:], f)
+            gains.setdefault(name, []).append(g)
+            phases.setdefault(name, []).append(p)
+        if any(abs(f - k) < 1e-9 for k in keep):
+            out.records[float(f)] = {"t": t, "u": u, **{k: np.asarray(v) for k, v in ys.items()}}
+        if progress:
+            progress(f"{f:.3g} Hz")
+    for name in gains:
+        out.gain[name] = np.array(gains[name])
+        ph = np.array(phases[name])
+        ok = np.isfinite(ph)
+        ph[ok] = np.degrees(np.unwrap(np.radians(ph[ok])))
+        out.phase[name] = ph
+    return out
+
+
+def sweep_frequencies(f_lo: float, f_hi: float, n: int, include: Sequence[float] = ()) -> np.ndarray:
+    """n log-spaced frequencies with the given ones added (sorted, unique)."""
+    f = np.concatenate([np.geomspace(f_lo, f_hi, n), np.asarray(include, float)])
+    return np.unique(np.round(f, 6))
+
+
+# --- roads --------------------------------------------------------------------------
+# ISO 8608 road classes: displacement PSD G_d(n0) at n0 = 0.1 cycle/m (geometric
+# mean of each class), waviness w = 2.
+ISO8608_GD0 = {"A": 16e-6, "B": 64e-6, "C": 256e-6, "D": 1024e-6, "E": 4096e-6,
+               "F": 16384e-6, "G": 65536e-6, "H": 262144e-6}
+ISO8608_N0 = 0.1          # cycle/m
+ISO8608_BAND = (0.011, 2.83)   # cycle/m, the spatial band the standard classifies
+
+
+def iso8608_velocity_psd(road_class: str = "C", speed: float = 20.0) -> float:
+    """One-sided PSD of the road velocity x_r' in the time domain, (m/s)^2/Hz.
+
+    G_d(n) = G_d(n0) (n/n0)^-2 in space; at speed V, x_r(t) has the temporal PSD
+    G_d(f/V)/V and x_r' = (2 pi f)^2 times that: 4 pi^2 G_d(n0) n0^2 V, white.
+    """
+    return 4 * np.pi ** 2 * ISO8608_GD0[road_class] * ISO8608_N0 ** 2 * speed
+
+
+def spectral_synthesis(psd: Callable[[np.ndarray], np.ndarray], n: int, T: float,
+                       rng: np.random.Generator) -> np.ndarray:
+    """A real signal of n samples whose one-sided PSD is psd(f): each FFT bin gets
+    amplitude sqrt(2 psd df) and a uniform random phase."""
+    f = np.fft.rfftfreq(n, T)
+    df = 1.0 / (n * T)
+    amp = np.sqrt(2 * psd(f) * df)
+    amp[0] = 0.0
+    if n % 2 == 0:
+        amp[-1] = 0.0
+    X = 0.5 * n * amp * np.exp(2j * np.pi * rng.random(f.size))
+    return np.fft.irfft(X, n)
+
+
+def iso8608_velocity(duration: float, T: float, road_class: str = "C", speed: float = 20.0,
+                     seed: int = 0, band: tuple[float, float] = ISO8608_BAND) -> np.ndarray:
+    """Road velocity record x_r'(t) of an ISO 8608 road driven at `speed` (m/s):
+    white at iso8608_velocity_psd within the standard's spatial band times the speed
+    (0.22-57 Hz at 20 m/s), zero outside it."""
+    n = int(round(duration / T))
+    level = iso8608_velocity_psd(road_class, speed)
+    lo, hi = band[0] * speed, band[1] * speed
+    return spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0), n, T,
+                              np.random.default_rng(seed))
+
+
+def lowpass_mean_gain2(fc: float, band: tuple[float, float] = (1.0, 10.0)) -> float:
+    """Mean over band (linear in f) of |1 / (1 + j f/fc)|^2."""
+    a, b = band
+    return fc * (math.atan(b / fc) - math.atan(a / fc)) / (b - a)
+
+
+def paper_road_velocity(duration: float, T: float, cutoff: float = 10.0,
+                        level: float | None = None, seed: int = 0,
+                        band: tuple[float, float] = (1.0, 10.0)) -> np.ndarray:
+    """The road of Section 4.3: Gaussian white noise through a first-order low-pass
+    (cut-off 10 Hz), read as the road velocity x_r'.
+
+    Power: the paper sets it so that the PSD "around 1-10 Hz is close to that of a
+    medium-roughness highway".  We take the medium-roughness highway to be ISO 8608
+    class C at 20 m/s (white road velocity, iso8608_velocity_psd) and scale the white
+    noise so that the mean of the filtered PSD over 1-10 Hz equals that level
+    (the PSD at DC is then 1/0.762 of it, +1.2 dB, and -1.8 dB at 10 Hz).
+    """
+    if level is None:
+        level = iso8608_velocity_psd("C", 20.0)
+    n = int(round(duration / T))
+    dc = level / lowpass_mean_gain2(cutoff, band)      # one-sided PSD at DC
+    sigma = math.sqrt(dc / (2 * T))                     # white: PSD = 2 sigma^2 T
+    w = np.random.default_rng(seed).standard_normal(n) * sigma
+    # Exact discretisation of x' = wc (w - x) with w held over a sample.
+    from scipy.signal import lfilter
+    e = math.exp(-2 * math.pi * cutoff * T)
+    return lfilter([1 - e], [1, -e], w)
+
+
+def psd(x: np.ndarray, T: float, nperseg: int = 2 ** 14) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided Welch PSD (Hann window)."""
+    from scipy.signal import welch
+    return welch(x, fs=1.0 / T, nperseg=min(nperseg, len(x)))
+
+
+# --- sensor noise -------------------------------------------------------------------
+# Paper, Section 3.1: measurement covariance R of the LQG design, for
+# Y = [x_w - x_c, x_w'', x_c''].  Used as the per-sample variance of white noise
+# at the controller's sample rate.
+PAPER_R = {"stroke": 1.2e-4, "acc_w": 0.2, "acc_c": 0.02}
+# Force-loop measurements (not given in the paper; plausible values for the rig's
+# load cell and the difference of its two LVTs): standard deviations per sample.
+FORCE_LOOP_NOISE_STD = {"F": 5.0, "v_rel": 1.0e-3}
+
+
+def noise_std() -> dict[str, float]:
+    """Standard deviation per sample of each measured signal, by signal name."""
+    s = {k: math.sqrt(v) for k, v in PAPER_R.items()}
+    s.update(FORCE_LOOP_NOISE_STD)
+    return s
+
+
+def noise_for(exo_name: str) -> float | None:
+    """The noise std of an exogenous noise input named n_<signal> (e.g. n_F, n_acc_c),
+    None if the name is not a known noise input."""
+    if not exo_name.startswith("n_"):
+        return None
+    key = {"v": "v_rel"}.get(exo_name[2:], exo_name[2:])
+    table = noise_std()
+    if key in table:
+        return table[key]
+    for k, v in table.items():      # n_x_c_dd, n_acc_body, ... : match by content
+        if k in key:
+            return v
+    return None

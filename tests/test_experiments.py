@@ -1,0 +1,105 @@
+"""The experiment building blocks (fit, sweep, roads, indices) and a quick end-to-end run."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from codegen.experiments import linear, metrics, signals
+
+
+def test_sine_fit_recovers_gain_and_phase_from_noisy_sine():
+    rng = np.random.default_rng(0)
+    T, f = 1e-3, 3.7
+    t = np.arange(int(2.0 / T)) * T
+    u = 2.0 * np.sin(2 * np.pi * f * t)
+    y = 0.6 * np.sin(2 * np.pi * f * t - math.radians(40)) + 0.3 + 0.2 * rng.standard_normal(t.size)
+    g, p = signals.gain_phase(t, u, y, f)
+    assert g == pytest.approx(0.3, rel=0.02)
+    assert p == pytest.approx(-40.0, abs=1.5)
+    fit = signals.sine_fit(t, y, f)
+    assert fit.offset == pytest.approx(0.3, abs=0.02)
+    assert fit.rms_residual == pytest.approx(0.2, rel=0.1)
+
+
+def test_sweep_of_linear_passive_model_matches_analytic_transfer_function(cfg):
+    sys_ = linear.passive(cfg["suspension"], 0.35)
+    T = 1e-3
+    freqs = np.array([0.5, 1.3, 4.0, 11.0, 20.0])
+
+    def simulate(t, u):
+        y = sys_.simulate(u, T)
+        return {"acc_c": y["acc_c"], "tyre": y["tyre"]}
+
+    sw = signals.frequency_sweep(simulate, freqs, T, 0.05, settle_periods=20, min_settle=6.0)
+    H = sys_.frequency_response(freqs)
+    for o in ("acc_c", "tyre"):
+        np.testing.assert_allclose(sw.gain[o], np.abs(H[o]), rtol=0.02)
+        ph = np.degrees(np.angle(H[o]))
+        # sampled input: half a sample of delay at most
+        d = (sw.phase[o] - ph + 180) % 360 - 180
+        assert np.all(np.abs(d) < 360 * freqs * T + 0.5)
+
+
+def test_passive_damping_is_35_percent(cfg):
+    s = cfg["suspension"]
+    c = linear.passive_damping(s, 0.35)
+    assert c / (2 * math.sqrt(s["k_s"] * s["m_s"])) == pytest.approx(0.35)
+
+
+def _band_mean(f, P, lo, hi):
+    m = (f >= lo) & (f <= hi)
+    return float(np.mean(P[m]))
+
+
+def test_iso8608_road_psd_has_the_class_level():
+    T = 2e-3
+    x = signals.iso8608_velocity(200.0, T, "C", 20.0, seed=1)
+    f, P = signals.psd(x, T, 2 ** 12)
+    level = signals.iso8608_velocity_psd("C", 20.0)
+    assert level == pytest.approx(4 * math.pi ** 2 * 256e-6 * 0.01 * 20)
+    assert _band_mean(f, P, 1.0, 40.0) == pytest.approx(level, rel=0.05)
+    assert _band_mean(f, P, 80.0, 200.0) < 0.01 * level      # band-limited at 2.83 cycle/m
+
+
+def test_paper_road_psd_level_and_corner():
+    T = 1e-3
+    x = signals.paper_road_velocity(300.0, T, seed=2)
+    f, P = signals.psd(x, T, 2 ** 13)
+    level = signals.iso8608_velocity_psd("C", 20.0)
+    assert _band_mean(f, P, 1.0, 10.0) == pytest.approx(level, rel=0.05)
+    low = _band_mean(f, P, 0.3, 1.0)
+    assert _band_mean(f, P, 9.5, 10.5) / low == pytest.approx(0.5, rel=0.1)   # -3 dB at 10 Hz
+
+
+def test_indices_bands_and_bandwidth():
+    idx = metrics.ride_indices([1, -1], [0.01, -0.03], [0.001, -0.001], 1e5, 300, 40)
+    assert idx["rms_acc_c"] == pytest.approx(1.0)
+    assert idx["peak_travel"] == pytest.approx(0.03)
+    assert idx["dtl_ratio"] == pytest.approx(100 / (340 * 9.81))
+    f = np.geomspace(0.1, 100, 400)
+    g = np.abs(linear.first_order(f, 10.0))
+    assert metrics.bandwidth_3db(f, g) == pytest.approx(10.0, rel=0.01)
+    assert metrics.upper_3db(f, g) == pytest.approx(10.0, rel=0.01)
+    b = metrics.within_db(f, g, np.ones_like(f))
+    assert len(b) == 1 and b[0][0] == f[0] and b[0][1] == pytest.approx(10.0, rel=0.01)
+    assert metrics.below(f, g, 0.5 * np.ones_like(f))[0][0] == pytest.approx(math.sqrt(3) * 10, rel=0.01)
+
+
+def test_noise_names():
+    assert signals.noise_for("n_F") == 5.0
+    assert signals.noise_for("n_v") == 1e-3
+    assert signals.noise_for("n_stroke") == pytest.approx(math.sqrt(1.2e-4))
+    assert signals.noise_for("xr_dot") is None
+
+
+def test_quick_experiments_end_to_end(tmp_path):
+    from codegen.cli import main
+    assert main(["experiments", "--quick", "--out", str(tmp_path)]) == 0
+    res = json.loads((tmp_path / "experiments.json").read_text())
+    assert (tmp_path / "REPORT.md").read_text().startswith("# Experiments")
+    for key in ("force_loop", "complete_system", "estimation"):
+        for fig in res[key]["figures"]:
+            assert (tmp_path / fig).stat().st_size > 1000
+    assert "ARC" in res["force_loop"]["bandwidth_3dB_Hz"]
+    assert "Measured run time" in (tmp_path / "REPORT.md").read_text()
