@@ -144,6 +144,8 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     return Emitted(lines=lines, n_work=n_work, used_inputs=used)
 
 
-def declarations(n_work: int, real: str = "real_t", work: str = "w", per_line: int = 8) -> list[str]:
+def declarations(n_work: int, real: str = "real_t", work: str = "w", per_line: int = 1) -> list[str]:
+    """Declarations of the work variables; one per line by default (MISRA C:2012
+    rule 12.3 as cppcheck reads it flags the comma of `real_t w0, w1;`)."""
     names = [f"{work}{i}" for i in range(n_work)]
     return [f"{real} {', '.join(names[i:i + per_line])};" for i in range(0, len(names), per_line)]

@@ -220,3 +220,24 @@ def test_cli_reports_the_sample_check(tmp_path, capsys):
     p.write_text("[sample]\nT = 5e-3\n")
     assert cli.main(["build", "--config", str(p), "--out", str(tmp_path / "g")]) == cli.EXIT_BAD_INPUT
     assert "c1 * T" in capsys.readouterr().err
+
+
+# --- static analysis (quick subset; .ci/static_analysis.sh does all of generated/) --------
+
+def _suppressed_ids() -> set[str]:
+    text = (Path(__file__).resolve().parent.parent / ".ci" / "misra_suppressions.txt").read_text()
+    lines = [ln.split("#")[0].strip() for ln in text.splitlines()]
+    return {ln.split(":")[0] for ln in lines if ln}
+
+
+def test_cppcheck_misra_only_listed_findings(float_dir):
+    _need("cppcheck")
+    files, out = float_dir
+    r = subprocess.run(["cppcheck", "--enable=all", "--std=c99", "--addon=misra",
+                        "--suppress=missingIncludeSystem", "-q", "--template={severity}:{id}",
+                        "arc.c", "example_main.c"], cwd=out, capture_output=True, text=True)
+    found = [ln for ln in r.stderr.splitlines() if ":" in ln]
+    assert not [f for f in found if f.startswith("error:")], found
+    ids = {f.split(":")[1] for f in found}
+    assert ids <= _suppressed_ids(), ids - _suppressed_ids()
+    assert "misra-c2012-12.3" not in ids and "misra-c2012-8.9" not in ids
