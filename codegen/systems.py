@@ -81,16 +81,21 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str
               "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13)"),
               "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
               "P2": b.state("P2", P2_0, cfg.units[law]["P2_0"], "covariance of k_f_hat, Eq. (23)")}
+        psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
+        # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0; psi = -v_rel, so zeta = 0.
         Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
-        e1 = marc.prediction_error(c["z1"], st["Omega"], Omega_0, theta_hat, st["k_f_hat"], v_rel)
-        new = marc.update(p, st, e1, v_rel, p["adapt"])
+        psi_now = ca.if_else(started > 0.5, psi, -v_rel)
+        zeta = v_rel + psi_now
+        e1 = marc.prediction_error(c["z1"], st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta)
+        new = marc.update(p, st, e1, zeta, p["adapt"])
         Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
         w1 = c["a"] + c["b"] * u_applied
         for name in ("theta_hat", "P1", "k_f_hat", "P2"):
             b.next(name, new[name])
         b.next("Omega", marc.filter_step(Az, p["T"], st["Omega"], w1))
         b.next("Omega_0", marc.filter_step(Az, p["T"], Omega_0, w1 * theta_pi))
-        sig |= {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"]}
+        b.next("psi", marc.friction_filter_step(Az, p["T"], psi_now, v_rel))
+        sig |= {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"], "zeta": zeta}
     sig["i_sv"] = x_sp / p["K_sv"]
     return sig
 
@@ -200,23 +205,30 @@ FULL_SYSTEMS = tuple(f"{m}_{f}" for m in MAIN_LOOPS for f in FORCE_LAWS)
 
 
 def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
-    """The paper's PD benchmark: x_sp = kp e + kd e', e = F_d - F, within the stroke limit.
+    """The paper's PD benchmark: x_sp = kp e + kd D, e = F_d - F, within the stroke limit.
 
-    e' is the backward difference over the sample period (0 on the first step,
-    so a nonzero start does not kick the spool).
+    D is the filtered rate of e, s / (tau_d s + 1) discretised by backward Euler:
+    D = (tau_d D_prev + e - e_prev) / (tau_d + T); tau_d = 0 is the plain backward
+    difference.  e_prev = e on the first step, so a nonzero start does not kick the
+    spool.  (Same law and parameter names as experiments/pd_force.py, so a searched
+    (kp, kd, tau_d) applies to lq_pd / lqg_pd as it is.)
     """
-    s = cfg["mainloop"]
-    kp = b.param("kp", s["kp"], cfg.units["mainloop"]["kp"], "PD proportional gain")
-    kd = b.param("kd", s["kd"], cfg.units["mainloop"]["kd"], "PD derivative gain")
+    s, units = cfg["mainloop"], cfg.units["mainloop"]
+    kp = b.param("kp", s["kp"], units["kp"], "PD proportional gain")
+    kd = b.param("kd", s["kd"], units["kd"], "PD derivative gain")
+    tau_d = b.param("tau_d", s["tau_d"], units["tau_d"], "PD derivative filter time constant")
     p = b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max", "K_sv"))
     T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
     e_prev = b.state("e_prev", 0.0, "N", "force error of the previous step")
+    D_prev = b.state("D", 0.0, "N/s", "filtered force-error rate")
     e = F_d - F
-    de = ca.if_else(started > 0.5, (e - e_prev) / T, 0.0)
+    e_last = ca.if_else(started > 0.5, e_prev, e)
+    de = (tau_d * D_prev + e - e_last) / (tau_d + T)
     x_sp = actuator.clip(kp * e + kd * de, p["x_sp_max"])
     b.next("started", 1.0)
     b.next("e_prev", e)
+    b.next("D", de)
     return {"x_sp": x_sp, "i_sv": x_sp / p["K_sv"], "e": e, "de": de}
 
 
@@ -224,7 +236,7 @@ PD_OUTPUTS = (
     ("x_sp", "m", "spool position command"),
     ("i_sv", "A", "servo-valve current command, x_sp / K_sv"),
     ("e", "N", "force error F_d - F"),
-    ("de", "N/s", "its backward difference"),
+    ("de", "N/s", "its filtered rate D"),
 )
 
 # Measurements of the rig (Section 3.1, 4.2) and the limit that guards each.

@@ -204,10 +204,14 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     w10 = w10 * w30;
     w25 = w25 / w10;
     w0 = p->kappa;
-    w0 = w0 / w19;
-    w0 = w0 - w26;
-    w35 = w32 * w30;
+    w35 = w28 * w30;
+    w35 = w35 * w19;
     w0 = w0 / w35;
+    w35 = w32 * w30;
+    w35 = w26 / w35;
+    w0 = w0 - w35;
+    w35 = 0.0;
+    w0 = fmax(w0, w35);
     w25 = fmin(w25, w0);
     w24 = w24 * w25;
     w16 = w16 + w24;

@@ -280,10 +280,14 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     w5 = w5 * w42;
     w22 = w22 / w5;
     w45 = p->kappa;
-    w45 = w45 / w19;
-    w45 = w45 - w31;
-    w46 = w37 * w42;
+    w46 = w33 * w42;
+    w46 = w46 * w19;
     w45 = w45 / w46;
+    w46 = w37 * w42;
+    w46 = w31 / w46;
+    w45 = w45 - w46;
+    w46 = 0.0;
+    w45 = fmax(w45, w46);
     w22 = fmin(w22, w45);
     w30 = w30 * w22;
     w40 = w40 - w30;

@@ -65,6 +65,7 @@ typedef struct {
     marc_real_t Omega_0; /* [N] filter of Eq. (13) */
     marc_real_t k_f_hat; /* [N/(m/s)] friction estimate, Eq. (21) */
     marc_real_t P2; /* [s/m^2] covariance of k_f_hat, Eq. (23) */
+    marc_real_t psi; /* [m/s] friction regressor filter, zeta = v_rel + psi */
 } lq_marc_state_t;
 
 /* Inputs of one step. */

@@ -287,10 +287,14 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     w10 = w10 * w41;
     w31 = w31 / w10;
     w44 = p->kappa;
-    w44 = w44 / w17;
-    w44 = w44 - w25;
-    w45 = w36 * w41;
+    w45 = w32 * w41;
+    w45 = w45 * w17;
     w44 = w44 / w45;
+    w45 = w36 * w41;
+    w45 = w25 / w45;
+    w44 = w44 - w45;
+    w45 = 0.0;
+    w44 = fmax(w44, w45);
     w31 = fmin(w31, w44);
     w30 = w30 * w31;
     w39 = w39 - w30;

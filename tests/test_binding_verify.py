@@ -97,8 +97,8 @@ def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
         n = sim.log_names
         err = log[t > 0.5, n.index("plant.F_m")] - log[t > 0.5, n.index("ctrl.F_df")]
         sat = np.mean(np.abs(log[:, n.index("ctrl.x_sp")]) >= sim.controller.params["x_sp_max"])
-        return np.sqrt(np.nanmean(err ** 2)) if np.all(np.isfinite(err)) else np.inf, sat
-    rms_capped, sat_capped = run(0.5)
-    rms_free, sat_free = run(1e9)
-    assert rms_capped < 0.2 * 1000 and sat_capped == 0.0
-    assert rms_free > 3 * rms_capped and sat_free > 0.1
+        return np.all(np.isfinite(log)), float(np.sqrt(np.mean(err ** 2))), sat
+    finite, rms, sat = run(0.5)
+    assert finite and sat == 0.0 and rms < 0.05 * 1000
+    finite, rms, sat = run(1e9)
+    assert not finite or sat > 0.5

@@ -24,11 +24,15 @@ def control(p, theta_hat_pi, F_df, dF_df, F, v_rel):
     u1a = (-a + (dF_df - p["c1"] * z1) / theta_hat_pi) / b
     phi1 = a + b * u1a                      # k1 v - k2 F + k3 u_1a, times beta_nom
     s1 = (p["Pi_1"] ** 2 * phi1 ** 2 / p["eps11"] + p["d_M"] ** 2 / p["eps12"]) / (4 * p["theta_1m"] * b)
-    # Sampled-data limit (not in the paper): the loop's error gain per sample,
-    # (c1 + theta_hat_pi b s1) T = -A_z T, is kept <= kappa.  The sampled loop
-    # z1+ = (1 + A_z T) z1 is unstable beyond 2; Appendix A.2's gains reach
-    # |A_z| ~ 1e5 /s, far beyond any DSP's sample rate.
-    s1 = ca.fmin(s1, (p["kappa"] / p["T"] - p["c1"]) / (theta_hat_pi * b))
+    # Sampled-data limit (not in the paper).  With the control held over a sample the
+    # error obeys z1+ = z1 - T theta_1 (c1 / theta_hat_pi + b s1) z1 + ..., unstable once
+    # that gain exceeds 2; Appendix A.2's robust term alone reaches ~1e5 /s.  The true
+    # theta_1 is unknown, so the cap takes its upper bound theta_1M:
+    #     theta_1M (c1 / theta_hat_pi + b s1) T <= kappa.
+    # When the estimate is far below the truth the c1 term alone may use the budget;
+    # s1 is then 0 (never negative).
+    s1_cap = p["kappa"] / (p["theta_1M"] * b * p["T"]) - p["c1"] / (theta_hat_pi * b)
+    s1 = ca.fmin(s1, ca.fmax(s1_cap, 0.0))
     u1s = -z1 * s1
     return {"z1": z1, "u1a": u1a, "u1s": u1s, "u": u1a + u1s, "phi1": phi1, "s1": s1, "a": a, "b": b}
 

@@ -1,6 +1,20 @@
 """MARC identifier, Eq. (11)-(17), in the paper's modified form (19)-(23).
 
 The control law is the ARC law (Section 3.2.2); only the identifier differs.
+
+Friction (Section 4.3): the load cell reads F_m = F_a + k_f v_rel and the law acts
+on that measured force, so the tracking error the filters model is z1 = F_m - F_df.
+Carrying the friction through the swapping construction, its signature in e_1 is
+not k_f v_rel, as Eq. (19) prints, but k_f zeta with
+
+    zeta' = A_z zeta + v_rel'      (zeta = v_rel filtered by s / (s - A_z)),
+
+realised without differentiating as zeta = v_rel + psi, psi' = A_z (v_rel + psi).
+Eq. (19) is the special case of a law acting on the fluid force alone; with the
+regressor v_rel of the printed (21) the estimate converges to the wrong value in
+simulation (README, "Gaps in the paper").  So:
+    e_1 = z1 - Omega theta_hat + Omega_0 - k_f_hat zeta,
+    k_f_hat' = gamma_2 (P_2 + p_2) zeta e_1,   P_2' = -P_2^2 zeta^2.
 With gamma_1 = 1, p_1 = 0, gamma_2 = 0 and k_f_hat(t0) = 0 the modified form is
 Eq. (14), (16), (17) exactly.
 
@@ -31,16 +45,18 @@ def filter_step(Az, T, x, inp):
     return x + T * (Az * x + inp)
 
 
-def prediction_error(z1, Omega, Omega_0, theta_hat, k_f_hat, v_rel):
-    """e_1 of Eq. (19): z1 - Omega theta_hat + Omega_0 - k_f_hat v_rel.
-
-    The paper prints e_1 = F_m - F_d - Omega theta_hat + Omega_0; the k_f_hat term is
-    what makes e_1 = Omega theta_tilde + k_f_tilde v_rel + e_tilde hold (README, gaps).
-    """
-    return z1 - Omega * theta_hat + Omega_0 - k_f_hat * v_rel
+def prediction_error(z1, Omega, Omega_0, theta_hat, k_f_hat, zeta):
+    """e_1 of Eq. (19) with the friction regressor zeta: e_1 = Omega theta_tilde
+    + k_f_tilde zeta + e_tilde."""
+    return z1 - Omega * theta_hat + Omega_0 - k_f_hat * zeta
 
 
-def update(p, s, e1, v_rel, adapt):
+def friction_filter_step(Az, T, psi, v_rel):
+    """psi at the next sample (Euler, like Omega): zeta = v_rel + psi."""
+    return psi + T * Az * (v_rel + psi)
+
+
+def update(p, s, e1, zeta, adapt):
     """theta_hat, P_1, k_f_hat, P_2 at the next sample, Eq. (20)-(23)."""
     T = p["T"]
     Oe = s["Omega"] * e1
@@ -53,6 +69,6 @@ def update(p, s, e1, v_rel, adapt):
     hi = p["theta_1M"] + p["pi_delta"]
     theta_hat = ca.fmin(ca.fmax(theta_hat, lo), hi)
     P1 = s["P1"] / (1 + adapt * T * s["P1"] * s["Omega"] ** 2 * projection.phi(Oe, p["m_1"]))
-    k_f_hat = s["k_f_hat"] + adapt * T * p["gamma_2"] * (s["P2"] + p["p_2"]) * v_rel * e1
-    P2 = s["P2"] / (1 + adapt * T * s["P2"] * v_rel ** 2)
+    k_f_hat = s["k_f_hat"] + adapt * T * p["gamma_2"] * (s["P2"] + p["p_2"]) * zeta * e1
+    P2 = s["P2"] / (1 + adapt * T * s["P2"] * zeta ** 2)
     return {"theta_hat": theta_hat, "P1": P1, "k_f_hat": k_f_hat, "P2": P2}
