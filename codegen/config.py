@@ -42,7 +42,7 @@ NON_NEGATIVE = {
     "arc": {"d_M", "gamma_1"},
     "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2"},
     # r1, r2, r3 and Q, R are checked as matrices by codegen.mainloop (DesignError).
-    "mainloop": {"kp", "kd"},
+    "mainloop": {"kp", "kd", "tau_d"},
 }
 
 # String keys and the values they may take.

@@ -282,3 +282,17 @@ def test_bad_measurement_zeroes_the_spool(ext, name):
         y = c.step(u)
         assert y[c.output_names.index("x_sp")] == 0.0
         assert int(y[c.output_names.index("fault")]) == 2 ** i
+
+
+def test_pd_force_loop_law(ext, cfg):
+    """x_sp = kp e + kd D with D the backward-Euler s / (tau_d s + 1) of e; 0 on the first step."""
+    c = binding.Controller(ext, "lq_pd", params={"kp": 2e-7, "kd": 1e-10, "tau_d": 0.0})
+    T = cfg["sample"]["T"]
+    X = np.zeros(4)
+    x_sp = c.output_names.index("x_sp")
+    e = []
+    for F in (100.0, 40.0, 10.0):
+        e.append(0.0 - F)           # F_d = -K X = 0
+        y = c.step(np.concatenate([[0.0, 0.0, 0.0, F, 0.0], X]))
+        de = 0.0 if len(e) == 1 else (e[-1] - e[-2]) / T
+        assert y[x_sp] == pytest.approx(2e-7 * e[-1] + 1e-10 * de, rel=1e-12)
