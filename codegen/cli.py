@@ -16,11 +16,14 @@ def _load_config(args) -> config.Config:
     return config.load(args.config)
 
 
-def _verify_all(ext: binding.Extension) -> bool:
+def _verify_all(ext: binding.Extension, tables: bool = True) -> bool:
+    """Verify every closed loop; the full table per loop, or one line (and the table
+    of any loop that fails)."""
     ok = True
     for c in ext.model.controllers:
         rep = verify.verify_loop(ext, c.name)
-        print(verify.format_report(rep))
+        text = verify.format_report(rep)
+        print(text if tables or not rep.ok else text.splitlines()[0])
         ok &= rep.ok
     return ok
 
@@ -36,7 +39,7 @@ def cmd_build(args) -> int:
           f"({args.precision} precision)")
     ext = binding.load(model, backend, files=files)
     print(f"compiled the generated C into {ext.path.name} (cffi, {' '.join(binding.CFLAGS)})")
-    ok = _verify_all(ext)
+    ok = _verify_all(ext, tables=False)
     print(f"build {'OK' if ok else 'FAILED: generated C differs from the symbolic model'} "
           f"in {time.perf_counter() - t0:.1f} s")
     return 0 if ok else 1
@@ -50,7 +53,12 @@ def cmd_verify(args) -> int:
 
 def cmd_replay(args) -> int:
     cfg = _load_config(args)
-    ext = binding.load(generate.build_model(cfg))
+    model = generate.build_model(cfg)
+    known = [c.name for c in model.controllers]
+    if args.controller not in known:
+        raise config.ConfigError(f"--controller: unknown controller {args.controller!r} "
+                                 f"(known: {', '.join(known)})")
+    ext = binding.load(model)
     n = replay(ext, args.controller, Path(args.input), Path(args.output))
     print(f"replayed {n} samples through the generated {args.controller} controller -> {args.output}")
     return 0
@@ -108,7 +116,9 @@ def parser() -> argparse.ArgumentParser:
     d.set_defaults(func=cmd_design)
 
     r = with_config(sub.add_parser("replay", help="run a measurement log through a generated controller"))
-    r.add_argument("--controller", choices=("arc", "marc"), required=True)
+    r.add_argument("--controller", required=True, metavar="NAME",
+                   help="arc, marc, or a full system (lq_arc, lqg_marc, ...); the log's columns "
+                        "are the controller's inputs (arc/marc: F_d, F, v_rel)")
     r.add_argument("--input", required=True, metavar="LOG.csv")
     r.add_argument("--output", required=True, metavar="OUT.csv")
     r.set_defaults(func=cmd_replay)

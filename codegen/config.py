@@ -39,8 +39,8 @@ NON_NEGATIVE = {
     "suspension": {"c_s", "c_us"},
     "actuator": {"k_p"},
     "rig": {"k_f"},
-    "arc": {"d_M", "gamma_1"},
-    "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2"},
+    "arc": {"d_M", "gamma_1", "Pi_1"},
+    "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2", "Pi_1"},
     # r1, r2, r3 and Q, R are checked as matrices by codegen.mainloop (DesignError).
     "mainloop": {"kp", "kd", "tau_d"},
 }
@@ -90,10 +90,6 @@ def _units(text: str) -> dict[str, dict[str, str]]:
         if m and section:
             units[section][m.group(1)] = m.group(2)
     return units
-
-
-def _type_name(value: Any) -> str:
-    return {bool: "a boolean", int: "an integer", float: "a number"}.get(type(value), type(value).__name__)
 
 
 def _check_type(key: str, default: Any, value: Any) -> Any:

@@ -64,6 +64,7 @@ class Loop:
     def log_names(self) -> list[str]:
         """Column names of one record row, in memory order."""
         return ([f"x.{n}" for n in self.plant.names("state")]
+                + [f"xc.{n}" for n in self.controller.names("state")]
                 + [f"plant.{n}" for n in self.plant.names("outputs")]
                 + [f"ctrl.{n}" for n in self.controller.names("outputs")])
 

@@ -1,7 +1,8 @@
 """Replay a recorded measurement log through the compiled generated controller.
 
-Input CSV: a header row naming at least F_d, F, v_rel (N, N, m/s; other columns
-are ignored), one row per sample period.  Output CSV: t and every controller
+Input CSV: a header row naming at least the controller's inputs (ARC and MARC:
+F_d, F, v_rel in N, N, m/s; a full system: its measurements), other columns
+ignored, one row per sample period.  Output CSV: t and every controller
 output; row k comes from the controller's state at the start of step k and
 input row k.
 """

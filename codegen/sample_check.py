@@ -6,14 +6,18 @@ with the numbers) when it would be a poor approximation of the continuous design
 The bounds (docs/embedded.md, "Sample-period check"):
 
 Controller, per force law (arc, marc), T = [sample] T:
-  * kappa caps the error gain per sample, (c1 + theta b s1) T <= kappa.  The
-    sampled error loop z1+ = (1 - (c1 + theta b s1) T) z1 (and the MARC filters
-    Omega, Omega_0, Euler with the same A_z) is stable only for a gain < 2:
+  * kappa caps the error gain per sample: with the control held over a sample,
+    z1+ = (1 - theta_1 (c1 / theta_hat_pi + b s1) T) z1, and the law keeps
+    theta_1M (c1 / theta_hat_pi + b s1) T <= kappa (s1 >= 0; the MARC filters
+    Omega, Omega_0 are Euler with the same A_z).  Stable only below 2:
         kappa >= 2           -> error (unstable by construction)
         kappa > 1            -> warning (error changes sign every sample)
-  * the cap is (kappa / T - c1) / (theta b): it must leave room for c1 itself:
-        c1 T >= kappa        -> error (the robust gain s1 would turn negative)
-        c1 T > kappa / 2     -> warning (less than half of the budget for s1)
+  * c1 alone is not capped: its worst gain per sample, with the truth at theta_1M
+    and the estimate at the bottom of pi's range, g = theta_1M c1 T / pi_min:
+        g >= 2               -> error (unstable whenever the estimate sits low)
+        g > 1                -> warning (error changes sign every sample there)
+    and at the initial estimate, theta_1M c1 T / theta_hat0 >= kappa -> warning
+    (the robust term is switched off from the start).
   * the command filter is discretised exactly (ZOH) and stable for any T, but
     dF_df is its mean slope over the sample, (1 - exp(-a_f T)) / (a_f T) times
     the continuous one, i.e. about 1 - a_f T / 2:
@@ -74,13 +78,19 @@ def findings(cfg: Config) -> list[Finding]:
         elif kappa > KAPPA_MONOTONE:
             warn(f"{law}.kappa", f"{law}.kappa = {kappa:g} > {KAPPA_MONOTONE:g}: the tracking error "
                  "changes sign every sample (stable, but not a continuous-time-like response)")
-        if c1 * T >= kappa:
-            err(f"{law}.c1", f"{law}.c1 * T = {c1:g} * {T:g} = {c1 * T:.4g} >= kappa = {kappa:g}: "
-                f"the sample period is too long for c1 (need T < {kappa / c1:.4g} s); the robust "
-                "gain s1 would be capped below zero")
-        elif c1 * T > kappa / 2:
-            warn(f"{law}.c1", f"{law}.c1 * T = {c1 * T:.4g} > kappa / 2 = {kappa / 2:.4g}: c1 uses "
-                 "more than half of the per-sample gain budget, little is left for the robust term")
+        th_M, th0 = float(s["theta_1M"]), float(s["theta_hat0"])
+        pi_min = float(s["theta_1m"]) - min(float(s["pi_delta"]), 0.5 * float(s["theta_1m"]))
+        g = th_M * c1 * T / pi_min
+        if g >= KAPPA_STABLE:
+            err(f"{law}.c1", f"{law}: theta_1M c1 T / pi_min = {th_M:g} * {c1:g} * {T:g} / {pi_min:.4g} "
+                f"= {g:.4g} >= {KAPPA_STABLE:g}: the sampled loop is unstable when the estimate sits at "
+                f"the bottom of pi's range (need T < {KAPPA_STABLE * pi_min / (th_M * c1):.4g} s)")
+        elif g > KAPPA_MONOTONE:
+            warn(f"{law}.c1", f"{law}: theta_1M c1 T / pi_min = {g:.4g} > {KAPPA_MONOTONE:g}: the "
+                 "tracking error alternates in sign when the estimate sits at the bottom of pi's range")
+        if th_M * c1 * T / th0 >= kappa:
+            warn(f"{law}.c1", f"{law}: theta_1M c1 T / theta_hat0 = {th_M * c1 * T / th0:.4g} >= kappa = "
+                 f"{kappa:g}: c1 uses the whole per-sample budget, the robust term u_1s is off")
         if a_f * T > FILTER_ACCURATE:
             warn(f"{law}.a_f", f"{law}.a_f * T = {a_f * T:.4g} > {FILTER_ACCURATE:g}: the command "
                  f"filter's dF_df is {100 * (1 - (-math.expm1(-a_f * T)) / (a_f * T)):.1f} % below "

@@ -56,7 +56,7 @@ def loop_step(loop: Loop) -> ca.Function:
     cy = dict(zip(C.names("outputs"), res[:ny]))
     xc_next = ca.vertcat(*res[ny:])
     xp_next = ca.vertcat(*_call(P.update, ppv, xpv, plant_u(cy)))
-    log = ca.vertcat(xp, *py.values(), *cy.values())
+    log = ca.vertcat(xp, xc, *py.values(), *cy.values())
     return ca.Function(f"{loop.name}_ref", [ca.vertcat(xp, xc), pp, pc, e],
                        [ca.vertcat(xp_next, xc_next), log])
 

@@ -46,7 +46,7 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str
     p |= b.params_from(s, cfg.units[law], LAW_COMMON, DOCS)
     p["T"] = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     p["adapt"] = b.param("adapt", _flag(s["adapt"]), "-", DOCS["adapt"])
-    Pi_1 = s["theta_1M"] - s["theta_1m"]
+    Pi_1 = s["Pi_1"] if s["Pi_1"] > 0 else s["theta_1M"] - s["theta_1m"]
     p["Pi_1"] = b.param("Pi_1", Pi_1, "1", DOCS["Pi_1"])
     if law == "marc":
         p |= b.params_from(s, cfg.units[law], MARC_ONLY)

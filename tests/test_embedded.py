@@ -190,7 +190,8 @@ def test_defaults_pass_the_sample_check_silently():
 
 def test_long_sample_period_refused_with_numbers():
     cfg = config.load_dict({"sample": {"T": 5e-3}})
-    with pytest.raises(config.ConfigError, match=r"c1 \* T = 140 \* 0.005 = 0.7 >= kappa = 0.5"):
+    # A.2: theta_1M = 2, c1 = 100, pi's lower end 0.1 - min(0.05, 0.1 / 2) = 0.05.
+    with pytest.raises(config.ConfigError, match=r"theta_1M c1 T / pi_min = 2 \* 100 \* 0.005 / 0.05 = 20 >= 2"):
         sample_check.check(cfg)
     with pytest.raises(config.ConfigError, match="sample period"):
         generate.render_files(generate.build_model(cfg))
@@ -219,7 +220,7 @@ def test_cli_reports_the_sample_check(tmp_path, capsys):
     p = tmp_path / "slow.toml"
     p.write_text("[sample]\nT = 5e-3\n")
     assert cli.main(["build", "--config", str(p), "--out", str(tmp_path / "g")]) == cli.EXIT_BAD_INPUT
-    assert "c1 * T" in capsys.readouterr().err
+    assert "theta_1M c1 T / pi_min" in capsys.readouterr().err
 
 
 # --- static analysis (quick subset; .ci/static_analysis.sh does all of generated/) --------

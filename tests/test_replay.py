@@ -57,3 +57,23 @@ def test_malformed_log_is_refused_with_the_line(tmp_path, capsys, content, needl
     assert code == 2
     assert needle in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_replay_takes_a_full_system_log(tmp_path, model):
+    b = model.block("lqg_marc")
+    names = b.names("inputs")
+    rng = np.random.default_rng(0)
+    rows = rng.normal(0.0, 0.01, (50, len(names)))
+    log, out = tmp_path / "log.csv", tmp_path / "out.csv"
+    _write_log(log, [[repr(float(v)) for v in r] for r in rows], header=names)
+    assert cli.main(["replay", "--controller", "lqg_marc", "--input", str(log), "--output", str(out)]) == 0
+    data = list(csv.reader(out.open()))
+    assert data[0] == ["t"] + b.names("outputs") and len(data) == 51
+
+
+def test_replay_unknown_controller_is_bad_input(tmp_path, capsys):
+    log = tmp_path / "log.csv"
+    log.write_text("F_d,F,v_rel\n1,2,3\n")
+    assert cli.main(["replay", "--controller", "pid", "--input", str(log), "--output",
+                     str(tmp_path / "o.csv")]) == 2
+    assert "unknown controller 'pid'" in capsys.readouterr().err
