@@ -84,9 +84,26 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
         "MARC m_1=1e12": (names["MARC"], marc_p | {"m_1": 1e12}),
         "MARC kappa=1.5": (names["MARC"], marc_p | {"kappa": 1.5}),
         "ARC kappa=0.25": (names["ARC"], arc_a2_params(cfg, 2.0 * theta_1) | {"kappa": 0.25}),
+        # what biases the estimate: the valve lag (unmodelled by Eq. 4), and the units
+        # of Appendix A.2's eps (read as N^2/s by default; as kN^2/s they are 1e6 x
+        # larger and the robust term, which shrinks the regressor Omega, all but vanishes)
+        "MARC no valve lag": (names["MARC"], marc_p),
+        "MARC eps in kN^2/s": (names["MARC"], marc_p | {"eps11": 1e6 * cfg["marc"]["eps11"],
+                                                         "eps12": 1e6 * cfg["marc"]["eps12"]}),
+        "MARC eps in kN^2/s, no valve lag": (names["MARC"], marc_p | {
+            "eps11": 1e6 * cfg["marc"]["eps11"], "eps12": 1e6 * cfg["marc"]["eps12"]}),
+        # the friction estimate: started at the rig's true k_f and frozen, the theta
+        # identifier alone (its regressor zeta is small, so k_f_hat moves slowly)
+        "MARC k_f_hat = k_f": (names["MARC"], marc_p | {"k_f_hat0": float(cfg["rig"]["k_f"]),
+                                                         "gamma_2": 0.0}),
+        "MARC k_f_hat = k_f, no valve lag": (names["MARC"], marc_p | {
+            "k_f_hat0": float(cfg["rig"]["k_f"]), "gamma_2": 0.0}),
         # diagnostic: MARC on an ideal rig (no valve lag, no friction), no noise, road x 0.1
         "MARC ideal rig": (names["MARC"], marc_p),
     }
+    plant_over = {"MARC no valve lag": {"valve_lag": 0.0},
+                  "MARC eps in kN^2/s, no valve lag": {"valve_lag": 0.0},
+                  "MARC k_f_hat = k_f, no valve lag": {"valve_lag": 0.0}}
     plant_diag = {"MARC ideal rig": {"valve_lag": 0.0, "k_f": 0.0}}
     if quick:
         runs = {k: v for k, v in runs.items() if k in ("MARC", "ARC")}
@@ -96,6 +113,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
         nz, used = noise(rig.sim(name).exo_names, n, 31)
         e = exo | nz
         pp = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": float(cfg["rig"]["k_f"])}
+        pp |= plant_over.get(label, {})
         if label in plant_diag:
             pp |= plant_diag[label]
             e = {k: (0.1 * v if k in ("xr_dot", "F_d") else v) for k, v in exo.items()}
