@@ -1,11 +1,10 @@
-"""A PD force-loop controller, the paper's benchmark (Section 4.1), and its gain search.
+"""The PD force loop on its own, the paper's benchmark (Section 4.1), and its gain search.
 
-Built here from the Builder because the toolkit's own blocks are the ARC/MARC laws;
-it is named "pd_force" so that it cannot collide with a main-loop PD block.
-
-    e = F_d - F
-    x_sp = clip(k_p e + k_d D, x_sp_max),   D = filtered de/dt:  tau_d D' + D = e'
-discretised by backward Euler: D_k = (tau_d D_{k-1} + e_k - e_{k-1}) / (tau_d + T).
+The law is the toolkit's (systems.add_pd_force_loop, the one lq_pd / lqg_pd use):
+    e = F_d - F,  x_sp = clip(k_p e + k_d D, x_sp_max),  D = e s / (tau_d s + 1)
+by backward Euler, so a searched (kp, kd, tau_d) applies to the main-loop PD as is.
+The block is named "pd_force"; it has the ARC/MARC inputs so that it runs in the
+same force-loop simulator.
 """
 from __future__ import annotations
 
@@ -13,44 +12,30 @@ import itertools
 import math
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
 from ..block import Block, Builder
 from ..config import Config
-from ..models import actuator
-from ..systems import add_limits
+from ..systems import add_limits, add_pd_force_loop
 
 NAME = "pd_force"
 
 
-def pd_force_block(cfg: Config, kp: float = 1e-7, kd: float = 0.0, tau_d: float = 1e-3) -> Block:
+def pd_force_block(cfg: Config) -> Block:
     b = Builder(NAME, "PD force-loop controller (benchmark of Section 4.1)")
     F_d = b.input("F_d", "N", "desired force")
     F = b.input("F", "N", "measured force")
     b.input("v_rel", "m/s", "suspension deflection rate (unused; same wiring as ARC/MARC)")
     lim = add_limits(b, cfg, ("F_max",))
-    k_p = b.param("kp", kp, "m/N", "proportional gain")
-    k_d = b.param("kd", kd, "m s/N", "derivative gain")
-    t_d = b.param("tau_d", tau_d, "s", "derivative filter time constant")
-    x_max = b.param("x_sp_max", cfg["actuator"]["x_sp_max"], "m", "spool stroke limit")
-    T = b.param("T", cfg["sample"]["T"], "s", "sample period")
-    started = b.state("started", 0.0, "-", "0 before the first step")
-    e_prev = b.state("e_prev", 0.0, "N", "previous error")
-    D = b.state("D", 0.0, "N/s", "filtered error rate")
-    e = F_d - F
-    e_last = ca.if_else(started > 0.5, e_prev, e)
-    D_now = (t_d * D + e - e_last) / (t_d + T)
-    x_sp = actuator.clip(k_p * e + k_d * D_now, x_max)
-    b.next("started", 1.0)
-    b.next("e_prev", e)
-    b.next("D", D_now)
-    b.output("x_sp", x_sp, "m", "spool position command")
+    sig = add_pd_force_loop(b, cfg, F_d, F)
+    b.output("x_sp", sig["x_sp"], "m", "spool position command")
+    b.output("i_sv", sig["i_sv"], "A", "servo-valve current command")
     b.output("z1", F - F_d, "N", "force error F - F_d")
     b.output("F_df", F_d, "N", "command (no filter)")
     b.guard("F_d", lim["F_max"])
     b.guard("F", lim["F_max"])
     b.on_fault("x_sp", 0.0)
+    b.on_fault("i_sv", 0.0)
     return b.build()
 
 
