@@ -6,7 +6,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import binding, config, generate, verify
+from . import binding, config, generate, readme, verify
 from .replay import LogError, replay
 
 EXIT_BAD_INPUT = 2
@@ -72,9 +72,15 @@ def cmd_sample_study(args) -> int:
 
 def cmd_bench(args) -> int:
     from . import bench   # imported here: only this subcommand needs it
+    if args.readme:
+        readme.check(Path(args.readme), "bench")
     res = bench.run(Path(args.out), quick=args.quick, cfg=_load_config(args))
-    print((Path(args.out) / "bench.md").read_text())
+    table = (Path(args.out) / "bench.md").read_text()
+    print(table)
     print(f"wrote {args.out}/bench.json and {args.out}/bench.md")
+    if args.readme:
+        readme.replace_section(Path(args.readme), "bench", table)
+        print(f"updated the benchmark table in {args.readme}")
     errors = [f"{c}.{k}" for c, r in res["controllers"].items() for k, v in r.items()
               if isinstance(v, dict) and "error" in v]
     if errors:
@@ -91,7 +97,13 @@ def cmd_design(args) -> int:
 
 def cmd_experiments(args) -> int:
     from .experiments.runner import run_all   # matplotlib only when asked for
+    if args.readme:
+        readme.check(Path(args.readme), "experiments")
     run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
+    if args.readme:
+        summary = readme.paper_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
+        readme.replace_section(Path(args.readme), "experiments", summary)
+        print(f"updated the experiments summary in {args.readme}")
     return 0
 
 
@@ -131,11 +143,13 @@ def parser() -> argparse.ArgumentParser:
     be.add_argument("--out", default="bench/results", metavar="DIR",
                     help="folder for bench.json and bench.md (default: bench/results)")
     be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
+    be.add_argument("--readme", metavar="FILE", help="also replace the marked benchmark section of FILE")
     be.set_defaults(func=cmd_bench)
     x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
                                                        "figures, JSON, Markdown report"))
     x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
     x.add_argument("--quick", action="store_true", help="fewer frequencies and short runs (< 30 s)")
+    x.add_argument("--readme", metavar="FILE", help="also replace the marked experiments section of FILE")
     x.set_defaults(func=cmd_experiments)
     return ap
 
@@ -144,7 +158,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return args.func(args)
-    except (config.ConfigError, LogError) as exc:
+    except (config.ConfigError, LogError, readme.MarkerError) as exc:
         print(f"marc-codegen: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except FileExistsError as exc:

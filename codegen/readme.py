@@ -1,0 +1,60 @@
+"""Keep measured tables in a Markdown file in step with the command that measures them.
+
+A section is delimited by <!-- marc-codegen:NAME --> and <!-- /marc-codegen:NAME -->;
+`replace_section` rewrites what lies between them (atomically) and nothing else.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+
+class MarkerError(ValueError):
+    """The file has no (or a broken) pair of markers for the section."""
+
+
+def markers(name: str) -> tuple[str, str]:
+    return f"<!-- marc-codegen:{name} -->", f"<!-- /marc-codegen:{name} -->"
+
+
+def check(path: Path, name: str) -> tuple[str, int, int]:
+    """(text, start of the body, end of the body); raises MarkerError (call it before
+    a long run, so that a wrong file is refused at once)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise MarkerError(f"{path}: no such file") from None
+    begin, end = markers(name)
+    i, j = text.find(begin), text.find(end)
+    if i < 0 or j < 0 or j < i or text.count(begin) != 1 or text.count(end) != 1:
+        raise MarkerError(f"{path}: needs exactly one '{begin}' followed by one '{end}'")
+    return text, i + len(begin), j
+
+
+def replace_section(path: Path, name: str, body: str) -> None:
+    path = Path(path)
+    text, i, j = check(path, name)
+    new = text[:i] + "\n" + body.strip("\n") + "\n" + text[j:]
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(new, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def paper_tables(report: str) -> str:
+    """The '| paper | reproduced |' tables of an experiments report, under their headings."""
+    out, heading, in_table = [], None, False
+    for line in report.splitlines():
+        if line.startswith("## "):
+            heading = line
+        if line.startswith("| paper | reproduced |"):
+            in_table = True
+            if heading:
+                out += ["", "#" + heading, ""]
+                heading = None
+        if in_table:
+            if not line.startswith("|"):
+                in_table = False
+                continue
+            out.append(line)
+    return "\n".join(out).strip("\n")
