@@ -101,7 +101,7 @@ def cmd_experiments(args) -> int:
         readme.check(Path(args.readme), "experiments")
     run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
     if args.readme:
-        summary = readme.paper_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
+        summary = readme.report_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
         readme.replace_section(Path(args.readme), "experiments", summary)
         print(f"updated the experiments summary in {args.readme}")
     return 0

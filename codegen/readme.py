@@ -41,17 +41,19 @@ def replace_section(path: Path, name: str, body: str) -> None:
     os.replace(tmp, path)
 
 
-def paper_tables(report: str) -> str:
-    """The '| paper | reproduced |' tables of an experiments report, under their headings."""
+def report_tables(report: str) -> str:
+    """Every table of a Markdown report, under the heading of its section."""
     out, heading, in_table = [], None, False
     for line in report.splitlines():
         if line.startswith("## "):
             heading = line
-        if line.startswith("| paper | reproduced |"):
+        starts = line.startswith("|") and not in_table
+        if starts:
             in_table = True
             if heading:
-                out += ["", "#" + heading, ""]
+                out += ["", "#" + heading]
                 heading = None
+            out.append("")
         if in_table:
             if not line.startswith("|"):
                 in_table = False

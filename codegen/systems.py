@@ -105,7 +105,7 @@ FORCE_LOOP_OUTPUTS = (
     ("i_sv", "A", "servo-valve current command, x_sp / K_sv"),
     ("u", "N^0.5", "virtual control u = u_1a + u_1s, Eq. (7)-(8)"),
     ("F_df", "N", "filtered force command, Eq. (18)"),
-    ("dF_df", "N/s", "its derivative"),
+    ("dF_df", "N/s", "its rate: mean slope over the coming sample, -> a_f (F_d - x) as T -> 0"),
     ("z1", "N", "force tracking error F - F_df"),
     ("theta_hat", "1", "estimate of theta_1 (state at the start of the step)"),
     ("theta_hat_pi", "1", "pi(theta_hat), used by the control law"),

@@ -75,7 +75,7 @@ typedef struct {
     marc_real_t i_sv; /* [A] servo-valve current command, x_sp / K_sv */
     marc_real_t u; /* [N^0.5] virtual control u = u_1a + u_1s, Eq. (7)-(8) */
     marc_real_t F_df; /* [N] filtered force command, Eq. (18) */
-    marc_real_t dF_df; /* [N/s] its derivative */
+    marc_real_t dF_df; /* [N/s] its rate: mean slope over the coming sample, -> a_f (F_d - x) as T -> 0 */
     marc_real_t z1; /* [N] force tracking error F - F_df */
     marc_real_t theta_hat; /* [1] estimate of theta_1 (state at the start of the step) */
     marc_real_t theta_hat_pi; /* [1] pi(theta_hat), used by the control law */

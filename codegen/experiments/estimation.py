@@ -34,9 +34,11 @@ def windows(x: np.ndarray, n: int) -> np.ndarray:
 
 
 def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
-    """Windowed tracking error and spool saturation; the loop is said to have lost
-    stability at the first window in which the spool is saturated more than 20 % of
-    the time, |F_m| exceeds F_max, a measurement faults or a value is not finite."""
+    """Windowed tracking error and spool saturation.  A window is 'bad' when the spool
+    is saturated more than 20 % of the time, |F_m| exceeds F_max, a measurement
+    faults or a value is not finite.  The first bad window alone can be one rough
+    patch of road; a loop that has lost stability stays bad, so the fraction of bad
+    windows after the first one tells the two apart."""
     n = int(round(WINDOW / T))
     z = windows(log["z1"], n)
     xs = windows(log["x_sp"], n)
@@ -48,6 +50,7 @@ def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
         bad |= np.any(windows(log["fault"], n) != 0, axis=1)
     first = int(np.argmax(bad)) if bad.any() else None
     return {"lost_stability_at_s": None if first is None else first * WINDOW,
+            "bad_fraction_after_first": None if first is None else float(np.mean(bad[first:])),
             "window_s": WINDOW, "rms_z1_windows": rms_z.tolist(), "saturated_windows": sat.tolist()}
 
 

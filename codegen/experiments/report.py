@@ -12,6 +12,10 @@ def _bands(b) -> str:
     return fmt_bands([tuple(x) for x in b])
 
 
+def _pct(x) -> str:
+    return "-" if x is None else f"{100 * x:.0f} %"
+
+
 def _n(x, fmt=".3g") -> str:
     return "n/a" if x is None else format(x, fmt)
 
@@ -49,7 +53,7 @@ def markdown(r: dict) -> str:
       f"{_bands(f['within_3dB_of_command']['PD'])}; of the ideal: {_bands(f['within_3dB_of_ideal']['PD'])}; "
       f"upper -3 dB {_hz(up['PD'])}, first crossing {_hz(bw['PD'])} |")
     w(f"| ideal: 10 Hz first order | -3 dB at {_hz(bw['ideal 10 Hz'])} (analytic) |")
-    w(f"| zeros near 1 Hz and 10 Hz (actuator-plant interaction) | dips in |F_m/F_d| at the body mode "
+    w(f"| zeros near 1 Hz and 10 Hz (actuator-plant interaction) | dips in abs(F_m/F_d) at the body mode "
       f"and near the wheel mode: see fig8 |")
     tp = f["time_plots"]
     w(f"\nTime plots (fig6, fig7): RMS of F_m - F_d over the plotted window: 5 Hz ARC "
@@ -95,13 +99,14 @@ def markdown(r: dict) -> str:
       f"1-10 Hz set to {e['road']['level_1_10Hz_m2_s2_per_Hz']:.3g} (m/s)^2/Hz, RMS x_r' = "
       f"{e['road']['rms_xr_dot']:.3f} m/s), with noise. theta_1 = {e['theta_1']:g}.\n")
     w("| run | theta_hat end / theta_1 | at lower bound from (s) | k_f_hat end (true) | RMS x_sp (mm) | "
-      "RMS z1 (N) | lost stability at (s) |\n|---|---|---|---|---|---|---|")
+      "RMS z1 (N) | first bad window (s) | bad windows after it |\n|---|---|---|---|---|---|---|---|")
     for k, v in runs.items():
         kf = f"{v['k_f_hat_end']:.0f} ({v['k_f_true']:.0f})" if "k_f_hat_end" in v else "-"
         w(f"| {k} | {v['theta_hat_end_over_theta_1']:.3f} | {_n(v['time_theta_hat_at_lower_bound_s'], '.2f')} | "
-          f"{kf} | {1e3 * v['rms_x_sp_m']:.3f} | {v['rms_z1_N']:.1f} | {_n(v['lost_stability_at_s'], '.2f')} |")
+          f"{kf} | {1e3 * v['rms_x_sp_m']:.3f} | {v['rms_z1_N']:.1f} | {_n(v['lost_stability_at_s'], '.2f')} | "
+          f"{_pct(v.get('bad_fraction_after_first'))} |")
     w(f"\nSpool command RMS, ARC / MARC: {e['spool_rms_ratio_ARC_over_MARC']:.2f}. "
-      "Lost stability: first 0.25 s window with the spool saturated > 20 % of the time, |F_m| > F_max, "
+      "A bad window: a 0.25 s window with the spool saturated > 20 % of the time, abs(F_m) > F_max, "
       "a fault or a non-finite value.")
     if "fraction_Omega_e1_saturated_by_m_1" in runs["MARC"]:
         w(f"m_1 = {runs['MARC']['params'].get('m_1', 'default')}: |Omega e1| exceeds m_1 in "
@@ -116,9 +121,11 @@ def markdown(r: dict) -> str:
       f"{runs['ARC']['theta_hat_end_over_theta_1']:.3f} theta_1; first at the lower bound at "
       f"{_n(runs['ARC']['time_theta_hat_at_lower_bound_s'], '.2f')} s |")
     w(f"| ARC uses higher gain than MARC | RMS spool ARC/MARC = {e['spool_rms_ratio_ARC_over_MARC']:.2f} |")
-    w(f"| with a small lower bound ARC becomes unstable (t > 30 s) | lost stability at "
-      f"{_n(runs['ARC']['lost_stability_at_s'], '.2f')} s (theta_1m = 0.1); with theta_1m = 0.5: "
-      f"{_n(runs.get('ARC theta_1m=0.5', {}).get('lost_stability_at_s'), '.2f')} s |")
+    a, a5 = runs["ARC"], runs.get("ARC theta_1m=0.5", {})
+    w(f"| with a small lower bound ARC becomes unstable (t > 30 s) | first bad window at "
+      f"{_n(a['lost_stability_at_s'], '.2f')} s, {_pct(a.get('bad_fraction_after_first'))} of the windows "
+      f"after it bad (theta_1m = 0.1); with theta_1m = 0.5: {_n(a5.get('lost_stability_at_s'), '.2f')} s, "
+      f"{_pct(a5.get('bad_fraction_after_first'))} |")
     if "MARC ideal rig" in runs:
         v = runs["MARC ideal rig"]
         w(f"\nDiagnostic - MARC on an ideal rig (no valve lag, k_f = 0, no noise, road x 0.1): theta_hat ends at "
