@@ -50,12 +50,12 @@ class Extension:
         return np.float64 if self.backend.precision == "double" else np.float32
 
 
-def _digest(files: dict[str, str], decls: str) -> str:
+def _digest(files: dict[str, str], decls: str, cflags: tuple[str, ...]) -> str:
     h = hashlib.sha256()
     for name in sorted(files):
         h.update(name.encode() + b"\0" + files[name].encode() + b"\0")
     h.update(decls.encode())
-    h.update(repr((CFLAGS, sys.version, cffi.__version__, sysconfig.get_platform())).encode())
+    h.update(repr((cflags, sys.version, cffi.__version__, sysconfig.get_platform())).encode())
     return h.hexdigest()[:20]
 
 
@@ -69,9 +69,10 @@ def _import(name: str, path: Path):
     return module
 
 
-def build(files: dict[str, str], decls: str, *, verbose: bool = False) -> tuple[str, Path]:
+def build(files: dict[str, str], decls: str, *, cflags: tuple[str, ...] = CFLAGS,
+          verbose: bool = False) -> tuple[str, Path]:
     """Compile the files into a cached extension; returns (module name, path)."""
-    name = f"_marc_{_digest(files, decls)}"
+    name = f"_marc_{_digest(files, decls, tuple(cflags))}"
     target_dir = cache_dir() / name
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     target = target_dir / f"{name}{suffix}"
@@ -89,7 +90,7 @@ def build(files: dict[str, str], decls: str, *, verbose: bool = False) -> tuple[
         ffi = cffi.FFI()
         ffi.cdef(decls)
         ffi.set_source(name, headers, sources=sources, include_dirs=[str(src)],
-                       extra_compile_args=list(CFLAGS))
+                       extra_compile_args=list(cflags))
         built = Path(ffi.compile(tmpdir=str(work / "build"), verbose=verbose))
         stage = work / "out"
         stage.mkdir()
@@ -107,7 +108,8 @@ def build(files: dict[str, str], decls: str, *, verbose: bool = False) -> tuple[
 
 
 def load(model: Model | None = None, backend: CBackend = CBackend(), *,
-         files: dict[str, str] | None = None, verbose: bool = False) -> Extension:
+         files: dict[str, str] | None = None, cflags: tuple[str, ...] = CFLAGS,
+         verbose: bool = False) -> Extension:
     """Compile (or take from the cache) and import the extension for a model.
 
     files: the generated sources, if already rendered (e.g. those just written to
@@ -121,7 +123,7 @@ def load(model: Model | None = None, backend: CBackend = CBackend(), *,
     files = {n: t for n, t in files.items()
              if n.endswith((".c", ".h")) and n not in backend.target_only}
     decls = cdef(model, backend)
-    name, path = build(files, decls, verbose=verbose)
+    name, path = build(files, decls, cflags=cflags, verbose=verbose)
     module = _import(name, path)
     return Extension(ffi=module.ffi, lib=module.lib, model=model, backend=backend, path=path)
 

@@ -66,7 +66,13 @@ def cmd_replay(args) -> int:
 
 def cmd_sample_study(args) -> int:
     from . import sample_study
-    print(sample_study.format_rows(sample_study.study(cfg_path=args.config)))
+    if args.readme:
+        readme.check(Path(args.readme), "sample-study")
+    table = sample_study.format_rows(sample_study.study(cfg_path=args.config))
+    print(table)
+    if args.readme:
+        readme.replace_section(Path(args.readme), "sample-study", table)
+        print(f"updated the sample-period table in {args.readme}")
     return 0
 
 
@@ -136,6 +142,7 @@ def parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_replay)
 
     s = with_config(sub.add_parser("sample-study", help="ARC tracking on the rig against the sample period"))
+    s.add_argument("--readme", metavar="FILE", help="also replace the marked sample-period section of FILE")
     s.set_defaults(func=cmd_sample_study)
 
     be = with_config(sub.add_parser("bench", help="loop-timing benchmark: host C, cffi, CasADi, "

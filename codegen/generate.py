@@ -63,6 +63,12 @@ class Model:
     def blocks(self) -> tuple[Block, ...]:
         return self.controllers + (self.plant,)
 
+    @property
+    def laws(self) -> tuple[str, ...]:
+        """The force laws (arc, marc) the model's controllers use."""
+        used = {c.name.rsplit("_", 1)[-1] for c in self.controllers}
+        return tuple(law for law in systems.LAWS if law in used)
+
     def block(self, name: str) -> Block:
         return next(b for b in self.blocks if b.name == name)
 
@@ -130,7 +136,7 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
 
 def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]:
     """All generated files as {relative name: text}; pure, writes nothing."""
-    sample_check.check(model.config)   # refuses (ConfigError) or warns on the sample period
+    sample_check.check(model.config, model.laws)   # refuses (ConfigError) or warns on T
     prec = backend.precision
     head = banner(model.config, prec)
     files: dict[str, str] = {}

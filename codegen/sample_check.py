@@ -62,14 +62,14 @@ class Finding:
     message: str
 
 
-def findings(cfg: Config) -> list[Finding]:
+def findings(cfg: Config, laws=("arc", "marc")) -> list[Finding]:
     """All problems of the configuration's sample period, errors and warnings."""
     T = float(cfg["sample"]["T"])
     out: list[Finding] = []
     err = lambda k, m: out.append(Finding("error", k, m))      # noqa: E731
     warn = lambda k, m: out.append(Finding("warning", k, m))   # noqa: E731
 
-    for law in ("arc", "marc"):
+    for law in laws:
         s = cfg[law]
         kappa, c1, a_f = float(s["kappa"]), float(s["c1"]), float(s["a_f"])
         if kappa >= KAPPA_STABLE:
@@ -125,9 +125,9 @@ def findings(cfg: Config) -> list[Finding]:
     return out
 
 
-def check(cfg: Config) -> list[Finding]:
+def check(cfg: Config, laws=("arc", "marc")) -> list[Finding]:
     """Raise ConfigError listing every error; warn once per warning; return the findings."""
-    found = findings(cfg)
+    found = findings(cfg, laws)
     errors = [f for f in found if f.severity == "error"]
     if errors:
         raise ConfigError("sample period: " + "; ".join(f.message for f in errors))

@@ -7,6 +7,8 @@ F - F_df is reported.  `marc-codegen sample-study` prints the table.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from . import binding, config, generate
@@ -27,7 +29,10 @@ def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: flo
     rows = []
     for T in periods:
         cfg = config.load(cfg_path, {"sample": {"T": T}})
-        sim = binding.ClosedLoop(binding.load(generate.build_model(cfg)), "arc")
+        full = generate.build_model(cfg)
+        # the ARC loop alone: the sample-period check then judges only its gains
+        model = dataclasses.replace(full, controllers=(full.block("arc"),), loops=(full.loop("arc"),))
+        sim = binding.ClosedLoop(binding.load(model), "arc")
         for f in freqs:
             n = int(round(duration / T))
             t = np.arange(n) * T

@@ -102,3 +102,19 @@ def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
     assert finite and sat == 0.0 and rms < 0.05 * 1000
     finite, rms, sat = run(1e9)
     assert not finite or sat > 0.5
+
+
+def _cpu_has_fma() -> bool:
+    try:
+        return " fma " in f" {open('/proc/cpuinfo').read()} ".replace("\n", " ")
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not _cpu_has_fma(), reason="no FMA on this CPU (x86-64 /proc/cpuinfo)")
+def test_the_flags_are_what_makes_the_difference_zero(model):
+    """With FMA contraction allowed the C no longer rounds as CasADi does: the
+    difference becomes last-bit level (still within the tolerance), not zero."""
+    fused = binding.load(model, cflags=("-std=c99", "-O2", "-march=native", "-ffp-contract=fast"))
+    rep = verify.verify_loop(fused, "marc", duration=0.5)
+    assert rep.ok and 0 < rep.worst_rel <= 1e-12, verify.format_report(rep)
