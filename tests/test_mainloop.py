@@ -14,6 +14,7 @@ import scipy.signal
 from codegen import binding, cli, config, systems, verify
 from codegen.mainloop import DesignError, baselines, kalman, lq
 from codegen.models import suspension
+from conftest import quarter_car_by_hand
 
 K_PAPER = np.array([[7.074e4, -1.192e3, 4.876e3, 4.854e4]])
 L_PAPER = np.array([[0.115, 2.22, 0.267], [-8.36, 2.79, 29.6], [1.9, 4.55e-4, 0.59],
@@ -21,29 +22,13 @@ L_PAPER = np.array([[0.115, 2.22, 0.267], [-8.36, 2.79, 29.6], [1.9, 4.55e-4, 0.
 
 
 def by_hand(p):
-    """Eq. (1)-(3) written out from Table I, X = [x_r - x_w, x_w', x_w - x_c, x_c']."""
-    ms, mus, ks, cs, kus, cus = (p[k] for k in ("m_s", "m_us", "k_s", "c_s", "k_us", "c_us"))
-    A = np.array([[0, -1, 0, 0],
-                  [kus / mus, -(cs + cus) / mus, -ks / mus, cs / mus],
-                  [0, 1, 0, -1],
-                  [0, cs / ms, ks / ms, -cs / ms]])
-    B = np.array([[0], [-1 / mus], [0], [1 / ms]])
-    C = np.vstack([[0, 0, 1, 0], A[1], A[3]])
-    D = np.array([[0], [-1 / mus], [1 / ms]])
+    A, B, _, C, D = quarter_car_by_hand(p)
     return A, B, C, D
 
 
 @pytest.fixture(scope="module")
 def lin(cfg):
     return suspension.linear_matrices(cfg["suspension"])
-
-
-def test_linear_matrices_match_table_I_by_hand(cfg, lin):
-    A, B, C, D = by_hand(cfg["suspension"])
-    assert lin["A"][3, 2] == pytest.approx(17756 / 285)          # k_s / m_s
-    assert lin["A"][1, 0] == pytest.approx(190125 / 40.8)        # k_us / m_us
-    for name, M in (("A", A), ("B", B), ("C", C), ("D", D)):
-        np.testing.assert_allclose(lin[name], M, rtol=1e-14, atol=1e-14, err_msg=name)
 
 
 def test_published_gain_gives_a_stable_closed_loop(cfg):

@@ -6,26 +6,16 @@ import numpy as np
 import pytest
 
 from codegen.models import actuator, command_filter, projection, suspension
+from conftest import quarter_car_by_hand
 
 
 def test_linear_matrices_match_hand_derivation(cfg):
-    s = cfg["suspension"]
-    ms, mus, ks, cs, kus, cus = (s[k] for k in ("m_s", "m_us", "k_s", "c_s", "k_us", "c_us"))
-    # X = [x_r - x_w, x_w', x_w - x_c, x_c'], Eq. (1)-(3) written out by hand.
-    A = np.array([[0, -1, 0, 0],
-                  [kus / mus, -(cs + cus) / mus, -ks / mus, cs / mus],
-                  [0, 1, 0, -1],
-                  [0, cs / ms, ks / ms, -cs / ms]])
-    B = np.array([[0], [-1 / mus], [0], [1 / ms]])
-    G = np.array([[1], [cus / mus], [0], [0]])
-    C = np.array([[0, 0, 1, 0], A[1], A[3]])
-    D = np.array([[0], [-1 / mus], [1 / ms]])
-    m = suspension.linear_matrices(s)
-    np.testing.assert_allclose(m["A"], A, rtol=1e-14)
-    np.testing.assert_allclose(m["B"], B, rtol=1e-14)
-    np.testing.assert_allclose(m["G"], G, rtol=1e-14)
-    np.testing.assert_allclose(m["C"], C, rtol=1e-14)
-    np.testing.assert_allclose(m["D"], D, rtol=1e-14)
+    A, B, G, C, D = quarter_car_by_hand(cfg["suspension"])
+    m = suspension.linear_matrices(cfg["suspension"])
+    assert m["A"][3, 2] == pytest.approx(17756 / 285)          # k_s / m_s, Table I
+    assert m["A"][1, 0] == pytest.approx(190125 / 40.8)        # k_us / m_us
+    for name, M in (("A", A), ("B", B), ("G", G), ("C", C), ("D", D)):
+        np.testing.assert_allclose(m[name], M, rtol=1e-14, atol=1e-14, err_msg=name)
 
 
 def test_passive_quarter_car_modes_are_where_the_textbook_puts_them(cfg):
