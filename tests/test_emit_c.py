@@ -1,0 +1,69 @@
+"""The C printer against CasADi's own evaluation, operation by operation."""
+import ctypes
+import subprocess
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from codegen import emit_c
+
+
+def _ops():
+    x, y = ca.SX.sym("x"), ca.SX.sym("y")
+    exprs = [x + y, x - y, x * y, x / y, -x, ca.sqrt(ca.fabs(x)), x ** 2, 2 * x, 1 / x,
+             ca.exp(x), ca.log(ca.fabs(x) + 1), ca.sin(x), ca.cos(x), ca.tan(x), ca.tanh(x),
+             ca.sinh(x), ca.cosh(x), ca.atan(x), ca.asin(ca.tanh(x)), ca.acos(ca.tanh(y)),
+             ca.floor(x), ca.ceil(y), ca.fabs(y), ca.sign(x), ca.erf(x), ca.expm1(x),
+             ca.log1p(ca.fabs(y)), ca.fmin(x, y), ca.fmax(x, y), ca.atan2(x, y), ca.power(ca.fabs(x), y),
+             ca.fabs(x) ** 2.5, ca.fmod(x, y), ca.hypot(x, y), ca.copysign(x, y), x < y, x <= y,
+             x == y, x != y, ca.logic_not(x > 0), ca.logic_and(x > 0, y > 0), ca.logic_or(x > 0, y > 0),
+             ca.if_else(x > y, x * 3, y - 1), ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
+    return ca.Function("ops", [x, y], exprs), len(exprs)
+
+
+@pytest.fixture(scope="module")
+def compiled(tmp_path_factory):
+    f, n = _ops()
+    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)])
+    body = "\n    ".join(emit_c.declarations(e.n_work, real="double") + e.lines)
+    src = ("#include <math.h>\n"
+           f"void ops(const double *in, double *out)\n{{\n    {body}\n}}\n")
+    d = tmp_path_factory.mktemp("emit")
+    (d / "ops.c").write_text(src)
+    so = d / "ops.so"
+    subprocess.run(["gcc", "-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared", "-Wall",
+                    "-Wextra", "-Werror", str(d / "ops.c"), "-o", str(so), "-lm"], check=True)
+    lib = ctypes.CDLL(str(so))
+    lib.ops.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
+    return f, n, lib
+
+
+def test_every_operation_evaluates_as_casadi_does(compiled):
+    f, n, lib = compiled
+    rng = np.random.default_rng(5)
+    points = [(0.3, -1.7), (-2.5, 0.4), (1.0, 1.0), (0.0, 2.0), (-0.0, -3.0)]
+    points += [tuple(v) for v in rng.normal(0, 2, (200, 2))]
+    for x, y in points:
+        ref = np.array([float(v) for v in f(x, y)])
+        inp = (ctypes.c_double * 2)(x, y)
+        out = (ctypes.c_double * n)()
+        lib.ops(inp, out)
+        got = np.array(out[:])
+        same = (got == ref) | (np.isnan(got) & np.isnan(ref))
+        assert same.all(), [(i, got[i], ref[i]) for i in np.flatnonzero(~same)]
+
+
+def test_float_literals_round_trip_and_carry_the_suffix():
+    for v in (0.1, 1.0, -2.5e-7, 6894757.0, 1e30, 3.4028234663852886e38):
+        text = emit_c.literal(v, "float")
+        assert text.endswith("F") and np.float32(text[:-1]) == np.float32(v)
+    assert emit_c.literal(0.1, "double") == "0.1" and emit_c.literal(2.0, "double") == "2.0"
+    with pytest.raises(emit_c.EmitError):
+        emit_c.literal(float("inf"), "double")
+
+
+def test_unsupported_function_is_refused():
+    x = ca.MX.sym("x")
+    with pytest.raises(emit_c.EmitError, match="only SX"):
+        emit_c.emit(ca.Function("m", [x], [2 * x]), ["a"], ["b"])
