@@ -41,12 +41,6 @@ def test_sweep_of_linear_passive_model_matches_analytic_transfer_function(cfg):
         assert np.all(np.abs(d) < 360 * freqs * T + 0.5)
 
 
-def test_passive_damping_is_35_percent(cfg):
-    s = cfg["suspension"]
-    c = linear.passive_damping(s, 0.35)
-    assert c / (2 * math.sqrt(s["k_s"] * s["m_s"])) == pytest.approx(0.35)
-
-
 def _band_mean(f, P, lo, hi):
     m = (f >= lo) & (f <= hi)
     return float(np.mean(P[m]))

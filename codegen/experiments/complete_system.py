@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..mainloop import lq
 from . import linear, metrics, plots, signals
 from .rig import Rig, disturbance, noise
 
@@ -22,11 +23,8 @@ OUTPUTS = {"acc_c": "x_c'' / x_r' (dB, 1/s)", "tyre": "(x_r - x_w) / x_r' (dB, s
 
 
 def lq_gain(cfg):
-    try:
-        from ..mainloop import lq
-        return [float(k) for k in lq.design(cfg)["K"].ravel()]
-    except Exception:   # main-loop design not available: the published gains
-        return list(linear.PUBLISHED_K)
+    """The gain the generated main loops use ([mainloop] gain: published or computed)."""
+    return [float(k) for k in lq.design(cfg)["K"].ravel()]
 
 
 def settings(quick: bool) -> dict:
@@ -43,8 +41,9 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     f = s["freqs"]
     sus = cfg["suspension"]
     K = lq_gain(cfg)
-    pas = linear.passive(sus, 0.35)
-    ideal = linear.lq_ideal(sus, K, 10.0)
+    ml = cfg["mainloop"]
+    pas = linear.passive(sus, ml["zeta_passive"])
+    ideal = linear.lq_ideal(sus, K, ml["f_ideal"])
     G = {o: {"passive": np.abs(pas.frequency_response(f)[o]),
              "LQ-ideal": np.abs(ideal.frequency_response(f)[o])} for o in OUTPUTS}
     available = [n for n in SYSTEMS if rig.has(n)]

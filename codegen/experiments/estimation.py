@@ -72,7 +72,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
     exo = {"xr_dot": road, "d": disturbance(t)}
     mode = "LQ main loop (lq_marc, lq_arc) on the rig"
     if not full:
-        ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), 10.0)
+        ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), cfg["mainloop"]["f_ideal"])
         exo["F_d"] = ideal.simulate(road, T)["F"]
         mode = ("force loops alone (no lq_marc / lq_arc in the toolkit): F_d precomputed as the "
                 "LQ-ideal force on the same road")

@@ -34,6 +34,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
     s = settings(quick)
     T = rig.T
     x_max = rig.cfg["actuator"]["x_sp_max"]
+    f_ideal = rig.cfg["mainloop"]["f_ideal"]
 
     def exo_for(name, F_d, seed):
         n = len(F_d)
@@ -51,7 +52,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
 
     best = pd_force.search(run_pd, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
                            measure=s["search_measure"],
-                           ideal=lambda u: linear.first_order_response(u, T, 10.0))
+                           ideal=lambda u: linear.first_order_response(u, T, f_ideal))
     progress(f"  PD: kp = {best.kp:.3g} m/N, kd = {best.kd:.3g} m s/N (cost {best.cost:.3g} N)")
     pd_params = {"kp": best.kp, "kd": best.kd, "tau_d": best.tau_d}
 
@@ -74,7 +75,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
             measure_periods=s["measure_periods"], min_settle=s["min_settle"],
             min_measure=s["min_measure"], keep=TIME_PLOT_FREQS)
     f = s["freqs"]
-    ideal = linear.first_order(f, 10.0)
+    ideal = linear.first_order(f, f_ideal)
     G = {"ARC": sweeps["arc"].gain["F_m"], "PD": sweeps["pd_force"].gain["F_m"], "ideal 10 Hz": np.abs(ideal)}
     P = {"ARC": sweeps["arc"].phase["F_m"], "PD": sweeps["pd_force"].phase["F_m"],
          "ideal 10 Hz": np.degrees(np.angle(ideal))}

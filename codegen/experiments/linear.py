@@ -13,10 +13,9 @@ import numpy as np
 from scipy.linalg import expm
 from scipy.signal import lfilter
 
+from ..mainloop.baselines import passive_c_s
 from ..models import suspension
 
-# Published LQ gains (Section 3.1), F_a = -K X with X = [x_r - x_w, x_w', x_w - x_c, x_c'].
-PUBLISHED_K = (7.074e4, -1.192e3, 4.876e3, 4.854e4)
 OUTPUTS = ("acc_c", "tyre", "stroke", "F")
 
 
@@ -61,17 +60,12 @@ def _output_rows(A, B, G):
     return e, np.zeros((4, 1))
 
 
-def passive_damping(cfg_suspension, zeta: float) -> float:
-    """c_s giving the body mode the damping ratio zeta: c_s = 2 zeta sqrt(k_s m_s)."""
-    return 2 * zeta * math.sqrt(cfg_suspension["k_s"] * cfg_suspension["m_s"])
-
-
-def passive(cfg_suspension, zeta: float | None = 0.35) -> LinearSystem:
+def passive(cfg_suspension, zeta: float | None) -> LinearSystem:
     """The passive quarter car (F = 0); zeta: body damping ratio of Section 4.2 (35%),
     None for the rig's own c_s."""
     p = dict(cfg_suspension)
     if zeta is not None:
-        p["c_s"] = passive_damping(p, zeta)
+        p["c_s"] = passive_c_s(p, zeta)
     m = suspension.linear_matrices(p)
     A, G = m["A"], m["G"]
     C, E = _output_rows(A, m["B"], G)
@@ -79,7 +73,7 @@ def passive(cfg_suspension, zeta: float | None = 0.35) -> LinearSystem:
     return LinearSystem(f"passive (zeta={zeta})", A, G, C, E)
 
 
-def lq_ideal(cfg_suspension, K=PUBLISHED_K, bandwidth_hz: float = 10.0) -> LinearSystem:
+def lq_ideal(cfg_suspension, K, bandwidth_hz: float) -> LinearSystem:
     """The LQ main loop with an ideal first-order force loop of the given bandwidth:
     F' = wc (-K X - F), F acting on the suspension as in Eq. (1)-(2)."""
     m = suspension.linear_matrices(dict(cfg_suspension))
