@@ -134,6 +134,11 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
     return fns
 
 
+def _loop_context(model: Model, zero: str) -> list[dict]:
+    return [dict(name=L.name, doc=L.doc, exo=L.exo, plant=L.plant.name,
+                 controller=L.controller.name, lines=L.c_lines(zero)) for L in model.loops]
+
+
 def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]:
     """All generated files as {relative name: text}; pure, writes nothing."""
     sample_check.check(model.config, model.laws)   # refuses (ConfigError) or warns on T
@@ -148,8 +153,7 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
         for template, pattern in backend.block_files:
             files[pattern.format(name=b.name)] = render(template, **ctx)
     zero = emit_c.literal(0.0, prec)
-    loop_ctx = [dict(name=L.name, doc=L.doc, exo=L.exo, plant=L.plant.name,
-                     controller=L.controller.name, lines=L.c_lines(zero)) for L in model.loops]
+    loop_ctx = _loop_context(model, zero)
     includes = [f"{b.name}.h" for b in model.blocks]
     names = [c.name for c in model.controllers]
     example = model.block("marc" if "marc" in names else names[0])
@@ -169,9 +173,7 @@ def cdef(model: Model, backend: CBackend = CBackend()) -> str:
     parts = [f"typedef {backend.ctype} marc_real_t;"]
     for b in model.blocks:
         parts.append(render("block_decls.h.jinja", b=b, n=b.name, split=b is model.plant))
-    loop_ctx = [dict(name=L.name, doc=L.doc, exo=L.exo, plant=L.plant.name,
-                     controller=L.controller.name) for L in model.loops]
-    parts.append(render("sim_decls.h.jinja", loops=loop_ctx))
+    parts.append(render("sim_decls.h.jinja", loops=_loop_context(model, "0.0")))
     return "\n".join(parts)
 
 
