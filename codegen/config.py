@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import math
 import re
-import tomllib
+try:
+    import tomllib
+except ModuleNotFoundError:      # Python 3.10: the same parser from PyPI
+    import tomli as tomllib
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -68,9 +71,6 @@ class Config:
     def get(self, dotted: str) -> Any:
         section, key = dotted.split(".")
         return self.values[section][key]
-
-    def section(self, name: str) -> dict[str, Any]:
-        return dict(self.values[name])
 
 
 def _defaults_text() -> str:
