@@ -95,6 +95,9 @@ class Builder:
         self._inputs[name] = (Signal(name, unit, doc), sym)
         return sym
 
+    def names_of_inputs(self) -> list[str]:
+        return list(self._inputs)
+
     def guard(self, name: str, limit) -> None:
         """Declare |input| <= limit as the input's validity; NaN and inf fail it too."""
         if name not in self._inputs:

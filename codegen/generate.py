@@ -66,7 +66,7 @@ class Model:
     @property
     def laws(self) -> tuple[str, ...]:
         """The force laws (arc, marc) the model's controllers use."""
-        used = {c.name.rsplit("_", 1)[-1] for c in self.controllers}
+        used = {law for c in self.controllers for law in systems.LAWS if law in c.name.split("_")}
         return tuple(law for law in systems.LAWS if law in used)
 
     def block(self, name: str) -> Block:
@@ -78,7 +78,8 @@ class Model:
 
 def build_model(cfg: Config) -> Model:
     plant = systems.plant_block(cfg)
-    force = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS)
+    force = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS) + (
+        systems.force_loop_block(cfg, "marc", two_sensors=True),)
     full = tuple(systems.full_system_block(cfg, name) for name in systems.FULL_SYSTEMS)
     return Model(controllers=force + full, plant=plant,
                  loops=tuple(loops.force_loop(plant, c) for c in force)

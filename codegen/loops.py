@@ -35,6 +35,9 @@ FULL_EXO = (
     Signal("n_F", "N", "noise on the force measurement"),
     Signal("n_v", "m/s", "noise on the deflection-rate measurement"),
 )
+# ... and with two force sensors (MARC_pf): noise on the load cell too.
+FORCE_EXO_2 = FORCE_EXO + (Signal("n_Fm", "N", "noise on the load-cell force"),)
+
 FULL_STATE_EXO = (
     Signal("n_X1", "m", "noise on the tyre deflection fed to LQ"),
     Signal("n_X2", "m/s", "noise on the wheel velocity fed to LQ"),
@@ -84,14 +87,19 @@ class Loop:
 
 
 def force_loop(plant: Block, controller: Block) -> Loop:
-    """A force-loop controller on the rig: force command and road as inputs."""
+    """A force-loop controller on the rig: force command and road as inputs.
+
+    One force sensor: F is the load cell (F_m).  Two (the controller has an F_m
+    input): F is the fluid force F_a from the chamber pressures, F_m the load cell."""
+    two = "F_m" in controller.names("inputs")
+    forces = ((("F", (Term("plant", "F_a"), Term("exo", "n_F"))),
+               ("F_m", (Term("plant", "F_m"), Term("exo", "n_Fm")))) if two else
+              (("F", (Term("plant", "F_m"), Term("exo", "n_F"))),))
     return Loop(
         name=f"sim_{controller.name}",
         doc=f"{controller.name.upper()} force loop on the simulated rig",
-        plant=plant, controller=controller, exo=FORCE_EXO,
-        controller_inputs=(
-            ("F_d", (Term("exo", "F_d"),)),
-            ("F", (Term("plant", "F_m"), Term("exo", "n_F"))),
+        plant=plant, controller=controller, exo=FORCE_EXO_2 if two else FORCE_EXO,
+        controller_inputs=(("F_d", (Term("exo", "F_d"),)),) + forces + (
             ("v_rel", (Term("plant", "v_rel"), Term("exo", "n_v"))),
         ),
         plant_inputs=(

@@ -34,10 +34,14 @@ def _flag(value) -> float:
     return 1.0 if value else 0.0
 
 
-def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str, ca.SX]:
+def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -> dict[str, ca.SX]:
     """Add an ARC or MARC force loop to a builder; returns its signals by name.
 
-    F is the measured force (the load cell reads F_m = F_a + k_f v_rel on the rig).
+    F is the force the law acts on.  With one sensor it is the load cell's F_m =
+    F_a + k_f v_rel (F_m=None).  With two (MARC only), F is the fluid force (e.g.
+    A_p times the chamber pressure difference) and F_m the load cell, which only the
+    identifier's e_1 reads: then Eq. (19) and (21) hold as printed, with regressor
+    v_rel; with one sensor the friction regressor is zeta (models/marc.py).
     """
     if law not in LAWS:
         raise ValueError(f"unknown force law {law!r} (known: {', '.join(LAWS)})")
@@ -81,12 +85,17 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str
               "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13)"),
               "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
               "P2": b.state("P2", P2_0, cfg.units[law]["P2_0"], "covariance of k_f_hat, Eq. (23)")}
-        psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
-        # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0; psi = -v_rel, so zeta = 0.
+        # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
         Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
-        psi_now = ca.if_else(started > 0.5, psi, -v_rel)
-        zeta = v_rel + psi_now
-        e1 = marc.prediction_error(c["z1"], st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta)
+        if F_m is None:
+            psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
+            psi_now = ca.if_else(started > 0.5, psi, -v_rel)     # zeta(t0) = 0
+            zeta = v_rel + psi_now
+            z1_id = c["z1"]
+        else:
+            zeta = v_rel                                         # Eq. (19), (21) as printed
+            z1_id = F_m - F_df
+        e1 = marc.prediction_error(z1_id, st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta)
         new = marc.update(p, st, e1, zeta, p["adapt"])
         Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
         w1 = c["a"] + c["b"] * u_applied
@@ -94,7 +103,8 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel) -> dict[str
             b.next(name, new[name])
         b.next("Omega", marc.filter_step(Az, p["T"], st["Omega"], w1))
         b.next("Omega_0", marc.filter_step(Az, p["T"], Omega_0, w1 * theta_pi))
-        b.next("psi", marc.friction_filter_step(Az, p["T"], psi_now, v_rel))
+        if F_m is None:
+            b.next("psi", marc.friction_filter_step(Az, p["T"], psi_now, v_rel))
         sig |= {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"], "zeta": zeta}
     sig["i_sv"] = x_sp / p["K_sv"]
     return sig
@@ -123,18 +133,32 @@ def add_limits(b: Builder, cfg: Config, names) -> dict[str, ca.SX]:
                          {n: "largest plausible |measurement|; beyond it, a fault" for n in names})
 
 
-def force_loop_block(cfg: Config, law: str) -> Block:
-    b = Builder(law, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)")
+TWO_SENSOR_SUFFIX = "_pf"    # marc_pf: the law on the pressure (fluid) force, e_1 on the load cell
+
+
+def force_loop_block(cfg: Config, law: str, two_sensors: bool = False) -> Block:
+    """ARC or MARC force loop.  two_sensors (MARC): the law acts on the fluid force F
+    (A_p times the chamber pressure difference) and the identifier's e_1 on the load
+    cell's F_m, the arrangement in which Eq. (19)-(23) hold as printed."""
+    if two_sensors and law != "marc":
+        raise ValueError("two force sensors only change the MARC identifier")
+    name = law + (TWO_SENSOR_SUFFIX if two_sensors else "")
+    b = Builder(name, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)"
+                + (", two force sensors (fluid force for the law, load cell for e_1)" if two_sensors else ""))
     F_d = b.input("F_d", "N", "desired force from the main loop")
-    F = b.input("F", "N", "measured actuator force (load cell)")
+    if two_sensors:
+        F = b.input("F", "N", "fluid force A_p (P_u - P_l) from the chamber pressures")
+        F_m = b.input("F_m", "N", "load-cell force F_a + k_f v_rel (identifier only)")
+    else:
+        F = b.input("F", "N", "measured actuator force (load cell)")
+        F_m = None
     v_rel = b.input("v_rel", "m/s", "suspension deflection rate x_w' - x_c'")
     lim = add_limits(b, cfg, ("F_max", "v_max"))
-    sig = add_force_loop(b, cfg, law, F_d, F, v_rel)
-    for name, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ()):
-        b.output(name, sig[name], unit, doc)
-    b.guard("F_d", lim["F_max"])
-    b.guard("F", lim["F_max"])
-    b.guard("v_rel", lim["v_max"])
+    sig = add_force_loop(b, cfg, law, F_d, F, v_rel, F_m=F_m)
+    for out, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ()):
+        b.output(out, sig[out], unit, doc)
+    for inp in b.names_of_inputs():
+        b.guard(inp, lim["v_max"] if inp == "v_rel" else lim["F_max"])
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
     return b.build()

@@ -33,6 +33,7 @@ def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.n
         "xr_dot": 0.08 * np.sin(2 * np.pi * 1.5 * t) + 0.03 * np.sin(2 * np.pi * 11 * t),
         "d": 50 * np.sin(2 * np.pi * 3 * t),
         "n_F": 5.0 * rng.standard_normal(n),
+        "n_Fm": 5.0 * rng.standard_normal(n),
         "n_v": 1e-3 * rng.standard_normal(n),
         # full systems: noise on the stroke, the accelerations and the full state
         "n_stroke": 1e-4 * rng.standard_normal(n),

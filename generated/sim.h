@@ -10,6 +10,7 @@
 #include "marc_real.h"
 #include "arc.h"
 #include "marc.h"
+#include "marc_pf.h"
 #include "lq_arc.h"
 #include "lq_marc.h"
 #include "lq_pd.h"
@@ -66,6 +67,29 @@ typedef struct {
 void sim_marc_run(const plant_params_t *pp, plant_state_t *px,
     const marc_params_t *cp, marc_state_t *cx,
     const sim_marc_exo_t *exo, sim_marc_log_t *log, size_t count);
+/* MARC_PF force loop on the simulated rig */
+typedef struct {
+    marc_real_t F_d; /* [N] force command */
+    marc_real_t xr_dot; /* [m/s] road velocity */
+    marc_real_t d; /* [N/s] disturbance on F_a' */
+    marc_real_t n_F; /* [N] noise on the force measurement */
+    marc_real_t n_v; /* [m/s] noise on the deflection-rate measurement */
+    marc_real_t n_Fm; /* [N] noise on the load-cell force */
+} sim_marc_pf_exo_t;
+
+/* One row of the record: the plant's and the controller's states at the start of
+   the step, the plant's outputs, and the controller's outputs. */
+typedef struct {
+    plant_state_t x;
+    marc_pf_state_t xc;
+    plant_outputs_t plant;
+    marc_pf_outputs_t ctrl;
+} sim_marc_pf_log_t;
+
+/* Closed loop over count samples: exo[k] drives step k, log[k] records it. */
+void sim_marc_pf_run(const plant_params_t *pp, plant_state_t *px,
+    const marc_pf_params_t *cp, marc_pf_state_t *cx,
+    const sim_marc_pf_exo_t *exo, sim_marc_pf_log_t *log, size_t count);
 /* LQ-ARC full system on the simulated quarter car */
 typedef struct {
     marc_real_t xr_dot; /* [m/s] road velocity (road displacement is implied: the rig's state holds the tyre deflection x_r - x_w) */

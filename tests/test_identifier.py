@@ -44,3 +44,25 @@ def test_marc_converges_to_the_true_parameter(ext, theta_hat0):
 def test_marc_moves_toward_the_truth_with_the_default_eps(ext, theta_hat0):
     th = _estimate(ext, theta_hat0, eps_scale=1.0)
     assert abs(th[-1] - THETA_TRUE) < 0.8 * abs(theta_hat0 - THETA_TRUE)
+
+
+def test_two_sensor_marc_identifies_the_rig_friction(ext):
+    """With the law on the fluid force and e_1 on the load cell (marc_pf), Eq. (19)-(23)
+    hold as printed: k_f_hat converges to the rig's k_f, valve lag and noise included."""
+    sim = binding.ClosedLoop(ext, "marc_pf")
+    sim.reset()
+    T = sim.controller.params["T"]
+    n = int(20.0 / T)
+    rng = np.random.default_rng(2)
+    a = np.exp(-2 * np.pi * 10 * T)
+    E = np.zeros((n, len(sim.exo_names)))
+    col = sim.exo_names.index
+    E[:, col("F_d")] = lfilter([1 - a], [1, -a], rng.standard_normal(n)) * 3000
+    E[:, col("xr_dot")] = lfilter([1 - a], [1, -a], rng.standard_normal(n)) * 0.8
+    for name, std in (("n_F", 5.0), ("n_Fm", 5.0), ("n_v", 1e-3)):
+        E[:, col(name)] = std * rng.standard_normal(n)
+    log = sim.run(E)
+    k_f = sim.plant.params["k_f"]
+    k_f_hat = log[:, sim.log_names.index("ctrl.k_f_hat")]
+    assert k_f_hat[0] == sim.controller.params["k_f_hat0"] != k_f
+    assert abs(k_f_hat[-1] - k_f) < 0.05 * k_f

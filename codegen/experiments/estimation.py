@@ -76,6 +76,10 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
         exo["F_d"] = ideal.simulate(road, T)["F"]
         mode = ("force loops alone (no lq_marc / lq_arc in the toolkit): F_d precomputed as the "
                 "LQ-ideal force on the same road")
+    # Force-loop-only runs (the two-sensor MARC has no main-loop variant) get F_d as the
+    # LQ-ideal force on the same road; the LQ loops ignore it.
+    exo.setdefault("F_d", linear.lq_ideal(cfg["suspension"], lq_gain(cfg),
+                                          cfg["mainloop"]["f_ideal"]).simulate(road, T)["F"])
     marc_p = {"theta_hat0": 0.5 * theta_1}
     runs = {
         "MARC": (names["MARC"], marc_p),
@@ -104,9 +108,18 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
         # diagnostic: MARC on an ideal rig (no valve lag, no friction), no noise, road x 0.1
         "MARC ideal rig": (names["MARC"], marc_p),
     }
+    if rig.has("marc_pf"):
+        # two force sensors: the law on the fluid force, e_1 on the load cell, where
+        # Eq. (19)-(23) hold as printed (force loop alone, F_d = LQ-ideal force)
+        runs |= {"MARC two sensors": ("marc_pf", marc_p),
+                 "MARC two sensors, no valve lag": ("marc_pf", marc_p),
+                 "MARC two sensors, eps in kN^2/s, no valve lag": ("marc_pf", marc_p | {
+                     "eps11": 1e6 * cfg["marc"]["eps11"], "eps12": 1e6 * cfg["marc"]["eps12"]})}
     plant_over = {"MARC no valve lag": {"valve_lag": 0.0},
                   "MARC eps in kN^2/s, no valve lag": {"valve_lag": 0.0},
-                  "MARC k_f_hat = k_f, no valve lag": {"valve_lag": 0.0}}
+                  "MARC k_f_hat = k_f, no valve lag": {"valve_lag": 0.0},
+                  "MARC two sensors, no valve lag": {"valve_lag": 0.0},
+                  "MARC two sensors, eps in kN^2/s, no valve lag": {"valve_lag": 0.0}}
     plant_diag = {"MARC ideal rig": {"valve_lag": 0.0, "k_f": 0.0}}
     if quick:
         runs = {k: v for k, v in runs.items() if k in ("MARC", "ARC")}
