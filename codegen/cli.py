@@ -64,6 +64,16 @@ def cmd_replay(args) -> int:
     return 0
 
 
+def cmd_fmu(args) -> int:
+    from . import fmu
+    if args.controller is None and not args.rig:
+        raise config.ConfigError("--controller: give a controller NAME, or --rig for the simulated rig")
+    out = fmu.build_fmu(_load_config(args), args.controller, rig=args.rig, precision=args.precision,
+                        out=Path(args.out) if args.out else None)
+    print(f"wrote the FMI 2.0 co-simulation FMU {out} (sources + linux64 binary)")
+    return 0
+
+
 def cmd_sample_study(args) -> int:
     from . import sample_study
     if args.readme:
@@ -140,6 +150,14 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--input", required=True, metavar="LOG.csv")
     r.add_argument("--output", required=True, metavar="OUT.csv")
     r.set_defaults(func=cmd_replay)
+
+    f = with_config(sub.add_parser("fmu", help="an FMI 2.0 co-simulation FMU of a generated controller "
+                                               "(or, --rig, of the simulated rig)"))
+    f.add_argument("--controller", metavar="NAME", help="arc, marc, marc_pf or a full system")
+    f.add_argument("--rig", action="store_true", help="the simulated rig instead of a controller")
+    f.add_argument("--precision", default="double", metavar="double|float")
+    f.add_argument("--out", metavar="FILE.fmu", help="output file (default: NAME.fmu)")
+    f.set_defaults(func=cmd_fmu)
 
     s = with_config(sub.add_parser("sample-study", help="ARC tracking on the rig against the sample period"))
     s.add_argument("--readme", metavar="FILE", help="also replace the marked sample-period section of FILE")

@@ -1,0 +1,387 @@
+"""marc-codegen fmu: the generated C as an FMI 2.0 co-simulation FMU, checked with FMPy."""
+import csv
+import zipfile
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+from fmpy.fmi2 import fmi2Error as FMI2_ERROR  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+from codegen import cli, fmu, generate, verify  # noqa: E402
+from codegen.binding import ClosedLoop, Controller  # noqa: E402
+
+from conftest import ROOT  # noqa: E402
+
+N = 400          # samples per run: 80 ms at the default T
+
+
+@pytest.fixture(scope="module")
+def files(model):
+    return generate.render_files(model)
+
+
+@pytest.fixture(scope="module")
+def built(model, files, tmp_path_factory):
+    """Each FMU built once per module, on first use: {block name: path}."""
+    out, cache = tmp_path_factory.mktemp("fmus"), {}
+
+    def get(name):
+        if name not in cache:
+            b = model.plant if name == "plant" else model.block(name)
+            cache[name] = fmu.write_fmu(fmu.package(model, b, generated=files), out / f"{name}.fmu")
+        return cache[name]
+    return get
+
+
+_UNZIPPED = {}
+
+
+class Slave:
+    """One FMU instance driven through FMPy's FMI 2.0 API, variables by name.  Instances
+    of one FMU share its unzipped folder, hence one loaded shared library per process."""
+
+    def __init__(self, path, name="instance"):
+        self.md = fmpy.read_model_description(str(path), validate=True)
+        if str(path) not in _UNZIPPED:
+            _UNZIPPED[str(path)] = fmpy.extract(str(path))
+        self.dir = _UNZIPPED[str(path)]
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                           modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.s.instantiate()
+        self.start()
+
+    def start(self, params=None):
+        self.s.setupExperiment(startTime=0.0)
+        self.s.enterInitializationMode()
+        if params:
+            self.set(params)
+        self.s.exitInitializationMode()
+        self.t = 0.0
+
+    def names(self, causality):
+        return [v.name for v in self.md.modelVariables if v.causality == causality]
+
+    def set(self, values: dict):
+        self.s.setReal([self.vr[k] for k in values], [float(v) for v in values.values()])
+
+    def get(self, names):
+        return np.array(self.s.getReal([self.vr[n] for n in names]))
+
+    def step(self, h):
+        self.s.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.t += h
+
+    def run(self, U, inputs, T):
+        """Per row: set the inputs, read the outputs (and the state at the point), one step."""
+        outs, locs = self.names("output"), self.names("local")
+        Y, X = [], []
+        for row in U:
+            self.set(dict(zip(inputs, row)))
+            Y.append(self.get(outs))
+            X.append(self.get(locs))
+            self.step(T)
+        return np.array(Y), np.array(X)
+
+    def close(self):
+        self.s.terminate()
+        self.s.freeInstance()
+
+
+def controller_log(ext, name, n=N):
+    """A recorded rig log: the controller's inputs over a closed-loop run of the generated C
+    (rig outputs plus the scenario's sensor noise, summed as the loop sums them)."""
+    loop = ext.model.loop(name)
+    T = loop.controller.defaults()["T"]
+    E = verify.scenario(loop, T, duration=n * T)
+    log = ClosedLoop(ext, name).run(E)
+    col = {c: log[:, i] for i, c in enumerate(loop.log_names())}
+    exo = {s.name: E[:, i] for i, s in enumerate(loop.exo)}
+    U = np.zeros((E.shape[0], len(loop.controller.inputs)))
+    for j, (dst, terms) in enumerate(loop.controller_inputs):
+        assert loop.controller.names("inputs")[j] == dst
+        for t in terms:
+            U[:, j] += exo[t.name] if t.source == "exo" else col[f"plant.{t.name}"]
+    return U, T
+
+
+def _write_csv(path, header, rows):
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        w.writerows([[repr(float(v)) for v in r] for r in rows])
+
+
+# --- the package ------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["arc", "marc", "marc_pf", "lqg_marc", "plant"])
+def test_model_description_is_valid_and_carries_the_block(built, model, name):
+    path = built(name)
+    assert validate_fmu(str(path)) == []
+    md = fmpy.read_model_description(str(path), validate=True)
+    b = model.plant if name == "plant" else model.block(name)
+    cs = md.coSimulation
+    assert md.fmiVersion == "2.0" and cs.modelIdentifier == name
+    assert cs.canHandleVariableCommunicationStepSize is False
+    assert cs.canGetAndSetFMUstate is True
+    assert float(md.defaultExperiment.stepSize) == b.defaults()["T"]
+    by = {v.name: v for v in md.modelVariables}
+    for group, causality, prefix in (("params", "parameter", ""), ("inputs", "input", ""),
+                                     ("outputs", "output", ""), ("state", "local", "x.")):
+        for s in getattr(b, group):
+            v = by[prefix + s.name]
+            assert v.causality == causality
+            assert (v.unit or "-") == s.unit, (s.name, v.unit, s.unit)
+            if s.doc:
+                assert v.description == s.doc
+    assert by["T"].variability == "fixed"
+    if name != "plant":
+        assert by["fault"].causality == "output"
+    with zipfile.ZipFile(path) as z:
+        names = z.namelist()
+        assert f"binaries/linux64/{name}.so" in names
+        # Source FMU: the generated files unchanged, and listed in <SourceFiles>.
+        for f in (f"{name}.c", f"{name}.h", "marc_real.h"):
+            assert z.read(f"sources/{f}").decode() == (ROOT / "generated" / f).read_text()
+        xml = z.read("modelDescription.xml").decode()
+    for f in (f"{name}.c", "fmi2_wrapper.c"):
+        assert f'<File name="{f}"/>' in xml
+
+
+def test_tunable_where_the_step_reads_it(built):
+    md = fmpy.read_model_description(str(built("marc")), validate=True)
+    by = {v.name: v for v in md.modelVariables}
+    assert by["c1"].variability == "tunable"          # read by every step
+    assert by["theta_hat0"].variability == "fixed"    # only sets the initial state
+    # the spool command reads the measurements directly; nothing reads the future
+    deps = {md.modelVariables[u.variable.valueReference].name: {d.name for d in u.dependencies}
+            for u in md.outputs}
+    assert deps["x_sp"] == {"F_d", "F", "v_rel"}
+
+
+# --- bit for bit against the generated C ----------------------------------------------
+
+@pytest.mark.parametrize("name", ["arc", "marc", "marc_pf", "lq_arc", "lq_marc", "lq_pd",
+                                  "lqg_arc", "lqg_marc", "lqg_pd"])
+def test_outputs_over_a_log_equal_replay_bit_for_bit(built, ext, tmp_path, name):
+    U, T = controller_log(ext, name)
+    inputs = ext.model.block(name).names("inputs")
+    log, out = tmp_path / "log.csv", tmp_path / "out.csv"
+    _write_csv(log, ["t"] + inputs, [[k * T, *u] for k, u in enumerate(U)])
+    assert cli.main(["replay", "--controller", name, "--input", str(log), "--output", str(out)]) == 0
+    rows = list(csv.reader(out.open()))
+    ref = np.array(rows[1:], dtype=float)[:, 1:]
+    s = Slave(built(name))
+    assert s.names("output") == rows[0][1:]
+    Y, _ = s.run(np.array(list(csv.reader(log.open()))[1:], dtype=float)[:, 1:], inputs, T)
+    s.close()
+    assert Y.shape == ref.shape
+    bad = np.argwhere(Y != ref)
+    assert bad.size == 0, f"first difference at row, column {bad[0]}"
+    assert np.ptp(ref[:, 0]) > 0          # the command moves: not a trivial comparison
+
+
+def test_fmpy_simulate_fmu_runs_the_state_of_the_generated_c(built, ext):
+    """FMPy's own co-simulation loop (simulate_fmu) with the log as input signal: the
+    controller state it records at t_k is the generated C's state after k steps."""
+    name = "marc"
+    U, T = controller_log(ext, name, n=200)
+    b = ext.model.block(name)
+    signals = np.array([(k * T, *u) for k, u in enumerate(U)],
+                       dtype=[("time", np.float64)] + [(n, np.float64) for n in b.names("inputs")])
+    locs = [f"x.{n}" for n in b.names("state")]
+    res = fmpy.simulate_fmu(str(built(name)), start_time=0.0, stop_time=(len(U) - 1) * T,
+                            output_interval=T, input=signals, output=locs)
+    c, ref = Controller(ext, name), []
+    for u in U:
+        ref.append([c.state[n] for n in b.names("state")])
+        c.step(u)
+    got = np.column_stack([res[n] for n in locs])
+    assert got.shape == (len(U), len(locs))
+    assert np.array_equal(got, np.array(ref)[:len(got)])
+
+
+def test_two_fmus_closed_loop_equals_the_generated_c_closed_loop(built, ext):
+    """A small master: rig FMU and controller FMU, per sample: rig outputs (from its state
+    and the road), the controller on them, the spool command back, both step."""
+    name = "marc"
+    loop = ext.model.loop(name)
+    T = loop.controller.defaults()["T"]
+    E = verify.scenario(loop, T, duration=N * T)
+    ref = ClosedLoop(ext, name).run(E)
+    rig, ctl = Slave(built("plant"), "rig"), Slave(built(name), "controller")
+    exo_names = [s.name for s in loop.exo]
+    py, cy = rig.names("output"), ctl.names("output")
+    rows = []
+    for e in E:
+        exo = dict(zip(exo_names, e))
+        rig.set({dst: exo[t.name] for dst, t in loop.plant_inputs if t.source == "exo"})
+        xp, xc = rig.get(rig.names("local")), ctl.get(ctl.names("local"))
+        yp = dict(zip(py, rig.get(py)))
+        cu = {}
+        for dst, terms in loop.controller_inputs:
+            acc = None
+            for t in terms:
+                v = exo[t.name] if t.source == "exo" else yp[t.name]
+                acc = v if acc is None else acc + v
+            cu[dst] = acc
+        ctl.set(cu)
+        yc = dict(zip(cy, ctl.get(cy)))
+        rig.set({dst: yc[t.name] for dst, t in loop.plant_inputs if t.source == "ctrl"})
+        rows.append(np.concatenate([xp, xc, [yp[n] for n in py], [yc[n] for n in cy]]))
+        rig.step(T)
+        ctl.step(T)
+    rig.close()
+    ctl.close()
+    got = np.array(rows)
+    assert got.shape == ref.shape
+    bad = np.argwhere(got != ref)
+    assert bad.size == 0, f"first difference: {loop.log_names()[bad[0][1]]} at step {bad[0][0]}"
+
+
+# --- the FMI contract ----------------------------------------------------------------
+
+def test_a_step_that_is_not_a_whole_multiple_of_T_is_refused(built, ext, capsys):
+    T = ext.model.block("arc").defaults()["T"]
+    s = Slave(built("arc"))
+    for h in (1.5 * T, 0.5 * T, 0.0, -T):
+        with pytest.raises(Exception) as err:
+            s.s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+        assert getattr(err.value, "status", None) == FMI2_ERROR
+    assert "whole multiple" in capsys.readouterr().out
+    assert s.get(["x.x_f", "x.started"]).tolist() == [0.0, 0.0]    # nothing stepped
+    s.close()
+
+
+def test_a_multiple_of_T_runs_that_many_steps(built, ext):
+    U, T = controller_log(ext, "marc", n=60)
+    a, b = Slave(built("marc"), "a"), Slave(built("marc"), "b")
+    inputs = ext.model.block("marc").names("inputs")
+    locs = a.names("local")
+    for k in range(0, 60, 3):
+        u = dict(zip(inputs, U[k]))
+        a.set(u)
+        a.step(3 * T)
+        b.set(u)
+        for _ in range(3):
+            b.step(T)
+        assert np.array_equal(a.get(locs), b.get(locs))
+    assert a.get(["x.started"])[0] == 1.0
+    a.close()
+    b.close()
+
+
+def test_reset_gives_the_same_run_again(built, ext):
+    U, T = controller_log(ext, "marc", n=80)
+    inputs = ext.model.block("marc").names("inputs")
+    s = Slave(built("marc"))
+    c1 = s.get(["c1"])[0]
+    Y1, X1 = s.run(U, inputs, T)
+    s.set({"c1": 2 * c1})                    # tunable: allowed while stepping
+    s.s.reset()
+    assert s.get(["c1"])[0] == c1           # back to the configured value
+    s.start()
+    Y2, X2 = s.run(U, inputs, T)
+    assert np.array_equal(Y1, Y2) and np.array_equal(X1, X2)
+    s.close()
+
+
+def test_two_instances_side_by_side_do_not_share_state(built, ext):
+    U, T = controller_log(ext, "marc", n=100)
+    inputs = ext.model.block("marc").names("inputs")
+    a, b = Slave(built("marc"), "a"), Slave(built("marc"), "b")
+    outs = a.names("output")
+    Ya, Yb = [], []
+    for u in U:                              # interleaved: a on the log, b on it scaled
+        a.set(dict(zip(inputs, u)))
+        b.set(dict(zip(inputs, 0.5 * u)))
+        Ya.append(a.get(outs))
+        Yb.append(b.get(outs))
+        a.step(T)
+        b.step(T)
+    a.close()
+    b.close()
+    for Y, scale in ((Ya, 1.0), (Yb, 0.5)):
+        alone = Controller(ext, "marc").run(scale * U)
+        assert np.array_equal(np.array(Y), alone)
+
+
+def test_get_set_state_rolls_back_to_an_identical_continuation(built, ext):
+    U, T = controller_log(ext, "lqg_marc", n=120)
+    inputs = ext.model.block("lqg_marc").names("inputs")
+    s = Slave(built("lqg_marc"))
+    s.run(U[:60], inputs, T)
+    saved, t = s.s.getFMUstate(), s.t
+    Y1, X1 = s.run(U[60:], inputs, T)
+    s.s.setFMUstate(saved)
+    s.t = t
+    Y2, X2 = s.run(U[60:], inputs, T)
+    # and through the serialised form, into another instance
+    blob = s.s.serializeFMUstate(saved)
+    s.s.freeFMUstate(saved)
+    other = Slave(built("lqg_marc"), "other")
+    other.s.setFMUstate(other.s.deSerializeFMUstate(blob))
+    other.t = t
+    Y3, X3 = other.run(U[60:], inputs, T)
+    s.close()
+    other.close()
+    assert np.array_equal(Y1, Y2) and np.array_equal(X1, X2)
+    assert np.array_equal(Y1, Y3) and np.array_equal(X1, X3)
+    assert np.ptp(X1[:, 0]) > 0 or np.ptp(Y1[:, 0]) > 0
+
+
+def test_what_may_be_set_when(built, ext, capsys):
+    T = ext.model.block("marc").defaults()["T"]
+    s = Slave(built("marc"))
+    for values in ({"T": 2 * T}, {"theta_hat0": 0.7}, {"x.theta_hat": 1.0}, {"x_sp": 0.0}):
+        with pytest.raises(Exception) as err:
+            s.set(values)
+        assert getattr(err.value, "status", None) == FMI2_ERROR, values
+    log = capsys.readouterr().out
+    assert "sample period" in log and "fixed parameter" in log
+    s.set({"c1": 120.0})                     # tunable, while stepping
+    s.s.reset()
+    s.start(params={"theta_hat0": 0.7})     # fixed: before the end of initialization
+    assert s.get(["x.theta_hat", "theta_hat"]).tolist() == [0.7, 0.7]
+    s.close()
+
+
+# --- the command line ------------------------------------------------------------------
+
+def test_cli_writes_an_fmu_of_the_rig(tmp_path):
+    out = tmp_path / "rig.fmu"
+    assert cli.main(["fmu", "--rig", "--out", str(out)]) == 0
+    assert validate_fmu(str(out)) == []
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rig.fmu"]
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--controller", "nope"], "--controller: unknown controller 'nope'"),
+    (["--controller", "marc", "--precision", "half"], "--precision: must be one of double, float"),
+    (["--controller", "marc", "--config", "BAD"], "sample.T"),
+    (["--controller", "marc", "--rig"], "--rig"),
+    ([], "--controller"),
+])
+def test_cli_bad_requests_one_line_exit_2_nothing_written(tmp_path, capsys, args, needle):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[sample]\nT = -1.0\n")
+    out = tmp_path / "x.fmu"
+    args = [str(bad) if a == "BAD" else a for a in args]
+    assert cli.main(["fmu", *args, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("marc-codegen: error: ") and needle in err and "\n" not in err, err
+    assert len(err) <= 300
+    assert list(tmp_path.iterdir()) == [bad]
+
+
+def test_a_failed_build_leaves_the_old_fmu_and_no_debris(model, files, tmp_path, monkeypatch):
+    out = tmp_path / "marc.fmu"
+    out.write_bytes(b"old")
+    monkeypatch.setenv("CC", "false")        # the compiler fails
+    with pytest.raises(RuntimeError):
+        fmu.write_fmu(fmu.package(model, model.block("marc"), generated=files), out)
+    assert out.read_bytes() == b"old"
+    assert [p.name for p in tmp_path.iterdir()] == ["marc.fmu"]
