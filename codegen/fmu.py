@@ -99,12 +99,15 @@ def variables(b: Block, precision: str = "double") -> list[Variable]:
     P, X, U = b.names("params"), b.names("state"), b.names("inputs")
     step_reads = set(_depends_all(b.step, 0, len(P)))
     # Start values are the values the C holds: float precision, the float nearest.
-    start = (lambda v: repr(float(v))) if precision == "double" else (
+    start_of = (lambda v: repr(float(v))) if precision == "double" else (
         lambda v: repr(float(np.float32(v))))
     out: list[Variable] = []
 
     def add(group, sig, causality, variability, start=None, depends_on=()):
         doc = sig.doc or (comments.get(sig.name, [""])[0] if group == "params" else "")
+        balanced = sig.unit.count("(") == sig.unit.count(")")
+        if not sig.doc and balanced and doc.startswith(sig.unit + " "):   # the unit, then the text
+            doc = doc[len(sig.unit):].strip()
         out.append(Variable(len(out), sig.name, group, causality, variability, start,
                             None if sig.unit in ("-", "") else sig.unit, doc, tuple(depends_on)))
 
@@ -112,7 +115,7 @@ def variables(b: Block, precision: str = "double") -> list[Variable]:
         # A parameter the step reads takes effect at the next step: tunable.  One only
         # the reset reads (initial values) is fixed: it acts through the initial state.
         tunable = i in step_reads and s.name not in FIXED_FOREVER
-        add("params", s, "parameter", "tunable" if tunable else "fixed", start(s.default))
+        add("params", s, "parameter", "tunable" if tunable else "fixed", start_of(s.default))
     for s in b.inputs:
         add("inputs", s, "input", "continuous", "0.0")
     first_input = len(P) + 1

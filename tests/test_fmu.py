@@ -385,3 +385,103 @@ def test_a_failed_build_leaves_the_old_fmu_and_no_debris(model, files, tmp_path,
         fmu.write_fmu(fmu.package(model, model.block("marc"), generated=files), out)
     assert out.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["marc.fmu"]
+
+
+# --- precision, memory, the source FMU ----------------------------------------------
+
+def test_float_fmu_equals_the_float_generated_c(model, tmp_path, ext):
+    from codegen import binding
+    fext = binding.load(model, generate.CBackend(precision="float"))
+    path = fmu.build_fmu(model.config, "arc", precision="float", out=tmp_path / "arc_f.fmu")
+    assert validate_fmu(str(path)) == []
+    U, T = controller_log(ext, "arc", n=200)
+    s = Slave(path)
+    Y, _ = s.run(U, model.block("arc").names("inputs"), float(np.float32(T)))
+    s.close()
+    ref = Controller(fext, "arc").run(U)            # float32 C, widened exactly to double
+    assert np.array_equal(Y, ref.astype(np.float64))
+    assert not np.array_equal(Y, Controller(ext, "arc").run(U))    # it is single precision
+
+
+def test_memory_only_from_the_host_and_none_in_a_step(built, ext):
+    """Count the host's allocateMemory calls: the instance at instantiation, one block per
+    saved state, nothing in any step."""
+    from ctypes import byref
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage)
+    calls = {"alloc": 0, "free": 0}
+
+    def alloc(n, size):
+        calls["alloc"] += 1
+        return calloc(n, size)
+
+    def release(p):
+        calls["free"] += 1 if p else 0
+        free(p)
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(alloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(release)
+    path = built("lqg_marc")
+    md = fmpy.read_model_description(str(path))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=fmpy.extract(str(path)), modelIdentifier="lqg_marc")
+    s.instantiate(callbacks=cb)
+    after_instantiate = calls["alloc"]
+    assert after_instantiate >= 1
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    U, T = controller_log(ext, "lqg_marc", n=50)
+    vrs = [v.valueReference for v in md.modelVariables if v.causality == "input"]
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+    for k, u in enumerate(U):
+        s.setReal(vrs, list(u))
+        s.getReal(outs)
+        s.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
+    assert calls["alloc"] == after_instantiate
+    state = s.getFMUstate()
+    assert calls["alloc"] == after_instantiate + 1
+    s.freeFMUstate(state)
+    s.terminate()
+    s.fmi2FreeInstance(s.component)
+    assert calls["free"] == calls["alloc"]
+    s.freeLibrary()
+    with zipfile.ZipFile(path) as z:
+        for n in z.namelist():
+            if n.startswith("sources/") and not n.startswith("sources/fmi2Function"):
+                text = z.read(n).decode()
+                assert "malloc" not in text and "calloc" not in text, n
+
+
+def test_the_source_fmu_builds_from_its_source_file_list(built, ext, tmp_path):
+    """What an importing tool does with a source FMU: compile the files <SourceFiles> lists
+    (with its own default flags), load that binary, and get the shipped binary's results."""
+    import subprocess
+    path = built("marc")
+    md = fmpy.read_model_description(str(path))
+    (build,) = md.buildConfigurations        # FMPy's reading of <SourceFiles>
+    assert build.modelIdentifier == "marc"
+    listed = [f for fs in build.sourceFileSets for f in fs.sourceFiles]
+    unz = tmp_path / "unz"
+    with zipfile.ZipFile(path) as z:
+        z.extractall(unz)
+    (unz / "binaries" / "linux64" / "marc.so").unlink()
+    src = unz / "sources"
+    subprocess.run(["cc", "-shared", "-fPIC", "-I", str(src), *[str(src / f) for f in listed],
+                    "-o", str(unz / "binaries" / "linux64" / "marc.so"), "-lm"], check=True)
+    rebuilt = tmp_path / "marc_rebuilt.fmu"
+    with zipfile.ZipFile(rebuilt, "w") as z:
+        for p in sorted(unz.rglob("*")):
+            if p.is_file():
+                z.write(p, p.relative_to(unz).as_posix())
+    U, T = controller_log(ext, "marc", n=100)
+    inputs = ext.model.block("marc").names("inputs")
+    a, b = Slave(path, "shipped"), Slave(rebuilt, "rebuilt")
+    Ya, Xa = a.run(U, inputs, T)
+    Yb, Xb = b.run(U, inputs, T)
+    a.close()
+    b.close()
+    assert listed == ["fmi2_wrapper.c", "marc.c"]
+    assert np.array_equal(Ya, Yb) and np.array_equal(Xa, Xb)
