@@ -38,7 +38,7 @@ FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 WRAPPER = "fmi2_wrapper.c"
 PLATFORM = "linux64"
 # Strict warnings on the wrapper and the generated C; any warning fails the build.
-WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Werror")
+WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wdouble-promotion", "-Wshadow", "-Werror")
 # The sample period fixes the discretisation the code was generated for (observer
 # and filter matrices are computed from it at generation time): not settable.
 FIXED_FOREVER = ("T",)
@@ -93,6 +93,13 @@ def _depends(f: ca.Function, n_before: int, n_inputs: int, out_index: int) -> li
     return [i for i in range(n_inputs) if ca.depends_on(expr, args[n_before + i])]
 
 
+def _depends_all(f: ca.Function, first: int, count: int) -> list[int]:
+    """Which of f's inputs first..first+count-1 any output of f reads."""
+    args = f.sx_in()
+    outs = ca.vertcat(*f.call(args))
+    return [i for i in range(count) if ca.depends_on(outs, args[first + i])]
+
+
 def variables(b: Block, precision: str = "double") -> list[Variable]:
     """The FMU's variables: parameters, inputs, outputs (the fault word among them), state."""
     comments = _config_comments()
@@ -125,13 +132,6 @@ def variables(b: Block, precision: str = "double") -> list[Variable]:
     for s in b.state:
         add("state", s, "local", "discrete")
     return out
-
-
-def _depends_all(f: ca.Function, first: int, count: int) -> list[int]:
-    """Which of f's inputs first..first+count-1 any output of f reads."""
-    args = f.sx_in()
-    outs = ca.vertcat(*f.call(args))
-    return [i for i in range(count) if ca.depends_on(outs, args[first + i])]
 
 
 def _attr(text: str) -> str:
@@ -189,7 +189,8 @@ def package(model: Model, b: Block, precision: str = "double",
     vs = variables(b, precision)
     rig = b is model.plant
     command = "marc-codegen fmu " + ("--rig" if rig else f"--controller {b.name}") + (
-        f" --precision {precision}" if precision != "double" else "")
+        f" --precision {precision}" if precision != "double" else "") + (
+        "" if model.config.source == "defaults" else f" --config {Path(model.config.source).name}")
     guid = _guid({**src, "command": command})   # the generated C decides the GUID
     src[WRAPPER] = render(f"{WRAPPER}.jinja", n=b.name, vars=vs, guid=guid, command=command,
                           version=__version__)
@@ -247,6 +248,8 @@ def build_fmu(cfg: Config, controller: str | None = None, *, rig: bool = False,
 
     Refuses (ConfigError) an unknown controller or precision before anything is written."""
     _check_precision(precision)
+    if out is not None and (Path(out).suffix != ".fmu" or Path(out).is_dir()):
+        raise ConfigError(f"--out: must name a file ending in .fmu, got {str(out)!r}")
     model = build_model(cfg)
     pkg = package(model, select(model, controller, rig), precision)   # everything that can be refused
     return write_fmu(pkg, Path(out) if out is not None else Path(f"{pkg.block.name}.fmu"))

@@ -364,13 +364,16 @@ def test_cli_writes_an_fmu_of_the_rig(tmp_path):
     (["--controller", "marc", "--config", "BAD"], "sample.T"),
     (["--controller", "marc", "--rig"], "--rig"),
     ([], "--controller"),
+    (["--controller", "marc", "--out", "OUTDIR"], "--out: must name a file ending in .fmu"),
 ])
 def test_cli_bad_requests_one_line_exit_2_nothing_written(tmp_path, capsys, args, needle):
     bad = tmp_path / "bad.toml"
     bad.write_text("[sample]\nT = -1.0\n")
     out = tmp_path / "x.fmu"
-    args = [str(bad) if a == "BAD" else a for a in args]
-    assert cli.main(["fmu", *args, "--out", str(out)]) == 2
+    args = [str(bad) if a == "BAD" else str(tmp_path) if a == "OUTDIR" else a for a in args]
+    if "--out" not in args:
+        args += ["--out", str(out)]
+    assert cli.main(["fmu", *args]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("marc-codegen: error: ") and needle in err and "\n" not in err, err
     assert len(err) <= 300
@@ -485,3 +488,8 @@ def test_the_source_fmu_builds_from_its_source_file_list(built, ext, tmp_path):
     b.close()
     assert listed == ["fmi2_wrapper.c", "marc.c"]
     assert np.array_equal(Ya, Yb) and np.array_equal(Xa, Xb)
+
+
+def test_the_fmu_is_deterministic(built, model, files, tmp_path):
+    again = fmu.write_fmu(fmu.package(model, model.block("arc"), generated=files), tmp_path / "arc.fmu")
+    assert again.read_bytes() == built("arc").read_bytes()
