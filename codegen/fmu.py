@@ -38,7 +38,7 @@ FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 WRAPPER = "fmi2_wrapper.c"
 PLATFORM = "linux64"
 # Strict warnings on the wrapper and the generated C; any warning fails the build.
-WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wdouble-promotion", "-Wshadow", "-Werror")
+WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wdouble-promotion", "-Wshadow", "-Wcast-qual", "-Werror")
 # The sample period fixes the discretisation the code was generated for (observer
 # and filter matrices are computed from it at generation time): not settable.
 FIXED_FOREVER = ("T",)

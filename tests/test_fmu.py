@@ -493,3 +493,123 @@ def test_the_source_fmu_builds_from_its_source_file_list(built, ext, tmp_path):
 def test_the_fmu_is_deterministic(built, model, files, tmp_path):
     again = fmu.write_fmu(fmu.package(model, model.block("arc"), generated=files), tmp_path / "arc.fmu")
     assert again.read_bytes() == built("arc").read_bytes()
+
+
+HOST_C = r"""
+/* A C host of the FMU's sources, under ASan + UBSan: every call the wrapper has. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "fmi2Functions.h"
+
+static int allocated;
+static void *alloc(size_t n, size_t size) { ++allocated; return calloc(n, size); }
+static void release(void *p) { if (p != NULL) { --allocated; } free(p); }
+static void logger(fmi2ComponentEnvironment e, fmi2String name, fmi2Status s, fmi2String cat,
+                   fmi2String msg, ...)
+{
+    va_list ap;
+    (void)e; (void)s; (void)cat;
+    printf("[%s] ", name);
+    va_start(ap, msg);
+    vprintf(msg, ap);
+    va_end(ap);
+    printf("\n");
+}
+
+#define CHECK(x) do { if (!(x)) { printf("FAILED: %s (line %d)\n", #x, __LINE__); return 1; } } while (0)
+
+int main(int argc, char **argv)
+{
+    fmi2CallbackFunctions cb = { logger, alloc, release, NULL, NULL };
+    fmi2Component a, b;
+    fmi2FMUstate st = NULL, st2 = NULL;
+    fmi2ValueReference in[3], out, loc;
+    fmi2Real u[3] = { 500.0, 480.0, 0.01 }, y1, y2, T = atof(argv[2]);
+    size_t size, k;
+    fmi2Byte *bytes;
+    (void)argc;
+    for (k = 0; k < 3; ++k) { in[k] = (fmi2ValueReference)atoi(argv[3 + k]); }
+    out = (fmi2ValueReference)atoi(argv[6]);
+    loc = (fmi2ValueReference)atoi(argv[7]);
+    CHECK(fmi2Instantiate("x", fmi2CoSimulation, "wrong", "", &cb, 0, 0) == NULL);
+    CHECK(fmi2Instantiate("x", fmi2ModelExchange, argv[1], "", &cb, 0, 0) == NULL);
+    a = fmi2Instantiate("a", fmi2CoSimulation, argv[1], "", &cb, 0, 0);
+    b = fmi2Instantiate("b", fmi2CoSimulation, argv[1], "", &cb, 0, 1);
+    CHECK(a != NULL && b != NULL);
+    CHECK(fmi2DoStep(a, 0.0, T, fmi2True) == fmi2Error);         /* not initialised */
+    CHECK(fmi2SetupExperiment(a, 0, 0.0, 0.0, 0, 0.0) == fmi2OK);
+    CHECK(fmi2EnterInitializationMode(a) == fmi2OK && fmi2ExitInitializationMode(a) == fmi2OK);
+    CHECK(fmi2EnterInitializationMode(b) == fmi2OK && fmi2ExitInitializationMode(b) == fmi2OK);
+    CHECK(fmi2GetReal(a, &in[0], 1, &y1) == fmi2OK);
+    CHECK(fmi2GetReal(a, (fmi2ValueReference[]){ 100000U }, 1, &y1) == fmi2Error);
+    CHECK(fmi2SetReal(a, &out, 1, &y1) == fmi2Error);
+    CHECK(fmi2GetInteger(a, NULL, 0, NULL) == fmi2OK);
+    CHECK(fmi2GetBoolean(a, in, 1, (fmi2Boolean[1]){ 0 }) == fmi2Error);
+    for (k = 0; k < 200; ++k) {
+        CHECK(fmi2SetReal(a, in, 3, u) == fmi2OK && fmi2SetReal(b, in, 3, u) == fmi2OK);
+        CHECK(fmi2DoStep(a, (double)k * T, T, fmi2True) == fmi2OK);
+        CHECK(fmi2DoStep(b, (double)k * T, T, fmi2True) == fmi2OK);
+        if (k == 100) { CHECK(fmi2GetFMUstate(a, &st) == fmi2OK); }
+    }
+    CHECK(fmi2DoStep(a, 200.0 * T, 1.5 * T, fmi2True) == fmi2Error);
+    CHECK(fmi2GetReal(a, &out, 1, &y1) == fmi2OK && fmi2GetReal(b, &out, 1, &y2) == fmi2OK);
+    CHECK(y1 == y2);
+    CHECK(fmi2SerializedFMUstateSize(a, st, &size) == fmi2OK);
+    bytes = malloc(size);
+    CHECK(fmi2SerializeFMUstate(a, st, bytes, size) == fmi2OK);
+    CHECK(fmi2DeSerializeFMUstate(b, bytes, size - 1U, &st2) == fmi2Error);
+    CHECK(fmi2DeSerializeFMUstate(b, bytes, size, &st2) == fmi2OK);
+    CHECK(fmi2SetFMUstate(b, st2) == fmi2OK);
+    CHECK(fmi2SetFMUstate(a, st) == fmi2OK);
+    for (k = 101; k < 200; ++k) {
+        CHECK(fmi2SetReal(b, in, 3, u) == fmi2OK);
+        CHECK(fmi2DoStep(b, (double)k * T, T, fmi2True) == fmi2OK);
+    }
+    CHECK(fmi2GetReal(b, &loc, 1, &y2) == fmi2OK);
+    CHECK(fmi2DoStep(a, 101.0 * T, 99.0 * T, fmi2True) == fmi2OK);   /* 99 steps at once */
+    CHECK(fmi2GetReal(a, &loc, 1, &y1) == fmi2OK);
+    CHECK(y1 == y2);
+    free(bytes);
+    CHECK(fmi2FreeFMUstate(a, &st) == fmi2OK && st == NULL);
+    CHECK(fmi2FreeFMUstate(b, &st2) == fmi2OK);
+    CHECK(fmi2Terminate(a) == fmi2OK && fmi2SetReal(a, in, 1, u) == fmi2Error);
+    CHECK(fmi2Reset(a) == fmi2OK);
+    fmi2FreeInstance(a);
+    fmi2FreeInstance(b);
+    CHECK(allocated == 0);
+    printf("host OK\n");
+    return 0;
+}
+"""
+
+
+def test_a_c_host_under_address_and_undefined_behaviour_sanitizers(built, tmp_path):
+    """Every wrapper call from C, compiled with ASan + UBSan: no invalid access, no leak,
+    and the host's allocations balance."""
+    import shutil
+    import subprocess
+    cc = shutil.which("gcc") or shutil.which("clang")
+    if cc is None:
+        pytest.skip("no C compiler")
+    path = built("marc")
+    md = fmpy.read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    with zipfile.ZipFile(path) as z:
+        z.extractall(tmp_path / "fmu")
+    src = tmp_path / "fmu" / "sources"
+    (tmp_path / "host.c").write_text(HOST_C)
+    exe = tmp_path / "host"
+    build = subprocess.run([cc, "-std=c99", "-O1", "-g", "-fsanitize=address,undefined",
+                            "-fno-sanitize-recover=all", "-I", str(src), str(tmp_path / "host.c"),
+                            str(src / "fmi2_wrapper.c"), str(src / "marc.c"), "-o", str(exe), "-lm"],
+                           capture_output=True, text=True)
+    if build.returncode != 0 and "sanitize" in build.stderr:
+        pytest.skip(f"no sanitizer runtime: {build.stderr.splitlines()[-1]}")
+    assert build.returncode == 0, build.stderr
+    run = subprocess.run([str(exe), md.guid, repr(float(md.defaultExperiment.stepSize)),
+                          *(str(vr[n]) for n in ("F_d", "F", "v_rel")), str(vr["x_sp"]),
+                          str(vr["x.theta_hat"])], capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0 and "host OK" in run.stdout, run.stdout + run.stderr
+    assert "whole multiple" in run.stdout, run.stdout
