@@ -204,10 +204,12 @@ def test_fmpy_simulate_fmu_runs_the_state_of_the_generated_c(built, ext):
     assert np.array_equal(got, np.array(ref)[:len(got)])
 
 
-def test_two_fmus_closed_loop_equals_the_generated_c_closed_loop(built, ext):
+@pytest.mark.parametrize("name", ["arc", "marc", "marc_pf", "lq_arc", "lq_marc", "lq_pd",
+                                  "lqg_arc", "lqg_marc", "lqg_pd"])
+def test_two_fmus_closed_loop_equals_the_generated_c_closed_loop(built, ext, name):
     """A small master: rig FMU and controller FMU, per sample: rig outputs (from its state
-    and the road), the controller on them, the spool command back, both step."""
-    name = "marc"
+    and the road), the controller on them (plus the scenario's sensor noise), the spool
+    command back, both step."""
     loop = ext.model.loop(name)
     T = loop.controller.defaults()["T"]
     E = verify.scenario(loop, T, duration=N * T)
@@ -409,7 +411,6 @@ def test_float_fmu_equals_the_float_generated_c(model, tmp_path, ext):
 def test_memory_only_from_the_host_and_none_in_a_step(built, ext):
     """Count the host's allocateMemory calls: the instance at instantiation, one block per
     saved state, nothing in any step."""
-    from ctypes import byref
     from fmpy import calloc, free
     from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                            fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage)
