@@ -102,7 +102,12 @@ def cmd_design(args) -> int:
 
 
 def cmd_experiments(args) -> int:
-    from .experiments.runner import run_all   # matplotlib only when asked for
+    try:
+        import matplotlib  # noqa: F401  (an optional extra: say so in one line)
+    except ImportError:
+        raise config.ConfigError("experiments: the figures need matplotlib, which is not "
+                                 "installed: pip install 'marc-codegen[plots]'") from None
+    from .experiments.runner import run_all
     if args.readme:
         readme.check(Path(args.readme), "experiments")
     run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
@@ -113,8 +118,17 @@ def cmd_experiments(args) -> int:
     return 0
 
 
+def _version() -> str:
+    import platform
+    import casadi
+    from . import __version__
+    return (f"marc-codegen {__version__} (CasADi {casadi.__version__}, "
+            f"Python {platform.python_version()})")
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
+    ap.add_argument("--version", action="version", version=_version())
     sub = ap.add_subparsers(dest="command", required=True)
 
     def with_config(p):

@@ -83,7 +83,7 @@ def test_closed_loop_tracks_and_stays_finite(ext):
 
 
 def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
-    """The README's claim for kappa: Appendix A.2's robust gain, uncapped, is unstable
+    """The claim for kappa (docs/gaps.md): Appendix A.2's robust gain, uncapped, is unstable
     at the default sample period; capped (default kappa) the loop tracks."""
     def run(kappa):
         sim = binding.ClosedLoop(ext, "marc")

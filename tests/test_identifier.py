@@ -4,7 +4,7 @@ Ideal rig (no valve lag, no friction, no noise), a true bulk modulus 30 % above
 the nominal one (theta_1 = 1.3), a rich force command; the estimate must approach
 1.3 from below and from above.  With Appendix A.2's eps read in N^2/s (the
 default) the robust gain keeps the regressor Omega small and convergence is slow;
-read in kN^2/s it converges within the minute (README, "Gaps in the paper").
+read in kN^2/s it converges within the minute (docs/gaps.md).
 """
 import numpy as np
 import pytest

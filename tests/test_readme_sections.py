@@ -26,3 +26,35 @@ def test_report_tables_keeps_headings_and_tables():
            "| run | x |\n|---|---|\n| r | 1 |\n\n## 2. Other\nno table\n")
     assert readme.report_tables(rep) == ("### 1. Force loop\n\n| paper | reproduced |\n|---|---|\n| a | b |"
                                          "\n\n| run | x |\n|---|---|\n| r | 1 |")
+
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", ["sample-study", "experiments", "bench"])
+def test_measured_tables_live_in_docs_results_with_their_markers(name):
+    readme.check(ROOT / "docs" / "results.md", name)      # raises MarkerError if broken
+
+
+def test_the_readme_worked_example_is_a_valid_configuration(tmp_path):
+    """The README's own-rig example must load as it is printed (a stale key fails here)."""
+    import re
+    from codegen import config
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```toml\n(.*?)```", text, flags=re.S)
+    assert len(blocks) == 1
+    f = tmp_path / "my_rig.toml"
+    f.write_text(blocks[0], encoding="utf-8")
+    cfg = config.load(f)
+    assert cfg["suspension"]["m_s"] == 410.0 and cfg["sample"]["T"] == 1.0e-4
+    assert cfg["mainloop"]["gain"] == "computed"
+    assert cfg["suspension"]["m_us"] == config.load()["suspension"]["m_us"]   # inherited
+
+
+def test_version_names_the_package_version(capsys):
+    import re
+    declared = re.search(r'^version = "([^"]+)"', (ROOT / "pyproject.toml").read_text(), re.M).group(1)
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["--version"])
+    assert exc.value.code == 0
+    assert capsys.readouterr().out.startswith(f"marc-codegen {declared} ")

@@ -1,4 +1,4 @@
-"""The sample-period study behind the README's choice of T."""
+"""The sample-period study behind the choice of T (docs/results.md)."""
 import numpy as np
 import pytest
 

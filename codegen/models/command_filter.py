@@ -1,4 +1,4 @@
-"""Command filter, Eq. (18), with unit DC gain (see README, "Gaps in the paper").
+"""Command filter, Eq. (18), with unit DC gain (see docs/gaps.md).
 
 x' = a_f (F_d - x), F_df = x, dF_df = a_f (F_d - x): F_df / F_d = a_f / (s + a_f).
 Discretised exactly for a command held over the sample period (zero-order hold).

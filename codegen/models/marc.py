@@ -12,7 +12,7 @@ not k_f v_rel, as Eq. (19) prints, but k_f zeta with
 realised without differentiating as zeta = v_rel + psi, psi' = A_z (v_rel + psi).
 Eq. (19) is the special case of a law acting on the fluid force alone; with the
 regressor v_rel of the printed (21) the estimate converges to the wrong value in
-simulation (README, "Gaps in the paper").  So:
+simulation (docs/gaps.md).  So:
     e_1 = z1 - Omega theta_hat + Omega_0 - k_f_hat zeta,
     k_f_hat' = gamma_2 (P_2 + p_2) zeta e_1,   P_2' = -P_2^2 zeta^2.
 With gamma_1 = 1, p_1 = 0, gamma_2 = 0 and k_f_hat(t0) = 0 the modified form is
