@@ -17,7 +17,10 @@ counts        callgrind instructions per step on the host (inclusive cost of
               .text size, stack usage, CPU load at the configured sample rate.
 
 Results go to OUT/bench.json and OUT/bench.md.  A tool that is missing makes
-its section "skipped" with the reason; nothing is left out silently.
+its section "skipped" with the reason (the tool and its Debian package);
+nothing is left out silently.  The harness sources (bench/*.c) and the
+bare-metal runtime (bench/target) are package data (codegen.harness), so a
+plain `pip install .` runs every section.
 """
 from __future__ import annotations
 
@@ -31,21 +34,21 @@ import subprocess
 import sys
 import tempfile
 import time
+from importlib import resources
 from pathlib import Path
 
 import casadi as ca
 import numpy as np
 
-from . import __version__, binding, config, generate, simulate, verify
+from . import __version__, baremetal, binding, config, generate, simulate, toolchain, verify
+from .render import render
 
-REPO = Path(__file__).resolve().parents[1]
-BENCH_DIR = REPO / "bench"
-TARGET_DIR = BENCH_DIR / "target"
+# bench/ and bench/target/ of the source tree, installed as codegen.harness(.target).
+BENCH_DIR = Path(str(resources.files("codegen.harness")))
 
 # The C harness is compiled exactly as the cffi binding is.
-HOST_CFLAGS = list(binding.CFLAGS)
-# Cortex-M4F flags are the bench/target Makefile's (it adds -ffunction-sections etc.).
-M4_FLAGS = "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2"
+HOST_CFLAGS = list(toolchain.HOST)
+M4_FLAGS = toolchain.join(toolchain.M4F)
 M4_CLOCK_HZ = 168e6
 # Cycles per instruction assumed to turn instruction counts into CPU load.
 # Most Cortex-M4 integer and single-precision FPU instructions issue in one
@@ -198,7 +201,7 @@ def host_c_timing(exe: Path, inputs: Path, rows: int, passes: int) -> dict:
 
 def callgrind_count(exe: Path, name: str, inputs: Path, rows: int, work: Path) -> dict:
     if shutil.which("valgrind") is None:
-        return _skip("valgrind not found")
+        return _skip(toolchain.missing_tool("valgrind"))
     out = work / f"callgrind.{name}.out"
     # LD_BIND_NOW: resolve libm symbols at start-up, so the first call of each
     # libm function does not count the dynamic linker's lazy binding.
@@ -274,7 +277,7 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
 
     # CasADi's JIT of the same functions (shell compiler, gcc -O2).
     if shutil.which("gcc") is None:
-        res["casadi_jit_call"] = res["casadi_jit_mapaccum"] = _skip("gcc not found (CasADi JIT)")
+        res["casadi_jit_call"] = res["casadi_jit_mapaccum"] = _skip(toolchain.missing_tool("gcc"))
         return res
     cwd = os.getcwd()
     os.chdir(work)   # the shell compiler writes its temporaries to the cwd
@@ -327,22 +330,12 @@ def closed_loop(ext, name: str, n: int) -> dict:
 # --------------------------------------------------------------------------------
 # Cortex-M4F under QEMU
 def _m4_tools() -> str | None:
-    if not (BENCH_DIR / "m4_step.c").is_file() or not (TARGET_DIR / "Makefile").is_file():
-        return f"{BENCH_DIR} not found (the benchmark runs from a source checkout)"
-    for tool in ("make", "arm-none-eabi-gcc", "arm-none-eabi-size", "arm-none-eabi-nm",
-                 "qemu-system-arm", "gcc"):
-        if shutil.which(tool) is None:
-            return f"{tool} not found"
-    return None
+    return baremetal.missing()
 
 
 def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
              work: Path) -> dict:
-    sys.path.insert(0, str(TARGET_DIR))
-    try:
-        from run_count import count_instructions
-    finally:
-        sys.path.pop(0)
+    from .harness.target.run_count import count_instructions
     gen = work / "gen_float"
     gen.mkdir(parents=True, exist_ok=True)
     for f, text in files_f.items():
@@ -350,19 +343,13 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
     inc = work / f"m4_{name}"
     inc.mkdir(parents=True, exist_ok=True)
     rows = U.shape[0]
-    vals = ",\n".join(", ".join(repr(float(np.float32(v))) + "f" for v in row) for row in U)
-    (inc / "bench_inputs.h").write_text(
-        "/* written by codegen/bench.py: closed-loop record of the controller inputs */\n"
-        f"#define BENCH_ROWS {rows}\n"
-        f"static const marc_real_t bench_input_data[{rows} * {U.shape[1]}] = {{\n{vals}\n}};\n")
-    app = f"m4_{name}_{os.getpid()}"
+    (inc / "bench_inputs.h").write_text(render(
+        "bench_inputs.h.jinja", rows=rows, cols=U.shape[1],
+        values=[[repr(float(np.float32(v))) + "f" for v in row] for row in U]), encoding="utf-8")
+    app = f"m4_{name}"
     build = work / "m4_build"
-    mk = ["make", "-s", "-C", str(TARGET_DIR), f"BUILD_DIR={build}"]
-    _run(mk + ["plugin"])
-    _run(mk + [f"APP_NAME={app}", f"APP_SRCS={gen / (name + '.c')} {BENCH_DIR / 'm4_step.c'}",
-               f"APP_CFLAGS=-I{gen} -I{inc} -DCTRL={name} -fstack-usage", f"{app}.elf"])
-    elf = work / f"m4_{name}.elf"
-    shutil.move(str(TARGET_DIR / f"{app}.elf"), elf)
+    elf = baremetal.elf(app, [gen / f"{name}.c", BENCH_DIR / "m4_step.c"],
+                        [f"-I{gen}", f"-I{inc}", f"-DCTRL={name}", "-fstack-usage"], build)
     obj = build / app / f"{name}.o"
     # .text of the controller object, and which helper calls it makes
     size_out = _run(["arm-none-eabi-size", "-A", str(obj)]).stdout
@@ -375,7 +362,7 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
         parts = line.split("\t")
         if len(parts) >= 3:
             stack[parts[0].split(":")[-1]] = {"bytes": int(parts[1]), "kind": parts[2]}
-    r = count_instructions(str(elf), str(TARGET_DIR / "libinsncount.so"), n_windows_expected=rows,
+    r = count_instructions(str(elf), str(baremetal.plugin(build)), n_windows_expected=rows,
                            per_window=True, timeout=300)
     if r["returncode"] != 0:
         raise RuntimeError(f"{elf.name} exited with {r['returncode']}: {r['stdout']}")
@@ -385,7 +372,7 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
     def load(insns, cpi):
         return insns * cpi / (M4_CLOCK_HZ * T)
     return {
-        "steps": rows, "flags": M4_FLAGS + " (bench/target Makefile, newlib-nano, -fstack-usage)",
+        "steps": rows, "flags": M4_FLAGS + " (bench/target Makefile, newlib-nano, -g -fstack-usage)",
         "insns_per_step_mean": float(per.mean()), "insns_per_step_median": float(np.median(per)),
         "insns_per_step_min": float(per.min()), "insns_per_step_max": worst,
         "insns_total": int(r["insns"]),
@@ -430,7 +417,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
     ext = binding.load(model, files=files_d)
     have_gcc = shutil.which("gcc") is not None
     no_harness = (None if (BENCH_DIR / "host_step.c").is_file() else
-                  f"{BENCH_DIR / 'host_step.c'} not found (run from a source checkout)")
+                  f"{BENCH_DIR / 'host_step.c'} not found (a broken install: reinstall marc-codegen)")
     m4_missing = _m4_tools()
     result = {"command": "marc-codegen bench" + (" --quick" if quick else ""),
               "quick": bool(quick), "sizes": sz, "machine": machine_info(),
@@ -454,7 +441,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
                 else:
                     r["c_harness"] = _section(host_c_timing, exe, inputs, sz["rows"], sz["passes"])
             else:
-                r["c_harness"] = _skip("gcc not found")
+                r["c_harness"] = _skip(toolchain.missing_tool("gcc"))
             r.update(_section(python_timings, ext, name, U, sz["py_steps"], work))
             ch = r.get("c_harness", {})
             if "checksum" in ch:   # the harness must compute what the binding computes

@@ -21,12 +21,13 @@ from pathlib import Path
 import cffi
 import numpy as np
 
+from . import toolchain
 from .block import Block
 from .generate import CBackend, Model, build_model, cdef, render_files
 
 # No FMA contraction and no fast-math: each C statement rounds as CasADi's
 # evaluator does, which is what makes the C-vs-CasADi check bit-exact.
-CFLAGS = ("-std=c99", "-O2", "-ffp-contract=off", "-fno-fast-math")
+CFLAGS = toolchain.HOST
 
 
 def cache_dir() -> Path:

@@ -29,9 +29,13 @@ def _verify_all(ext: binding.Extension, tables: bool = True) -> bool:
 
 
 def cmd_build(args) -> int:
-    cfg = _load_config(args)
+    if args.prefix is not None:
+        config.check_prefix(args.prefix, "--prefix")
+        cfg = config.load(args.config, overrides={"codegen": {"prefix": args.prefix}})
+    else:
+        cfg = _load_config(args)
     t0 = time.perf_counter()
-    model = generate.build_model(cfg)
+    model = generate.with_prefix(generate.build_model(cfg), cfg["codegen"]["prefix"])
     backend = generate.CBackend(precision=args.precision)
     files = generate.render_files(model, backend)
     written = generate.write_atomic(files, Path(args.out))
@@ -91,7 +95,21 @@ def cmd_bench(args) -> int:
               if isinstance(v, dict) and "error" in v]
     if errors:
         print(f"marc-codegen: bench: failed sections: {', '.join(errors)}", file=sys.stderr)
-    return 1 if errors else 0
+    # A section a missing tool kept from running: one line per reason (it names the tool
+    # and its Debian package), and the run does not pass as complete.
+    skipped: dict[str, list[str]] = {}
+    for c, r in res["controllers"].items():
+        for k, v in r.items():
+            if isinstance(v, dict) and "skipped" in v:
+                skipped.setdefault(f"{k}: {v['skipped']}", []).append(c)
+    for reason, where in skipped.items():
+        print(f"marc-codegen: bench: skipped {reason} ({len(where)} controllers)", file=sys.stderr)
+    return 1 if errors or skipped else 0
+
+
+def cmd_pil(args) -> int:
+    from . import pil
+    return pil.command(args, _load_config(args))
 
 
 def cmd_design(args) -> int:
@@ -124,6 +142,8 @@ def parser() -> argparse.ArgumentParser:
     b = with_config(sub.add_parser("build", help="generate C, compile it, verify it in closed loop"))
     b.add_argument("--out", default="generated", metavar="DIR", help="output folder (default: generated)")
     b.add_argument("--precision", choices=("double", "float"), default="double")
+    b.add_argument("--prefix", metavar="ID", help="prepend ID to every generated C name and block "
+                   "file (overrides [codegen] prefix; a C identifier, e.g. acme_)")
     b.set_defaults(func=cmd_build)
 
     v = with_config(sub.add_parser("verify", help="closed-loop check of the generated C against CasADi"))
@@ -152,6 +172,11 @@ def parser() -> argparse.ArgumentParser:
     be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
     be.add_argument("--readme", metavar="FILE", help="also replace the marked benchmark section of FILE")
     be.set_defaults(func=cmd_bench)
+    pl = with_config(sub.add_parser("pil", help="processor-in-the-loop: the float controller on an emulated "
+                                                "Cortex-M4F (QEMU) against the host float build, in ULP"))
+    from . import pil as _pil
+    _pil.add_arguments(pl)
+    pl.set_defaults(func=cmd_pil)
     x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
                                                        "figures, JSON, Markdown report"))
     x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")

@@ -7,6 +7,7 @@ knowledge of the configuration in the code.
 """
 from __future__ import annotations
 
+import json
 import math
 import re
 try:
@@ -54,7 +55,11 @@ CHOICES = {
     "mainloop.observer": ("published", "computed"),
 }
 
-_UNIT = re.compile(r"^\s*(\w+)\s*=\s*[^#]*#\s*(\S+)")
+# key = value  # UNIT  description.  A unit is one word, except that brackets may
+# hold spaces: "m^5/(N s)", "1/(N^2 s)", "[X]^2/s".
+_UNIT = re.compile(r"^\s*(\w+)\s*=\s*[^#]*#\s*((?:[^\s(\[]|\([^)]*\)|\[[^\]]*\])+)\s*(.*?)\s*$")
+# The C identifier rule of [codegen] prefix (C99 6.4.2; empty: no prefix).
+C_IDENTIFIER = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)?$")
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,7 @@ class Config:
     values: Mapping[str, Mapping[str, Any]]
     units: Mapping[str, Mapping[str, str]]
     source: str
+    docs: Mapping[str, Mapping[str, str]]   # the description beside each key in defaults.toml
 
     def __getitem__(self, section: str) -> Mapping[str, Any]:
         return self.values[section]
@@ -77,19 +83,22 @@ def _defaults_text() -> str:
     return resources.files("codegen").joinpath(DEFAULTS_RESOURCE).read_text(encoding="utf-8")
 
 
-def _units(text: str) -> dict[str, dict[str, str]]:
+def _annotations(text: str) -> tuple[dict[str, dict[str, str]], dict[str, dict[str, str]]]:
+    """({section: {key: unit}}, {section: {key: description}}) from the comments."""
     units: dict[str, dict[str, str]] = {}
+    docs: dict[str, dict[str, str]] = {}
     section = ""
     for line in text.splitlines():
         head = re.match(r"^\[(\w+)\]", line)
         if head:
             section = head.group(1)
-            units[section] = {}
+            units[section], docs[section] = {}, {}
             continue
         m = _UNIT.match(line)
         if m and section:
             units[section][m.group(1)] = m.group(2)
-    return units
+            docs[section][m.group(1)] = m.group(3)
+    return units, docs
 
 
 def _check_type(key: str, default: Any, value: Any) -> Any:
@@ -138,6 +147,7 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
         if not s["theta_1m"] <= s["theta_hat0"] <= s["theta_1M"]:
             raise ConfigError(f"{law}.theta_hat0: must lie in [{law}.theta_1m, {law}.theta_1M] = "
                               f"[{s['theta_1m']!r}, {s['theta_1M']!r}], got {s['theta_hat0']!r}")
+    check_prefix(values["codegen"]["prefix"], "codegen.prefix")
     if values["actuator"]["dp_min"] >= values["actuator"]["P_s"]:
         raise ConfigError("actuator.dp_min: must be < actuator.P_s")
     for key, allowed in CHOICES.items():
@@ -145,6 +155,14 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
         if values[section][name] not in allowed:
             raise ConfigError(f"{key}: must be one of {', '.join(repr(a) for a in allowed)}, "
                               f"got {values[section][name]!r}")
+
+
+def check_prefix(value: str, key: str) -> str:
+    """A symbol prefix is a C identifier (or empty: none)."""
+    if not C_IDENTIFIER.match(value):
+        raise ConfigError(f"{key}: must be a C identifier ([A-Za-z_][A-Za-z0-9_]*) or empty, "
+                          f"got {value[:80]!r}")
+    return value
 
 
 def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
@@ -194,9 +212,29 @@ def load(path: str | Path | None = None, overrides: Mapping[str, Any] | None = N
     if overrides:
         values = merge(values, overrides)
     _check_rules(values)
-    return Config(values=values, units=_units(text), source=source)
+    units, docs = _annotations(text)
+    return Config(values=values, units=units, source=source, docs=docs)
 
 
 def load_dict(user: Mapping[str, Any]) -> Config:
     """Defaults overridden by a table given in memory (tests, experiments)."""
     return load(None, user)
+
+
+def toml_value(value: Any) -> str:
+    """A configuration value as TOML (the types defaults.toml uses)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return json.dumps(value)          # a TOML basic string for these values
+    if isinstance(value, list):
+        return "[" + ", ".join(toml_value(v) for v in value) + "]"
+    return repr(value)                    # int, or a finite float (repr round-trips)
+
+
+def toml_sections(cfg: Config) -> list[dict[str, Any]]:
+    """Every key of the effective configuration, in defaults.toml's order, as
+    rows for templates/config.toml.jinja: key, TOML value, unit, description."""
+    return [dict(name=section, rows=[dict(key=key, value=toml_value(value), unit=cfg.units[section][key],
+                                          doc=cfg.docs[section][key]) for key, value in table.items()])
+            for section, table in cfg.values.items()]

@@ -6,6 +6,7 @@ renders to which file is the backend's data (CBackend).
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -16,9 +17,9 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import __version__, emit_c, loops, sample_check, systems
+from . import __version__, emit_c, loops, sample_check, systems, toolchain
 from .block import Block
-from .config import Config
+from .config import Config, toml_sections
 from .render import render
 
 MANIFEST = "MANIFEST.json"   # marks a folder as ours, lists what we wrote
@@ -36,9 +37,16 @@ class CBackend:
                                                  ("sim.h.jinja", "sim.h"),
                                                  ("sim.c.jinja", "sim.c"),
                                                  ("Makefile.jinja", "Makefile"),
+                                                 ("CMakeLists.txt.jinja", "CMakeLists.txt"),
+                                                 ("toolchain-host.cmake.jinja", "toolchain-host.cmake"),
+                                                 ("toolchain-arm-none-eabi-cortex-m4f.cmake.jinja",
+                                                  "toolchain-arm-none-eabi-cortex-m4f.cmake"),
+                                                 ("config.toml.jinja", "config.toml"),
                                                  ("example_main.c.jinja", "example_main.c"))
     # Files for the target build only, not compiled into the host binding.
-    target_only: tuple[str, ...] = ("Makefile", "example_main.c")
+    target_only: tuple[str, ...] = ("Makefile", "CMakeLists.txt", "toolchain-host.cmake",
+                                    "toolchain-arm-none-eabi-cortex-m4f.cmake", "config.toml",
+                                    "example_main.c")
 
     def __post_init__(self) -> None:
         if self.precision not in emit_c.PRECISIONS:
@@ -58,6 +66,7 @@ class Model:
     plant: Block
     loops: tuple[loops.Loop, ...]
     config: Config
+    prefix: str = ""      # prepended to every block's and loop's C name (with_prefix)
 
     @property
     def blocks(self) -> tuple[Block, ...]:
@@ -66,7 +75,8 @@ class Model:
     @property
     def laws(self) -> tuple[str, ...]:
         """The force laws (arc, marc) the model's controllers use."""
-        used = {law for c in self.controllers for law in systems.LAWS if law in c.name.split("_")}
+        used = {law for c in self.controllers for law in systems.LAWS
+                if law in c.name[len(self.prefix):].split("_")}
         return tuple(law for law in systems.LAWS if law in used)
 
     def block(self, name: str) -> Block:
@@ -84,6 +94,19 @@ def build_model(cfg: Config) -> Model:
     return Model(controllers=force + full, plant=plant,
                  loops=tuple(loops.force_loop(plant, c) for c in force)
                  + tuple(loops.full_loop(plant, c) for c in full), config=cfg)
+
+
+def with_prefix(model: Model, prefix: str) -> Model:
+    """The same model with every C name (block types and functions, loop simulators,
+    block files) starting with `prefix`: the templates only ever see these names."""
+    if not prefix:
+        return model
+    named = {b.name: dataclasses.replace(b, name=prefix + b.name) for b in model.blocks}
+    return dataclasses.replace(
+        model, controllers=tuple(named[c.name] for c in model.controllers),
+        plant=named[model.plant.name], prefix=model.prefix + prefix,
+        loops=tuple(dataclasses.replace(L, name=prefix + L.name, plant=named[L.plant.name],
+                                        controller=named[L.controller.name]) for L in model.loops))
 
 
 def config_digest(cfg: Config) -> str:
@@ -157,12 +180,16 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
     loop_ctx = _loop_context(model, zero)
     includes = [f"{b.name}.h" for b in model.blocks]
     names = [c.name for c in model.controllers]
-    example = model.block("marc" if "marc" in names else names[0])
+    marc = model.prefix + "marc"
+    example = model.block(marc if marc in names else names[0])
     target = dict(banner_plain="\n# ".join(line.strip(" /*") for line in head.splitlines()),
-                  precision=prec, lib="marc", zero=zero, c=example,
+                  precision=prec, lib=model.prefix + "marc", prefix=model.prefix, zero=zero, c=example,
                   command="i_sv" if "i_sv" in example.names("outputs") else "x_sp",
                   ctrl_sources=[f"{n}.c" for n in names],
-                  sim_sources=sorted({f"{model.plant.name}.c", "sim.c"}))
+                  ctrl_libraries=[(n, f"{n}.c") for n in names], ctrl_targets=names,
+                  example_target=example.name,
+                  sim_sources=sorted({f"{model.plant.name}.c", "sim.c"}),
+                  config_sections=toml_sections(model.config), **toolchain.template_context())
     for template, name in backend.common_files:
         files[name] = render(template, banner=head, ctype=backend.ctype, loops=loop_ctx,
                              includes=includes, **target)
@@ -214,5 +241,6 @@ def write_atomic(files: dict[str, str], out: Path) -> list[Path]:
 
 
 def generate(cfg: Config, out: Path, backend: CBackend = CBackend()) -> list[Path]:
-    files = render_files(build_model(cfg), backend)   # everything that can fail, before writing
+    model = with_prefix(build_model(cfg), cfg["codegen"]["prefix"])
+    files = render_files(model, backend)   # everything that can fail, before writing
     return write_atomic(files, out)

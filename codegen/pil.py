@@ -1,17 +1,16 @@
 """Processor-in-the-loop: the float controller cross-compiled for a Cortex-M4F,
 run bare-metal under QEMU (mps2-an386), against the host float build.
 
-The generated controller (float precision) is compiled with arm-none-eabi-gcc
-(-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -O2
--ffp-contract=off) and linked with the bare-metal runtime of bench/target
-(start-up code, linker script, semihosting); its sources are used in place,
-the build goes to a temporary folder.  A replay log of controller inputs
+The generated controller (float precision) and the harness
+(templates/pil_main.c.jinja) are built by the one bare-metal build path
+(codegen/baremetal.py: bench/target's Makefile and runtime, the flags of
+codegen/toolchain.py) into a temporary folder.  A replay log of controller inputs
 (float32, row-major, one row per sample) is read by the target through
 semihosting, every row is stepped, the outputs are written back as float32,
 and the host compares them with the cffi float build on the same log, in ULP
 (units in the last place of float32).
 
-    python -m codegen.pil [--controller marc] [--steps 4000]
+    marc-codegen pil [--controller marc] [--steps 4000]    (or python -m codegen.pil)
 """
 from __future__ import annotations
 
@@ -25,17 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import binding, config, generate, simulate, verify
+from . import baremetal, binding, config, generate, simulate, verify
+from .render import render
 
-ROOT = Path(__file__).resolve().parent.parent
-RUNTIME = ROOT / "bench" / "target"
-RUNTIME_SRCS = ("startup.c", "semihost.c", "syscalls.c", "bench.c")
-ARCH = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
-CFLAGS = ARCH + ("-O2", "-std=c99", "-ffp-contract=off", "-fno-fast-math", "-ffunction-sections",
-                 "-fdata-sections", "-Wall", "-Wextra", "-Wdouble-promotion")
-LDFLAGS = ARCH + ("-nostartfiles", "--specs=nano.specs", "-Wl,--gc-sections")
-LDLIBS = ("-Wl,--start-group", "-lm", "-lc", "-lnosys", "-lgcc", "-Wl,--end-group")
-CC, NM, QEMU = "arm-none-eabi-gcc", "arm-none-eabi-nm", "qemu-system-arm"
+NM = "arm-none-eabi-nm"
 MAX_STEPS = 20000
 ULP_TOL = 4     # stated bound: target vs host float build, per output sample
 
@@ -45,52 +37,9 @@ class PILError(RuntimeError):
 
 
 def missing_tools() -> list[str]:
-    """Names of the tools PIL needs that are not installed (empty: PIL can run)."""
-    return [t for t in (CC, NM, QEMU) if shutil.which(t) is None] + (
-        [] if (RUNTIME / "startup.c").exists() else [f"{RUNTIME}/startup.c"])
-
-
-HARNESS = r"""
-/* PIL harness: step {n} over a float32 replay log read through semihosting. */
-#include <stddef.h>
-#include <stdint.h>
-#include "semihost.h"
-#include "bench.h"
-#include "{n}.h"
-
-#define MAX_STEPS {max_steps}U
-#define N_IN {n_in}U
-#define N_OUT {n_out}U
-
-static {n}_inputs_t u_log[MAX_STEPS];
-static {n}_outputs_t y_log[MAX_STEPS];
-
-int main(void)
-{{
-    {n}_params_t p;
-    {n}_state_t x;
-    long got = semihost_read_file("pil_in.bin", u_log, sizeof u_log);
-    size_t count, k;
-    if (got < 0 || ((size_t)got % sizeof u_log[0]) != 0U) {{
-        semihost_write0("pil: cannot read pil_in.bin\n");
-        return 2;
-    }}
-    count = (size_t)got / sizeof u_log[0];
-    {n}_init(&p, &x);
-    bench_start();
-    for (k = 0U; k < count; ++k) {{
-        {n}_step(&p, &x, &u_log[k], &y_log[k]);
-    }}
-    bench_stop();
-    if (semihost_write_file("pil_out.bin", y_log, count * sizeof y_log[0]) < 0) {{
-        return 3;
-    }}
-    semihost_write0("pil: steps=");
-    semihost_put_u32((uint32_t)count);
-    semihost_write0("\n");
-    return 0;
-}}
-"""
+    """One line per missing tool PIL needs, naming its Debian package (empty: PIL can run)."""
+    m = baremetal.missing()
+    return [m] if m else []
 
 
 def replay_log(ext: binding.Extension, controller: str, steps: int, bad_every: int = 0) -> np.ndarray:
@@ -151,23 +100,16 @@ def _run(cmd: list[str], cwd: Path, timeout: float = 300) -> subprocess.Complete
 
 def build_elf(files: dict[str, str], controller: str, n_in: int, n_out: int, work: Path,
               max_steps: int = MAX_STEPS) -> Path:
-    """Write the generated sources and the harness into work/ and link pil.elf."""
+    """Write the generated sources and the harness into work/ and link work/build/pil.elf."""
     for name, text in files.items():
         (work / name).write_text(text, encoding="utf-8")
-    (work / "pil_main.c").write_text(HARNESS.format(n=controller, n_in=n_in, n_out=n_out,
-                                                    max_steps=max_steps), encoding="utf-8")
-    srcs = [str(RUNTIME / s) for s in RUNTIME_SRCS] + [str(work / f"{controller}.c"),
-                                                       str(work / "pil_main.c")]
-    objs = []
-    for s in srcs:
-        o = work / (Path(s).stem + ".o")
-        _run([CC, *CFLAGS, f"-I{RUNTIME}", f"-I{work}", "-c", s, "-o", str(o)], work)
-        objs.append(str(o))
-    undefined = _run([NM, "-u", str(work / f"{controller}.o")], work).stdout
+    (work / "pil_main.c").write_text(render("pil_main.c.jinja", n=controller, n_in=n_in, n_out=n_out,
+                                            max_steps=max_steps), encoding="utf-8")
+    build = work / "build"
+    elf = baremetal.elf("pil", [work / f"{controller}.c", work / "pil_main.c"], [f"-I{work}"], build)
+    undefined = _run([NM, "-u", str(build / "pil" / f"{controller}.o")], work).stdout
     if "__aeabi_d" in undefined:
         raise PILError(f"{controller}.o calls soft-double helpers:\n{undefined}")
-    elf = work / "pil.elf"
-    _run([CC, *LDFLAGS, f"-T{RUNTIME / 'mps2_an386.ld'}", "-o", str(elf), *objs, *LDLIBS], work)
     return elf
 
 
@@ -175,7 +117,7 @@ def run_pil(controller: str = "marc", steps: int = 4000, bad_every: int = 97,
             cfg: config.Config | None = None, keep: Path | None = None) -> PILResult:
     missing = missing_tools()
     if missing:
-        raise PILError("PIL needs " + ", ".join(missing))
+        raise PILError("; ".join(missing))
     if steps > MAX_STEPS:
         raise PILError(f"at most {MAX_STEPS} steps")
     model = generate.build_model(cfg or config.load())
@@ -191,8 +133,7 @@ def run_pil(controller: str = "marc", steps: int = 4000, bad_every: int = 97,
         elf = build_elf({n: t for n, t in files.items() if n.endswith((".c", ".h"))},
                         controller, len(block.inputs), len(block.outputs), work)
         (work / "pil_in.bin").write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
-        r = _run(["timeout", "--kill-after=5", "300", QEMU, "-M", "mps2-an386", "-nographic",
-                  "-semihosting-config", "enable=on,target=native", "-kernel", str(elf)], work)
+        r = _run(["timeout", "--kill-after=5", "300", *baremetal.QEMU, "-kernel", str(elf)], work)
         out = np.frombuffer((work / "pil_out.bin").read_bytes(), dtype="<f4")
         target = out.reshape(-1, len(block.outputs))
         if target.shape != host.shape:
@@ -207,23 +148,42 @@ def run_pil(controller: str = "marc", steps: int = 4000, bad_every: int = 97,
             shutil.rmtree(work, ignore_errors=True)
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m codegen.pil", description=__doc__.split("\n")[0])
-    ap.add_argument("--controller", default="marc")
-    ap.add_argument("--steps", type=int, default=4000)
+def add_arguments(ap: argparse.ArgumentParser) -> None:
+    ap.add_argument("--controller", default="marc", help="force-loop controller or full system (default marc)")
+    ap.add_argument("--steps", type=int, default=4000, help=f"samples replayed (at most {MAX_STEPS})")
     ap.add_argument("--bad-every", type=int, default=97, help="a bad sample every N (0: none)")
     ap.add_argument("--keep", metavar="DIR", help="build and run in DIR and keep it")
-    a = ap.parse_args(argv)
+
+
+def command(a, cfg: config.Config | None = None) -> int:
+    """Run PIL and print the result; 1 when a tool is missing (one line naming its
+    Debian package) or when the bound is exceeded."""
     missing = missing_tools()
     if missing:
-        print(f"pil: skipped, missing {', '.join(missing)}")
-        return 0
-    r = run_pil(a.controller, a.steps, a.bad_every, keep=Path(a.keep) if a.keep else None)
+        print(f"marc-codegen: pil: cannot run: {missing[0]}", file=sys.stderr)
+        return 1
+    cfg = cfg or config.load()
+    known = [c.name for c in generate.build_model(cfg).controllers]
+    if a.controller not in known:
+        raise config.ConfigError(f"--controller: unknown controller {a.controller!r} (known: {', '.join(known)})")
+    if not 0 < a.steps <= MAX_STEPS:
+        raise config.ConfigError(f"--steps: must be in 1..{MAX_STEPS}, got {a.steps}")
+    r = run_pil(a.controller, a.steps, a.bad_every, cfg=cfg, keep=Path(a.keep) if a.keep else None)
     print(f"pil: {r.controller}, {r.steps} steps on qemu mps2-an386 (Cortex-M4F) vs host float build: "
           f"max {r.max_ulp} ULP ({r.worst_signal}), bound {ULP_TOL} -> {'OK' if r.ok else 'FAIL'}")
     for n, v in r.per_signal.items():
         print(f"  {n:<14}{v:>6} ULP")
     return 0 if r.ok else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m codegen.pil", description=__doc__.split("\n")[0])
+    add_arguments(ap)
+    try:
+        return command(ap.parse_args(argv))
+    except config.ConfigError as exc:
+        print(f"marc-codegen: error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

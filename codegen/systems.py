@@ -30,6 +30,11 @@ DOCS = {
 }
 
 
+def _docs(cfg: Config, section: str) -> dict[str, str]:
+    """The descriptions of defaults.toml, with the C-side wording of DOCS where it differs."""
+    return {**cfg.docs[section], **DOCS}
+
+
 def _flag(value) -> float:
     return 1.0 if value else 0.0
 
@@ -46,14 +51,14 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -
     if law not in LAWS:
         raise ValueError(f"unknown force law {law!r} (known: {', '.join(LAWS)})")
     s = cfg[law]
-    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ACTUATOR_NOMINAL, DOCS)
-    p |= b.params_from(s, cfg.units[law], LAW_COMMON, DOCS)
+    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ACTUATOR_NOMINAL, _docs(cfg, "actuator"))
+    p |= b.params_from(s, cfg.units[law], LAW_COMMON, _docs(cfg, law))
     p["T"] = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     p["adapt"] = b.param("adapt", _flag(s["adapt"]), "-", DOCS["adapt"])
     Pi_1 = s["Pi_1"] if s["Pi_1"] > 0 else s["theta_1M"] - s["theta_1m"]
     p["Pi_1"] = b.param("Pi_1", Pi_1, "1", DOCS["Pi_1"])
     if law == "marc":
-        p |= b.params_from(s, cfg.units[law], MARC_ONLY)
+        p |= b.params_from(s, cfg.units[law], MARC_ONLY, _docs(cfg, law))
     theta_hat0 = b.param("theta_hat0", s["theta_hat0"], "1", "theta_hat(t0)")
 
     # started = 0 until the first step: the command filter then starts at F_d(t0)
@@ -177,9 +182,10 @@ PLANT_STATE = (
 def plant_block(cfg: Config) -> Block:
     """The rig, for simulation only: integrated by RK4 with sub-steps, inputs held."""
     b = Builder("plant", "quarter-car rig with electro-hydraulic actuator (simulation only)")
-    p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys())
+    p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys(),
+                      cfg.docs["suspension"])
     p |= b.params_from(cfg["actuator"], cfg.units["actuator"],
-                       ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau", "x_sp_max"))
+                       ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau", "x_sp_max"), cfg.docs["actuator"])
     p["beta"] = b.param("beta", cfg["rig"]["beta"], "Pa", "true bulk modulus of the rig")
     p["k_f"] = b.param("k_f", cfg["rig"]["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
     p["valve_lag"] = b.param("valve_lag", _flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau")
@@ -241,7 +247,7 @@ def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
     kp = b.param("kp", s["kp"], units["kp"], "PD proportional gain")
     kd = b.param("kd", s["kd"], units["kd"], "PD derivative gain")
     tau_d = b.param("tau_d", s["tau_d"], units["tau_d"], "PD derivative filter time constant")
-    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max", "K_sv"))
+    p = b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max", "K_sv"), cfg.docs["actuator"])
     T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
     e_prev = b.state("e_prev", 0.0, "N", "force error of the previous step")

@@ -23,8 +23,8 @@ files = generate.render_files(generate.build_model(config.load()), generate.CBac
 generate.write_atomic(files, Path(sys.argv[1]))
 " "$gen")
     bin="$out/fuzz_step_$prec"
-    "$CLANG" -std=c99 -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
-        -fno-sanitize-recover=all -I"$gen" "$here/fuzz_step.c" "$gen/arc.c" "$gen/marc.c" \
+    # shellcheck disable=SC2046  # the flags are words (codegen/toolchain.py FUZZ)
+    "$CLANG" $(cd "$root" && "$PYTHON" -m codegen.toolchain fuzz) -I"$gen" "$here/fuzz_step.c" "$gen/arc.c" "$gen/marc.c" \
         -lm -o "$bin"
     corpus="$out/corpus_$prec"
     mkdir -p "$corpus"

@@ -164,16 +164,17 @@ def test_generated_makefile_host_and_cortex_m4f(float_dir):
     files, out = float_dir
     assert {"Makefile", "example_main.c"} <= set(files)
     warn = "WARN=-Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Werror"
+    build = out.parent / f"{out.name}-build"     # the Makefile's default: beside, never inside
     if shutil.which("cc"):
         r = subprocess.run(["make", warn, "all"], cwd=out, capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
-        assert subprocess.run([str(out / "build/host/example_main")]).returncode == 0
+        assert subprocess.run([str(build / "host/example_main")]).returncode == 0
     _need("arm-none-eabi-gcc")
     r = subprocess.run(["make", "TARGET=cortex-m4f", warn, "all", "check-single-precision"], cwd=out,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "OK: no __aeabi_d*" in r.stdout
-    assert (out / "build/cortex-m4f/example_main.elf").exists()
+    assert (build / "cortex-m4f/example_main.elf").exists()
 
 
 def test_binding_does_not_compile_target_files(float_ext):

@@ -2,14 +2,17 @@
 # the insn_count TCG plugin, and an example benchmark.
 #
 # Run from this directory (make -C bench/target ...).  Paths given in
-# APP_SRCS / APP_CFLAGS should be absolute (they are used from here).
+# APP_SRCS / APP_CFLAGS / BUILD_DIR should be absolute (they are used from here).
+# Everything built goes to BUILD_DIR (default ./build): the directory itself is
+# only read, so it also works from an installed, read-only package.
 #
-#   make plugin                      -> libinsncount.so (host shared object)
-#   make example                     -> example.elf (EXAMPLE_N iterations)
+#   make plugin                      -> $(BUILD_DIR)/libinsncount.so (host shared object)
+#   make example                     -> $(BUILD_DIR)/example.elf (EXAMPLE_N iterations)
 #   make run-example                 -> run example.elf under QEMU + plugin
-#   make APP_SRCS="/abs/a.c /abs/b.c" APP_CFLAGS="-I/abs/inc" app.elf
-#   make APP_NAME=foo APP_SRCS=... foo.elf   (several apps side by side)
-#   make run-app ELF=foo.elf         -> run any ELF under QEMU + plugin
+#   make APP_SRCS="/abs/a.c /abs/b.c" APP_CFLAGS="-I/abs/inc" app
+#                                    -> $(BUILD_DIR)/app.elf
+#   make APP_NAME=foo APP_SRCS=... app   (several apps side by side)
+#   make run-app ELF=$(BUILD_DIR)/foo.elf -> run any ELF under QEMU + plugin
 #   make check-single-precision      -> no __aeabi_d* in the example object
 #   make clean
 #
@@ -32,14 +35,17 @@ PYTHON   ?= python3
 TIMEOUT  ?= 120
 
 BUILD_DIR ?= build
-PLUGIN    ?= libinsncount.so
+PLUGIN    ?= $(BUILD_DIR)/libinsncount.so
 
 # ---- target flags -------------------------------------------------------
-ARCH_FLAGS := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+# The same values as codegen/toolchain.py (M4F_ARCH, OPT, STD, BITEXACT), which
+# passes them explicitly when the benchmark and PIL build here.
+ARCH_FLAGS ?= -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 OPT        ?= -O2
 C_STD      ?= -std=c99
+FP_FLAGS   ?= -ffp-contract=off -fno-fast-math
 WARN       ?= -Wall -Wextra -Wdouble-promotion
-TARGET_CFLAGS = $(ARCH_FLAGS) $(OPT) $(C_STD) -g -ffunction-sections \
+TARGET_CFLAGS = $(ARCH_FLAGS) $(OPT) $(C_STD) $(FP_FLAGS) -g -ffunction-sections \
                 -fdata-sections $(WARN) -I.
 LDSCRIPT   ?= mps2_an386.ld
 TARGET_LDFLAGS = $(ARCH_FLAGS) -T$(LDSCRIPT) -nostartfiles --specs=nano.specs \
@@ -69,7 +75,7 @@ APP_LDLIBS  ?=
 QEMU_FLAGS ?= -M $(MACHINE) -nographic \
               -semihosting-config enable=on,target=native
 PLUGIN_ARGS ?=
-ELF ?= $(APP_NAME).elf
+ELF ?= $(BUILD_DIR)/$(APP_NAME).elf
 
 .PHONY: all plugin example app run-example run-app count-example \
         check-single-precision clean
@@ -80,6 +86,7 @@ all: plugin example
 plugin: $(PLUGIN)
 
 $(PLUGIN): insn_count.c qemu_plugin_api.h
+	@mkdir -p $(dir $@)
 	$(HOSTCC) $(PLUGIN_CFLAGS) -o $@ insn_count.c
 
 # ---- generic "objects + elf" machinery ----------------------------------
@@ -135,8 +142,8 @@ example_SRCS    = $(EXAMPLE_SRCS)
 example_CFLAGS  = $(EXAMPLE_CFLAGS)
 example_LDFLAGS =
 example_LDLIBS  =
-$(eval $(call ELF_RULE,example,example.elf))
-example: example.elf
+$(eval $(call ELF_RULE,example,$(BUILD_DIR)/example.elf))
+example: $(BUILD_DIR)/example.elf
 
 # caller's application
 ifneq ($(filter rt example,$(APP_NAME)),)
@@ -147,10 +154,10 @@ $(APP_NAME)_SRCS    = $(APP_SRCS)
 $(APP_NAME)_CFLAGS  = $(APP_CFLAGS)
 $(APP_NAME)_LDFLAGS = $(APP_LDFLAGS)
 $(APP_NAME)_LDLIBS  = $(APP_LDLIBS)
-$(eval $(call ELF_RULE,$(APP_NAME),$(APP_NAME).elf))
-app: $(APP_NAME).elf
+$(eval $(call ELF_RULE,$(APP_NAME),$(BUILD_DIR)/$(APP_NAME).elf))
+app: $(BUILD_DIR)/$(APP_NAME).elf
 else
-app $(APP_NAME).elf:
+app $(BUILD_DIR)/$(APP_NAME).elf:
 	@echo "set APP_SRCS=\"/abs/path/a.c ...\" (and APP_CFLAGS/APP_NAME)" >&2; exit 2
 endif
 
@@ -167,27 +174,27 @@ define run_qemu
 	if [ -z "$$start" ] || [ -z "$$stop" ]; then \
 	  echo "bench_start/bench_stop not found in $(1)" >&2; exit 2; fi; \
 	echo "markers: bench_start=0x$$start bench_stop=0x$$stop"; \
-	echo "+ $(QEMU) $(QEMU_FLAGS) -d plugin -kernel $(1) -plugin ./$(PLUGIN),start=0x$$start,stop=0x$$stop$(PLUGIN_ARGS)"; \
+	echo "+ $(QEMU) $(QEMU_FLAGS) -d plugin -kernel $(1) -plugin $(abspath $(PLUGIN)),start=0x$$start,stop=0x$$stop$(PLUGIN_ARGS)"; \
 	timeout --kill-after=5 $(TIMEOUT) $(QEMU) $(QEMU_FLAGS) -d plugin -kernel $(1) \
-	  -plugin ./$(PLUGIN),start=0x$$start,stop=0x$$stop$(PLUGIN_ARGS) </dev/null; \
+	  -plugin $(abspath $(PLUGIN)),start=0x$$start,stop=0x$$stop$(PLUGIN_ARGS) </dev/null; \
 	rc=$$?; echo "qemu exit status: $$rc"; exit $$rc
 endef
 
-run-example: $(PLUGIN) example.elf
-	$(call run_qemu,example.elf)
+run-example: $(PLUGIN) $(BUILD_DIR)/example.elf
+	$(call run_qemu,$(BUILD_DIR)/example.elf)
 
 run-app: $(PLUGIN)
 	$(call run_qemu,$(ELF))
 
 # Same, through run_count.py (parses the counts, checks one window).
-count-example: $(PLUGIN) example.elf
-	$(PYTHON) run_count.py --plugin ./$(PLUGIN) --windows 1 example.elf
+count-example: $(PLUGIN) $(BUILD_DIR)/example.elf
+	$(PYTHON) run_count.py --plugin $(PLUGIN) --windows 1 $(BUILD_DIR)/example.elf
 
 # The example object must not call double-precision helpers.
-check-single-precision: example.elf
+check-single-precision: $(BUILD_DIR)/example.elf
 	@if $(NM) -u $(call obj_of,example,bench_main_example.c) | grep -E '__aeabi_d|__aeabi_[fil]2d|__aeabi_d2'; then \
 	  echo "FAIL: double-precision helpers referenced" >&2; exit 1; \
 	else echo "OK: no __aeabi_d* in $(call obj_of,example,bench_main_example.c)"; fi
 
 clean:
-	rm -rf $(BUILD_DIR) $(PLUGIN) *.elf
+	rm -rf $(BUILD_DIR)

@@ -31,7 +31,7 @@ import tempfile
 from typing import Dict, Iterable, Optional, Sequence, Tuple
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_PLUGIN = os.path.join(HERE, "libinsncount.so")
+DEFAULT_PLUGIN = os.path.join(HERE, "build", "libinsncount.so")   # make plugin
 DEFAULT_NM = os.environ.get("ARM_NM", "arm-none-eabi-nm")
 DEFAULT_QEMU = os.environ.get("QEMU", "qemu-system-arm")
 DEFAULT_MACHINE = "mps2-an386"

@@ -20,7 +20,8 @@ TARGET = os.path.dirname(HERE)
 sys.path.insert(0, TARGET)
 from run_count import CountError, count_instructions, find_symbols  # noqa: E402
 
-PLUGIN = os.path.join(TARGET, "libinsncount.so")
+BUILD = os.path.join(TARGET, "build")        # the Makefile's default BUILD_DIR
+PLUGIN = os.path.join(BUILD, "libinsncount.so")
 
 
 def make(*args):
@@ -45,7 +46,7 @@ def main():
     counts = {}
     for n in (100, 200):
         make("example", "EXAMPLE_N=%d" % n)
-        elf = os.path.join(TARGET, "example.elf")
+        elf = os.path.join(BUILD, "example.elf")
         a = count_instructions(elf, PLUGIN, n_windows_expected=1)
         b = count_instructions(elf, PLUGIN, n_windows_expected=1)
         c = count_instructions(elf, PLUGIN, n_windows_expected=1, mode="insn")
@@ -63,8 +64,8 @@ def main():
     # --- selftest app through APP_SRCS --------------------------------------
     src = os.path.join(HERE, "semihost_selftest.c")
     make("APP_NAME=selftest", "APP_SRCS=%s" % src, "APP_CFLAGS=-DSELFTEST=1",
-         "selftest.elf")
-    elf = os.path.join(TARGET, "selftest.elf")
+         "app")
+    elf = os.path.join(BUILD, "selftest.elf")
 
     xs = [f32(0.5 + 1.37 * i) for i in range(64)] + [0.0, f32(1e-30), 4.0]
 

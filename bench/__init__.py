@@ -1,0 +1,1 @@
+"""bench/ as package data (codegen.harness): the host and Cortex-M4F benchmark harnesses."""

@@ -1,0 +1,49 @@
+"""The one bare-metal build path: sources + the Cortex-M4F runtime of bench/target
+(start-up code, linker script for QEMU mps2-an386, semihosting, bench markers),
+built by bench/target/Makefile with the flags of codegen/toolchain.py.
+
+Used by the benchmark (instruction counts) and by PIL.  The runtime is package
+data (codegen.harness.target); its folder is only read, everything built goes
+to the caller's build folder.
+"""
+from __future__ import annotations
+
+import shutil
+import subprocess
+from importlib import resources
+from pathlib import Path
+
+from . import toolchain
+
+RUNTIME = Path(str(resources.files("codegen.harness.target")))
+TOOLS = ("make", "arm-none-eabi-gcc", "arm-none-eabi-nm", "arm-none-eabi-size", "qemu-system-arm", "gcc")
+QEMU = ("qemu-system-arm", "-M", "mps2-an386", "-nographic", "-semihosting-config",
+        "enable=on,target=native")
+
+
+def missing() -> str | None:
+    """One line naming the first missing tool and its Debian package, or None."""
+    for tool in TOOLS:
+        if shutil.which(tool) is None:
+            return toolchain.missing_tool(tool)
+    return None
+
+
+def _make(args: list[str], build: Path) -> None:
+    cmd = ["make", "-s", "-C", str(RUNTIME), f"BUILD_DIR={build}", *toolchain.bare_metal_make_vars(), *args]
+    subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                   universal_newlines=True, timeout=600)
+
+
+def elf(app: str, sources: list[Path], cflags: list[str], build: Path) -> Path:
+    """Link build/APP.elf from `sources` (objects in build/APP/) and the runtime; also
+    builds the QEMU instruction-count plugin, build/libinsncount.so."""
+    build = Path(build).resolve()
+    _make(["plugin"], build)
+    _make([f"APP_NAME={app}", f"APP_SRCS={' '.join(str(Path(s).resolve()) for s in sources)}",
+           f"APP_CFLAGS={' '.join(cflags)}", "app"], build)
+    return build / f"{app}.elf"
+
+
+def plugin(build: Path) -> Path:
+    return Path(build).resolve() / "libinsncount.so"
