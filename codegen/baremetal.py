@@ -47,3 +47,28 @@ def elf(app: str, sources: list[Path], cflags: list[str], build: Path) -> Path:
 
 def plugin(build: Path) -> Path:
     return Path(build).resolve() / "libinsncount.so"
+
+
+IN_FILE, OUT_FILE = "m4_in.bin", "m4_out.bin"   # the harness's semihosting files
+
+
+def controller_elf(files: dict[str, str], controller: str, work: Path, max_steps: int,
+                   cflags: tuple[str, ...] = ()) -> Path:
+    """The one Cortex-M4F harness (templates/m4_main.c.jinja) for `controller`, with
+    the generated float sources written to work/gen: work/build/<controller>_m4.elf.
+    Run it with work/ as QEMU's working directory after writing work/m4_in.bin."""
+    from .render import render
+    gen = Path(work) / "gen"
+    gen.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        if name.endswith((".c", ".h")):
+            (gen / name).write_text(text, encoding="utf-8")
+    main = gen / "m4_main.c"
+    main.write_text(render("m4_main.c.jinja", n=controller, max_steps=max_steps), encoding="utf-8")
+    return elf(f"{controller}_m4", [gen / f"{controller}.c", main], [f"-I{gen}", *cflags],
+               Path(work) / "build")
+
+
+def object_of(work: Path, controller: str) -> Path:
+    """The controller's object in controller_elf's build (for nm, size, .su)."""
+    return Path(work).resolve() / "build" / f"{controller}_m4" / f"{controller}.o"

@@ -12,7 +12,7 @@ host timing   the generated step in a C harness (bench/host_step.c: median and
               closed-loop throughput (C simulator vs CasADi mapaccum of the loop).
 counts        callgrind instructions per step on the host (inclusive cost of
               <ctrl>_step, glibc CPU tunables pinned), and on an emulated
-              Cortex-M4F (bench/m4_step.c under qemu-system-arm -M mps2-an386
+              Cortex-M4F (the one M4 harness, templates/m4_main.c.jinja, under qemu-system-arm -M mps2-an386
               with bench/target's insn_count plugin): instructions per step,
               .text size, stack usage, CPU load at the configured sample rate.
 
@@ -41,7 +41,6 @@ import casadi as ca
 import numpy as np
 
 from . import __version__, baremetal, binding, config, generate, simulate, toolchain, verify
-from .render import render
 
 # bench/ and bench/target/ of the source tree, installed as codegen.harness(.target).
 BENCH_DIR = Path(str(resources.files("codegen.harness")))
@@ -336,35 +335,25 @@ def _m4_tools() -> str | None:
 def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
              work: Path) -> dict:
     from .harness.target.run_count import count_instructions
-    gen = work / "gen_float"
-    gen.mkdir(parents=True, exist_ok=True)
-    for f, text in files_f.items():
-        (gen / f).write_text(text, encoding="utf-8")
-    inc = work / f"m4_{name}"
-    inc.mkdir(parents=True, exist_ok=True)
     rows = U.shape[0]
-    (inc / "bench_inputs.h").write_text(render(
-        "bench_inputs.h.jinja", rows=rows, cols=U.shape[1],
-        values=[[repr(float(np.float32(v))) + "f" for v in row] for row in U]), encoding="utf-8")
-    app = f"m4_{name}"
-    build = work / "m4_build"
-    elf = baremetal.elf(app, [gen / f"{name}.c", BENCH_DIR / "m4_step.c"],
-                        [f"-I{gen}", f"-I{inc}", f"-DCTRL={name}", "-fstack-usage"], build)
-    obj = build / app / f"{name}.o"
+    m4 = work / f"m4_{name}"
+    elf = baremetal.controller_elf(files_f, name, m4, rows, ("-fstack-usage",))
+    (m4 / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
+    obj = baremetal.object_of(m4, name)
     # .text of the controller object, and which helper calls it makes
     size_out = _run(["arm-none-eabi-size", "-A", str(obj)]).stdout
     text = sum(int(m.group(1)) for m in re.finditer(r"^\.text\S*\s+(\d+)", size_out, re.M))
     undef = _run(["arm-none-eabi-nm", "-u", str(obj)]).stdout.split()
     undef = sorted(s for s in undef if s != "U")
     stack = {}
-    su = build / app / f"{name}.su"
+    su = obj.with_suffix(".su")
     for line in su.read_text().splitlines():
         parts = line.split("\t")
         if len(parts) >= 3:
             stack[parts[0].split(":")[-1]] = {"bytes": int(parts[1]), "kind": parts[2]}
-    r = count_instructions(str(elf), str(baremetal.plugin(build)), n_windows_expected=rows,
-                           per_window=True, timeout=300)
-    if r["returncode"] != 0:
+    r = count_instructions(str(elf), str(baremetal.plugin(m4 / "build")), n_windows_expected=rows,
+                           per_window=True, timeout=300, cwd=str(m4))
+    if r["returncode"] != 0 or f"{name}: steps={rows}" not in r["stdout"]:
         raise RuntimeError(f"{elf.name} exited with {r['returncode']}: {r['stdout']}")
     per = np.array(r["window_insns"], dtype=float) - 2.0   # the window's fixed 2 instructions
     worst = float(per.max())
@@ -373,6 +362,7 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
         return insns * cpi / (M4_CLOCK_HZ * T)
     return {
         "steps": rows, "flags": M4_FLAGS + " (bench/target Makefile, newlib-nano, -g -fstack-usage)",
+        "harness": "templates/m4_main.c.jinja (the PIL harness; inputs read through semihosting)",
         "insns_per_step_mean": float(per.mean()), "insns_per_step_median": float(np.median(per)),
         "insns_per_step_min": float(per.min()), "insns_per_step_max": worst,
         "insns_total": int(r["insns"]),

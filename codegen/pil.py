@@ -1,8 +1,8 @@
 """Processor-in-the-loop: the float controller cross-compiled for a Cortex-M4F,
 run bare-metal under QEMU (mps2-an386), against the host float build.
 
-The generated controller (float precision) and the harness
-(templates/pil_main.c.jinja) are built by the one bare-metal build path
+The generated controller (float precision) and the one M4 harness
+(templates/m4_main.c.jinja, shared with the benchmark) are built by the one bare-metal build path
 (codegen/baremetal.py: bench/target's Makefile and runtime, the flags of
 codegen/toolchain.py) into a temporary folder.  A replay log of controller inputs
 (float32, row-major, one row per sample) is read by the target through
@@ -25,7 +25,6 @@ from pathlib import Path
 import numpy as np
 
 from . import baremetal, binding, config, generate, simulate, verify
-from .render import render
 
 NM = "arm-none-eabi-nm"
 MAX_STEPS = 20000
@@ -98,16 +97,11 @@ def _run(cmd: list[str], cwd: Path, timeout: float = 300) -> subprocess.Complete
     return r
 
 
-def build_elf(files: dict[str, str], controller: str, n_in: int, n_out: int, work: Path,
-              max_steps: int = MAX_STEPS) -> Path:
-    """Write the generated sources and the harness into work/ and link work/build/pil.elf."""
-    for name, text in files.items():
-        (work / name).write_text(text, encoding="utf-8")
-    (work / "pil_main.c").write_text(render("pil_main.c.jinja", n=controller, n_in=n_in, n_out=n_out,
-                                            max_steps=max_steps), encoding="utf-8")
-    build = work / "build"
-    elf = baremetal.elf("pil", [work / f"{controller}.c", work / "pil_main.c"], [f"-I{work}"], build)
-    undefined = _run([NM, "-u", str(build / "pil" / f"{controller}.o")], work).stdout
+def build_elf(files: dict[str, str], controller: str, work: Path, max_steps: int = MAX_STEPS) -> Path:
+    """The one M4 harness for `controller` in work/ (baremetal.controller_elf), checked
+    for soft-double helper calls."""
+    elf = baremetal.controller_elf(files, controller, work, max_steps)
+    undefined = _run([NM, "-u", str(baremetal.object_of(work, controller))], work).stdout
     if "__aeabi_d" in undefined:
         raise PILError(f"{controller}.o calls soft-double helpers:\n{undefined}")
     return elf
@@ -130,11 +124,10 @@ def run_pil(controller: str = "marc", steps: int = 4000, bad_every: int = 97,
     work = Path(tempfile.mkdtemp(prefix="marc-pil.")) if keep is None else Path(keep)
     work.mkdir(parents=True, exist_ok=True)
     try:
-        elf = build_elf({n: t for n, t in files.items() if n.endswith((".c", ".h"))},
-                        controller, len(block.inputs), len(block.outputs), work)
-        (work / "pil_in.bin").write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
+        elf = build_elf(files, controller, work)
+        (work / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
         r = _run(["timeout", "--kill-after=5", "300", *baremetal.QEMU, "-kernel", str(elf)], work)
-        out = np.frombuffer((work / "pil_out.bin").read_bytes(), dtype="<f4")
+        out = np.frombuffer((work / baremetal.OUT_FILE).read_bytes(), dtype="<f4")
         target = out.reshape(-1, len(block.outputs))
         if target.shape != host.shape:
             raise PILError(f"target wrote {target.shape[0]} rows, expected {host.shape[0]}")

@@ -144,7 +144,7 @@ def test_pil_qemu_matches_host_float(controller):
         print(f"PIL skipped: missing {', '.join(missing)}")
         pytest.skip(f"PIL needs {', '.join(missing)}")
     r = pil.run_pil(controller, steps=3000, bad_every=97)
-    assert "pil: steps=3000" in r.stdout
+    assert f"{controller}: steps=3000" in r.stdout   # the one M4 harness, templates/m4_main.c.jinja
     assert r.max_ulp <= pil.ULP_TOL, r.per_signal
     fault = r.target[:, r.host.shape[1] - 1]
     assert (fault > 0).sum() >= 25          # the bad samples went through the fault path

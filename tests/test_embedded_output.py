@@ -281,7 +281,7 @@ def test_bare_metal_build_reads_the_runtime_and_writes_only_the_build_folder(tmp
 def test_harness_sources_are_package_data():
     from importlib import resources
     from codegen import bench, baremetal
-    assert (bench.BENCH_DIR / "host_step.c").is_file() and (bench.BENCH_DIR / "m4_step.c").is_file()
+    assert (bench.BENCH_DIR / "host_step.c").is_file()
     assert bench.BENCH_DIR == Path(str(resources.files("codegen.harness")))
     for f in ("Makefile", "startup.c", "semihost.c", "syscalls.c", "bench.c", "mps2_an386.ld",
               "insn_count.c", "qemu_plugin_api.h", "run_count.py"):
