@@ -9,9 +9,11 @@
 #
 # Out of tree only (this folder is replaced whole by the next `marc-codegen build`):
 #
-#   cmake -S DIR -B /some/build -DCMAKE_TOOLCHAIN_FILE=DIR/toolchain-host.cmake
-#   cmake -S DIR -B /some/build-m4f -DCMAKE_TOOLCHAIN_FILE=DIR/toolchain-arm-none-eabi-cortex-m4f.cmake
+#   cmake -S DIR -B /some/build -DCMAKE_TOOLCHAIN_FILE=toolchain-host.cmake
+#   cmake -S DIR -B /some/build-m4f -DCMAKE_TOOLCHAIN_FILE=toolchain-arm-none-eabi-cortex-m4f.cmake
 #   cmake --build /some/build
+#
+# (CMake looks a relative toolchain file up in the build folder, then in DIR.)
 #
 # or, from a project of your own: add_subdirectory(DIR marc) and
 # target_link_libraries(app PRIVATE marc).

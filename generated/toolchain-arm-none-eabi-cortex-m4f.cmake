@@ -3,7 +3,7 @@
 # Do not edit: regenerate with `marc-codegen build --out DIR`.
 #
 # Cortex-M4F toolchain: arm-none-eabi-gcc, Thumb-2, hard-float ABI, fpv4-sp-d16 FPU.
-#   cmake -S DIR -B BUILD -DCMAKE_TOOLCHAIN_FILE=DIR/toolchain-arm-none-eabi-cortex-m4f.cmake
+#   cmake -S DIR -B BUILD -DCMAKE_TOOLCHAIN_FILE=toolchain-arm-none-eabi-cortex-m4f.cmake   (found in DIR)
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(MARC_CORTEX_M4F ON)

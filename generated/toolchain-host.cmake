@@ -3,7 +3,7 @@
 # Do not edit: regenerate with `marc-codegen build --out DIR`.
 #
 # Host toolchain: the system C compiler (CC or cc), native code.
-#   cmake -S DIR -B BUILD -DCMAKE_TOOLCHAIN_FILE=DIR/toolchain-host.cmake
+#   cmake -S DIR -B BUILD -DCMAKE_TOOLCHAIN_FILE=toolchain-host.cmake   (found in DIR)
 if(NOT CMAKE_C_COMPILER)
   if(DEFINED ENV{CC})
     set(CMAKE_C_COMPILER "$ENV{CC}")

@@ -192,9 +192,10 @@ def test_makefile_refuses_cortex_m4f_on_a_double_folder(tmp_path, double_files, 
 # --- CMake --------------------------------------------------------------------------
 
 def _cmake(src: Path, build: Path, toolchain_file: str, *extra):
+    # the documented form: the plain file name, which CMake finds in the source folder
     return subprocess.run(["cmake", "-S", str(src), "-B", str(build),
-                           f"-DCMAKE_TOOLCHAIN_FILE={src / toolchain_file}", *extra],
-                          capture_output=True, text=True)
+                           f"-DCMAKE_TOOLCHAIN_FILE={toolchain_file}", *extra],
+                          capture_output=True, text=True, cwd=build.parent)
 
 
 def test_cmake_host_configures_builds_and_runs_out_of_tree(tmp_path, double_files, model):
