@@ -139,6 +139,10 @@ def test_prefix_from_the_configuration_file(tmp_path, monkeypatch):
     generate.generate(cfg, out)
     assert (out / "rig2_arc.h").exists()
     assert "void rig2_arc_step(" in (out / "rig2_arc.h").read_text()
+    import json
+    manifest = json.loads((out / generate.MANIFEST).read_text())["files"]
+    assert "config.toml" in manifest and "CMakeLists.txt" in manifest
+    assert 'prefix = "rig2_"' in (out / "config.toml").read_text()
 
 
 @pytest.mark.parametrize("value", ["1abc", "a-b", "a b", "é", "x;"])
