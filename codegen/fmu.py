@@ -4,7 +4,7 @@ The FMU holds the generated C of the block unchanged in sources/, a thin FMI
 wrapper over its struct/step API (templates/fmi2_wrapper.c.jinja), the FMI 2.0
 headers, modelDescription.xml (variables, units and descriptions taken from the
 block's signals) and binaries/linux64/<block>.so compiled from exactly those
-sources with the project's flags (binding.CFLAGS).
+sources with the project's host flags (toolchain.HOST, toolchain.STRICT).
 
 Timing is the generated step's: outputs at a communication point t come from the
 state at t and the inputs set at t (direct feedthrough, as in the ISR on the
@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import re
 import subprocess
 import tempfile
 import uuid
@@ -28,17 +27,18 @@ import casadi as ca
 import numpy as np
 
 from . import __version__, emit_c
-from .binding import CFLAGS
+from . import toolchain
 from .block import Block
-from .config import Config, ConfigError, _defaults_text
-from .generate import CBackend, Model, build_model, render_files
+from .config import Config, ConfigError
+from .generate import CBackend, Model, build_model, render_files, with_prefix
 from .render import render
 
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
 WRAPPER = "fmi2_wrapper.c"
 PLATFORM = "linux64"
-# Strict warnings on the wrapper and the generated C; any warning fails the build.
-WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wdouble-promotion", "-Wshadow", "-Wcast-qual", "-Werror")
+# The host build of the project (bit-exact flags) with its strict warnings, on the
+# wrapper and the generated C; any warning fails the build.
+CFLAGS = toolchain.HOST + toolchain.STRICT + ("-Wcast-qual", "-Werror")
 # The sample period fixes the discretisation the code was generated for (observer
 # and filter matrices are computed from it at generation time): not settable.
 FIXED_FOREVER = ("T",)
@@ -75,17 +75,6 @@ class Variable:
         return {"inputs": "K_INPUT", "outputs": "K_OUTPUT", "state": "K_LOCAL"}[self.group]
 
 
-def _config_comments() -> dict[str, list[str]]:
-    """key -> the comments beside it in the defaults, in section order (descriptions of
-    parameters whose block signal carries none)."""
-    out: dict[str, list[str]] = {}
-    for line in _defaults_text().splitlines():
-        m = re.match(r"^\s*(\w+)\s*=\s*[^#]*#\s*(.+?)\s*$", line)
-        if m:
-            out.setdefault(m.group(1), []).append(re.sub(r"\s{2,}", " ", m.group(2)))
-    return out
-
-
 def _depends(f: ca.Function, n_before: int, n_inputs: int, out_index: int) -> list[int]:
     """Which of the inputs n_before.. n_before+n_inputs-1 of f the output out_index reads."""
     args = f.sx_in()
@@ -102,7 +91,6 @@ def _depends_all(f: ca.Function, first: int, count: int) -> list[int]:
 
 def variables(b: Block, precision: str = "double") -> list[Variable]:
     """The FMU's variables: parameters, inputs, outputs (the fault word among them), state."""
-    comments = _config_comments()
     P, X, U = b.names("params"), b.names("state"), b.names("inputs")
     step_reads = set(_depends_all(b.step, 0, len(P)))
     # Start values are the values the C holds: float precision, the float nearest.
@@ -111,12 +99,8 @@ def variables(b: Block, precision: str = "double") -> list[Variable]:
     out: list[Variable] = []
 
     def add(group, sig, causality, variability, start=None, depends_on=()):
-        doc = sig.doc or (comments.get(sig.name, [""])[0] if group == "params" else "")
-        balanced = sig.unit.count("(") == sig.unit.count(")")
-        if not sig.doc and balanced and doc.startswith(sig.unit + " "):   # the unit, then the text
-            doc = doc[len(sig.unit):].strip()
         out.append(Variable(len(out), sig.name, group, causality, variability, start,
-                            None if sig.unit in ("-", "") else sig.unit, doc, tuple(depends_on)))
+                            None if sig.unit in ("-", "") else sig.unit, sig.doc, tuple(depends_on)))
 
     for i, s in enumerate(b.params):
         # A parameter the step reads takes effect at the next step: tunable.  One only
@@ -169,10 +153,10 @@ def select(model: Model, controller: str | None, rig: bool) -> Block:
         if controller is not None:
             raise ConfigError("--rig: packages the simulated rig; give no --controller with it")
         return model.plant
-    known = [c.name for c in model.controllers]
+    known = [c.name[len(model.prefix):] for c in model.controllers]   # names without [codegen] prefix
     if controller not in known:
         raise ConfigError(f"--controller: unknown controller {controller!r} (known: {', '.join(known)})")
-    return model.block(controller)
+    return model.block(model.prefix + controller)
 
 
 def package(model: Model, b: Block, precision: str = "double",
@@ -188,7 +172,7 @@ def package(model: Model, b: Block, precision: str = "double",
         src[h] = resources.files("codegen").joinpath("fmi2", h).read_text(encoding="utf-8")
     vs = variables(b, precision)
     rig = b is model.plant
-    command = "marc-codegen fmu " + ("--rig" if rig else f"--controller {b.name}") + (
+    command = "marc-codegen fmu " + ("--rig" if rig else f"--controller {b.name[len(model.prefix):]}") + (
         f" --precision {precision}" if precision != "double" else "") + (
         "" if model.config.source == "defaults" else f" --config {Path(model.config.source).name}")
     guid = _guid({**src, "command": command})   # the generated C decides the GUID
@@ -216,7 +200,7 @@ def compile_binary(pkg: Package, work: Path) -> Path:
         (src / name).write_text(text, encoding="utf-8")
     lib = work / f"{pkg.block.name}.so"
     cc = os.environ.get("CC", "cc")
-    cmd = [cc, *CFLAGS, *WARNINGS, "-shared", "-fPIC", "-I", str(src),
+    cmd = [cc, *CFLAGS, "-shared", "-fPIC", "-I", str(src),
            *sorted(str(src / n) for n in pkg.sources if n.endswith(".c")), "-o", str(lib), "-lm"]
     run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode != 0:
@@ -250,6 +234,6 @@ def build_fmu(cfg: Config, controller: str | None = None, *, rig: bool = False,
     _check_precision(precision)
     if out is not None and (Path(out).suffix != ".fmu" or Path(out).is_dir()):
         raise ConfigError(f"--out: must name a file ending in .fmu, got {str(out)!r}")
-    model = build_model(cfg)
+    model = with_prefix(build_model(cfg), cfg["codegen"]["prefix"])
     pkg = package(model, select(model, controller, rig), precision)   # everything that can be refused
     return write_fmu(pkg, Path(out) if out is not None else Path(f"{pkg.block.name}.fmu"))

@@ -614,3 +614,19 @@ def test_a_c_host_under_address_and_undefined_behaviour_sanitizers(built, tmp_pa
                           str(vr["x.theta_hat"])], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0 and "host OK" in run.stdout, run.stdout + run.stderr
     assert "whole multiple" in run.stdout, run.stdout
+
+
+def test_a_configured_prefix_names_the_fmu_and_its_c(tmp_path):
+    cfg_file = tmp_path / "prefixed.toml"
+    cfg_file.write_text('[codegen]\nprefix = "acme_"\n')
+    out = tmp_path / "acme.fmu"
+    assert cli.main(["fmu", "--controller", "marc", "--config", str(cfg_file), "--out", str(out)]) == 0
+    assert validate_fmu(str(out)) == []
+    md = fmpy.read_model_description(str(out), validate=True)
+    assert md.coSimulation.modelIdentifier == "acme_marc"
+    with zipfile.ZipFile(out) as z:
+        assert "sources/acme_marc.c" in z.namelist() and "binaries/linux64/acme_marc.so" in z.namelist()
+    s = Slave(out)
+    s.set({"F_d": 100.0, "F": 0.0, "v_rel": 0.0})
+    assert s.get(["x_sp"])[0] > 0        # it runs: a positive force error opens the valve
+    s.close()
