@@ -43,7 +43,7 @@ NON_NEGATIVE = {
     "actuator": {"k_p"},
     "rig": {"k_f"},
     "arc": {"d_M", "gamma_1", "Pi_1"},
-    "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2", "Pi_1"},
+    "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2", "Pi_1", "k_f_m"},
     # r1, r2, r3 and Q, R are checked as matrices by codegen.mainloop (DesignError).
     "mainloop": {"kp", "kd", "tau_d"},
 }
@@ -138,6 +138,10 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
         if not s["theta_1m"] <= s["theta_hat0"] <= s["theta_1M"]:
             raise ConfigError(f"{law}.theta_hat0: must lie in [{law}.theta_1m, {law}.theta_1M] = "
                               f"[{s['theta_1m']!r}, {s['theta_1M']!r}], got {s['theta_hat0']!r}")
+    m = values["marc"]
+    if not m["k_f_m"] <= m["k_f_hat0"] <= m["k_f_M"] or not m["k_f_m"] < m["k_f_M"]:
+        raise ConfigError(f"marc.k_f_hat0: must lie in [marc.k_f_m, marc.k_f_M] = "
+                          f"[{m['k_f_m']!r}, {m['k_f_M']!r}] with k_f_m < k_f_M, got {m['k_f_hat0']!r}")
     if values["actuator"]["dp_min"] >= values["actuator"]["P_s"]:
         raise ConfigError("actuator.dp_min: must be < actuator.P_s")
     for key, allowed in CHOICES.items():

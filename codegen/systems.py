@@ -20,7 +20,7 @@ LAWS = ("arc", "marc")
 ACTUATOR_NOMINAL = ("A_p", "V", "beta", "k_as", "k_p", "K_xd", "P_s", "K_sv", "x_sp_max", "dp_min")
 LAW_COMMON = ("c1", "eps11", "eps12", "d_M", "theta_1m", "theta_1M", "a_f", "gamma_1", "pi_delta",
               "kappa")
-MARC_ONLY = ("gamma_2", "p_1", "p_2", "m_1")
+MARC_ONLY = ("gamma_2", "p_1", "p_2", "m_1", "k_f_m", "k_f_M")
 
 DOCS = {
     "beta": "nominal bulk modulus beta_nom; theta_1 = beta_true / beta_nom",
@@ -76,38 +76,65 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -
     if law == "arc":
         b.next("theta_hat", arc.update(p, theta_hat, c["z1"], c["phi1"], p["adapt"]))
     else:
-        P1_0 = b.param("P1_0", s["P1_0"], cfg.units[law]["P1_0"], "P_1(t0)")
-        P2_0 = b.param("P2_0", s["P2_0"], cfg.units[law]["P2_0"], "P_2(t0)")
-        k_f_hat0 = b.param("k_f_hat0", s["k_f_hat0"], "N/(m/s)", "k_f_hat(t0)")
-        st = {"theta_hat": theta_hat,
-              "P1": b.state("P1", P1_0, cfg.units[law]["P1_0"], "covariance of theta_hat, Eq. (22)"),
-              "Omega": b.state("Omega", 0.0, "N", "regressor filter, Eq. (12)"),
-              "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13)"),
-              "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
-              "P2": b.state("P2", P2_0, cfg.units[law]["P2_0"], "covariance of k_f_hat, Eq. (23)")}
-        # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
-        Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
-        if F_m is None:
-            psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
-            psi_now = ca.if_else(started > 0.5, psi, -v_rel)     # zeta(t0) = 0
-            zeta = v_rel + psi_now
-            z1_id = c["z1"]
-        else:
-            zeta = v_rel                                         # Eq. (19), (21) as printed
-            z1_id = F_m - F_df
-        e1 = marc.prediction_error(z1_id, st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta)
-        new = marc.update(p, st, e1, zeta, p["adapt"])
-        Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
-        w1 = c["a"] + c["b"] * u_applied
-        for name in ("theta_hat", "P1", "k_f_hat", "P2"):
-            b.next(name, new[name])
-        b.next("Omega", marc.filter_step(Az, p["T"], st["Omega"], w1))
-        b.next("Omega_0", marc.filter_step(Az, p["T"], Omega_0, w1 * theta_pi))
-        if F_m is None:
-            b.next("psi", marc.friction_filter_step(Az, p["T"], psi_now, v_rel))
-        sig |= {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"], "zeta": zeta}
+        sig |= _add_identifier(b, cfg, p, c, s, started, theta_hat, theta_pi, dF_df, x_sp, F, v_rel, F_m)
     sig["i_sv"] = x_sp / p["K_sv"]
     return sig
+
+
+# The MARC identifier's states with their units and meaning (models/marc.py).
+IDENTIFIER_STATES = ("theta_hat", "P1", "k_f_hat", "P2", "Omega", "Omega_0", "x_m")
+
+
+def _add_identifier(b: Builder, cfg: Config, p, c, s, started, theta_hat, theta_pi, dF_df, x_sp,
+                    F, v_rel, F_m) -> dict[str, ca.SX]:
+    """The MARC identifier of models/marc.py (Eq. 11-23 with docs/identifier.md's changes)."""
+    units = cfg.units["marc"]
+    P1_0 = b.param("P1_0", s["P1_0"], units["P1_0"], "P_1(t0)")
+    P2_0 = b.param("P2_0", s["P2_0"], units["P2_0"], "P_2(t0)")
+    k_f_hat0 = b.param("k_f_hat0", s["k_f_hat0"], "N/(m/s)", "k_f_hat(t0)")
+    tau = b.param("tau", cfg["actuator"]["tau"], "s", "valve time constant the identifier assumes")
+    one = F_m is None
+    st = {"theta_hat": theta_hat,
+          "P1": b.state("P1", P1_0, units["P1_0"], "covariance of theta_hat, Eq. (22)"),
+          "Omega": b.state("Omega", 0.0, "N", "regressor filter, Eq. (12)"),
+          "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13), open-loop input"),
+          "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
+          "P2": b.state("P2", P2_0, units["P2_0"], "covariance of k_f_hat, Eq. (23)"),
+          "x_m": b.state("x_m", 0.0, "m", "spool position of the identifier's valve model")}
+    # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
+    Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
+    Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
+    x_mean = marc.valve_mean(p["T"], tau, st["x_m"], x_sp)
+    if one:
+        psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
+        chi = b.state("chi", 0.0, "m/s", "friction-through-the-orifice regressor filter")
+        psi_now = ca.if_else(started > 0.5, psi, -v_rel)     # zeta(t0) = 0
+        F_a_hat = F - st["k_f_hat"] * v_rel                    # estimated fluid force
+        w1, g = marc.flow_term(p, F_a_hat, v_rel, x_mean)
+        zeta_e = v_rel + psi_now       # k_f's signature in z1 (e_1 at k_f_tilde = 0)
+        zeta = zeta_e + chi            # the regressor of k_f_tilde (chi: through the orifice)
+        z1_id = c["z1"]
+    else:
+        w1, g = marc.flow_term(p, F, v_rel, x_mean)           # F is the fluid force
+        zeta = zeta_e = v_rel                                # Eq. (19), (21) as printed
+        z1_id = c["z1"] + F_m - F                           # F_m - F_df
+    e1 = marc.prediction_error(z1_id, st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta_e)
+    new = marc.update(p, st, e1, zeta, p["adapt"])
+    new |= {"Omega": marc.filter_step(Az, p["T"], st["Omega"], w1),
+            "Omega_0": marc.filter_step(Az, p["T"], Omega_0, marc.open_loop_input(dF_df, Az, c["z1"])),
+            "x_m": marc.valve_step(p["T"], tau, st["x_m"], x_sp)}
+    held = {n: st[n] for n in IDENTIFIER_STATES}
+    if one:
+        new |= {"psi": marc.friction_filter_step(Az, p["T"], psi_now, v_rel),
+                "chi": marc.orifice_friction_step(Az, p["T"], chi, theta_pi, g, v_rel)}
+        held |= {"psi": psi, "chi": chi}
+    # A non-finite candidate (overflowing filters, a NaN covariance) is not taken:
+    # the identifier's state is held and fault_id says so, as for a bad measurement.
+    ok = marc.all_finite(list(new.values()) + [e1])
+    for name, e in new.items():
+        b.next(name, ca.if_else(ok > 0.5, e, held[name]))
+    return {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"], "zeta": zeta,
+            "fault_id": 1.0 - ok}
 
 
 FORCE_LOOP_OUTPUTS = (
@@ -124,6 +151,8 @@ MARC_OUTPUTS = (
     ("e1", "N", "prediction error, Eq. (19)"),
     ("k_f_hat", "N/(m/s)", "friction estimate"),
     ("P1", "1/(N^2 s)", "covariance of theta_hat"),
+    ("zeta", "m/s", "friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two"),
+    ("fault_id", "-", "1: the identifier's next state was not finite; its state held"),
 )
 
 

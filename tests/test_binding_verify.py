@@ -84,7 +84,9 @@ def test_closed_loop_tracks_and_stays_finite(ext):
 
 def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
     """The README's claim for kappa: Appendix A.2's robust gain, uncapped, is unstable
-    at the default sample period; capped (default kappa) the loop tracks."""
+    at the default sample period (the spool chatters between its limits and the
+    swapping filters overflow, which the identifier reports as fault_id and survives
+    by holding its state); capped (default kappa) the loop tracks."""
     def run(kappa):
         sim = binding.ClosedLoop(ext, "marc")
         sim.controller.params["kappa"] = kappa
@@ -97,11 +99,12 @@ def test_without_the_sampled_data_cap_appendix_a2_marc_loop_fails(ext):
         n = sim.log_names
         err = log[t > 0.5, n.index("plant.F_m")] - log[t > 0.5, n.index("ctrl.F_df")]
         sat = np.mean(np.abs(log[:, n.index("ctrl.x_sp")]) >= sim.controller.params["x_sp_max"])
-        return np.all(np.isfinite(log)), float(np.sqrt(np.mean(err ** 2))), sat
-    finite, rms, sat = run(0.5)
-    assert finite and sat == 0.0 and rms < 0.05 * 1000
-    finite, rms, sat = run(1e9)
-    assert not finite or sat > 0.5
+        fault_id = bool(np.any(log[:, n.index("ctrl.fault_id")]))
+        return np.all(np.isfinite(log)), float(np.sqrt(np.mean(err ** 2))), sat, fault_id
+    finite, rms, sat, fault_id = run(0.5)
+    assert finite and sat == 0.0 and rms < 0.05 * 1000 and not fault_id
+    finite, rms, sat, fault_id = run(1e9)
+    assert finite and sat > 0.3 and fault_id
 
 
 def _cpu_has_fma() -> bool:

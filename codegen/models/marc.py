@@ -1,38 +1,47 @@
-"""MARC identifier, Eq. (11)-(17), in the paper's modified form (19)-(23).
+"""MARC identifier, Eq. (11)-(17), in the paper's modified form (19)-(23), with the
+changes a realistic rig needs (docs/identifier.md: derivation and why).
 
 The control law is the ARC law (Section 3.2.2); only the identifier differs.
 
-Friction (Section 4.3): the load cell reads F_m = F_a + k_f v_rel and the law acts
-on that measured force, so the tracking error the filters model is z1 = F_m - F_df.
-Carrying the friction through the swapping construction, its signature in e_1 is
-not k_f v_rel, as Eq. (19) prints, but k_f zeta with
+The swapping construction.  With the ARC law, u = u_1a + u_1s and
+theta_pi (a + b u_1a) = dF_df - c1 z1, the tracking error of the law's force obeys
 
-    zeta' = A_z zeta + v_rel'      (zeta = v_rel filtered by s / (s - A_z)),
+    z1' = A_z z1 + theta_1 w_1 - q + k_f v_rel'      (the last term: one sensor only)
 
-realised without differentiating as zeta = v_rel + psi, psi' = A_z (v_rel + psi).
-Eq. (19) is the special case of a law acting on the fluid force alone; with the
-regressor v_rel of the printed (21) the estimate converges to the wrong value in
-simulation (README, "Gaps in the paper").  So:
-    e_1 = z1 - Omega theta_hat + Omega_0 - k_f_hat zeta,
-    k_f_hat' = gamma_2 (P_2 + p_2) zeta e_1,   P_2' = -P_2^2 zeta^2.
-With gamma_1 = 1, p_1 = 0, gamma_2 = 0 and k_f_hat(t0) = 0 the modified form is
-Eq. (14), (16), (17) exactly.
+with A_z of Eq. (11), w_1 = a(F_a) + b x_sp sqrt(P_s - sgn(x_sp) F_a / A_p) the flow
+term the *rig* sees (true fluid force F_a, real spool position) and q = dF_df + A_z z1
+the open-loop input of the law (= theta_pi (a + b u) before the stroke limit).  Filters
+driven by each term give e_1 = Omega theta_tilde + k_f_tilde zeta_f + (small):
+- Omega' = A_z Omega + w_1_hat                 (Eq. 12)
+- Omega_0' = A_z Omega_0 + q                   (Eq. 13 with the open-loop input: the
+  identity stays exact when the spool saturates, the stroke limit is then in w_1)
+- zeta' = A_z zeta + v_rel'                    (one sensor: the friction k_f v_rel is in
+  the measured force the law acts on; realised as zeta = v_rel + psi)
+- chi' = A_z chi - theta_pi g v_rel            (one sensor: the friction also changes the
+  orifice drop; w_1(F_a) ~ w_1(F_a_hat) - g k_f_tilde v_rel, g = dw_1/dF, with
+  F_a_hat = F_m - k_f_hat v_rel; the rest is bilinear in the two errors)
+  zeta_f = zeta + chi.  With two sensors (fluid force measured) zeta_f = v_rel, Eq. (19).
+w_1_hat uses the known first-order valve (tau) run inside the identifier, x_m, and the
+spool's mean position over the sample.  Deviations from Eq. (13), (19)-(21); with
+gamma_2 = 0, k_f = 0, no lag and no saturation they reduce to them.
 
 Discretisation over one sample period T, with the coefficients held:
-- Omega, Omega_0 (12), (13): Euler, x+ = x + T (A_z x + input).  Not the exact
-  exponential: the swapping identity e_1 = Omega theta_tilde + e_tilde needs the
-  filters to have the dynamics z1 really has, and with the control held over a
-  sample the tracking error obeys z1+ = z1 + T (A_z z1 + theta_tilde_pi w1).
-  (Both are stable only while |A_z| T < 2; see the sample-period check.)
-- P_1, P_2 (22), (23): the exact solution of P' = -P^2 c, P+ = P / (1 + T c P),
-  which stays positive and non-increasing for any T.
-- theta_hat, k_f_hat (20), (21): Euler.
+- Omega, Omega_0, psi, chi: Euler, x+ = x + T (A_z x + input), because with the control
+  held over a sample the tracking error obeys z1+ = z1 + T (A_z z1 + theta_1 mean(w_1) - q)
+  + k_f (v_rel+ - v_rel) exactly (stable only while |A_z| T < 2; sample-period check).
+- P_1, P_2 (22), (23): the exact solution of P' = -P^2 c, P+ = P / (1 + T c P).
+- theta_hat, k_f_hat (20), (21): Euler, each kept in its bounds.
 """
 from __future__ import annotations
 
 import casadi as ca
 
-from . import projection
+from . import actuator, projection
+
+# |x| beyond this is treated as not finite: no physical identifier state comes near
+# it, it is representable in single precision (the float build), overflow on the way
+# to inf is caught early, and NaN fails every comparison.
+FINITE_LIMIT = 1e30
 
 
 def A_z(p, theta_hat_pi, b, s1):
@@ -45,6 +54,35 @@ def filter_step(Az, T, x, inp):
     return x + T * (Az * x + inp)
 
 
+def valve_step(T, tau, x_m, x_cmd):
+    """The identifier's copy of the first-order valve, exact for a held command:
+    x_m+ = x_m + (1 - exp(-T / tau)) (x_cmd - x_m)."""
+    return x_m - ca.expm1(-T / tau) * (x_cmd - x_m)
+
+
+def valve_mean(T, tau, x_m, x_cmd):
+    """Mean spool position over the coming sample: x_cmd + (x_m - x_cmd) (tau / T)(1 - e^(-T/tau))."""
+    return x_cmd + (x_m - x_cmd) * (-ca.expm1(-T / tau)) * tau / T
+
+
+def flow_term(p, F, v_rel, x_sp):
+    """(w_1, g): w_1 = a(F) + b x_sp sqrt(P_s - sgn(x_sp) F / A_p) (normalised Eq. 6,
+    as the rig's flow, no flow without a positive drop) and g = dw_1/dF.  In g the drop
+    is floored at dp_min (as in the law's inversion) so that it stays finite at stall."""
+    k1, k2, k3 = actuator.coefficients(p)
+    a = p["beta"] * (k1 * v_rel - k2 * F)
+    b = p["beta"] * k3
+    drop = actuator.orifice_drop(p, F, x_sp)
+    w1 = a + b * x_sp * ca.sqrt(ca.fmax(drop, 0.0))
+    g = -p["beta"] * k2 - b * ca.fabs(x_sp) / (2 * p["A_p"] * ca.sqrt(ca.fmax(drop, p["dp_min"])))
+    return w1, g
+
+
+def open_loop_input(dF_df, Az, z1):
+    """q = dF_df + A_z z1, what drives Omega_0 (= theta_pi (a + b u) before the stroke limit)."""
+    return dF_df + Az * z1
+
+
 def prediction_error(z1, Omega, Omega_0, theta_hat, k_f_hat, zeta):
     """e_1 of Eq. (19) with the friction regressor zeta: e_1 = Omega theta_tilde
     + k_f_tilde zeta + e_tilde."""
@@ -54,6 +92,11 @@ def prediction_error(z1, Omega, Omega_0, theta_hat, k_f_hat, zeta):
 def friction_filter_step(Az, T, psi, v_rel):
     """psi at the next sample (Euler, like Omega): zeta = v_rel + psi."""
     return psi + T * Az * (v_rel + psi)
+
+
+def orifice_friction_step(Az, T, chi, theta_hat_pi, g, v_rel):
+    """chi at the next sample: the friction's path through the orifice drop."""
+    return filter_step(Az, T, chi, -theta_hat_pi * g * v_rel)
 
 
 def update(p, s, e1, zeta, adapt):
@@ -70,5 +113,16 @@ def update(p, s, e1, zeta, adapt):
     theta_hat = ca.fmin(ca.fmax(theta_hat, lo), hi)
     P1 = s["P1"] / (1 + adapt * T * s["P1"] * s["Omega"] ** 2 * projection.phi(Oe, p["m_1"]))
     k_f_hat = s["k_f_hat"] + adapt * T * p["gamma_2"] * (s["P2"] + p["p_2"]) * zeta * e1
+    # Projection of k_f_hat onto [k_f_m, k_f_M] (the discontinuous one of Eq. (9)):
+    # the estimate enters F_a_hat, so it must stay physical.
+    k_f_hat = ca.fmin(ca.fmax(k_f_hat, p["k_f_m"]), p["k_f_M"])
     P2 = s["P2"] / (1 + adapt * T * s["P2"] * zeta ** 2)
     return {"theta_hat": theta_hat, "P1": P1, "k_f_hat": k_f_hat, "P2": P2}
+
+
+def all_finite(values):
+    """1 when every value is finite (|x| <= FINITE_LIMIT; false for NaN and inf)."""
+    ok = ca.SX(1.0)
+    for v in values:
+        ok = ok * ca.if_else(ca.fabs(v) <= FINITE_LIMIT, 1.0, 0.0)
+    return ok
