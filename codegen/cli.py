@@ -103,9 +103,12 @@ def cmd_design(args) -> int:
 
 def cmd_experiments(args) -> int:
     from .experiments.runner import run_all   # matplotlib only when asked for
+    seed = args.seed.strip()
+    if not seed.isdigit() or int(seed) > 2 ** 32 - 6:
+        raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
-    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args))
+    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed))
     if args.readme:
         summary = readme.report_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
         readme.replace_section(Path(args.readme), "experiments", summary)
@@ -157,6 +160,8 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
     x.add_argument("--quick", action="store_true", help="fewer frequencies and short runs (< 30 s)")
     x.add_argument("--readme", metavar="FILE", help="also replace the marked experiments section of FILE")
+    x.add_argument("--seed", default="9", metavar="S",
+                   help="road and noise seed of the estimation runs; C7 and C8 use S .. S+4 (default 9)")
     x.set_defaults(func=cmd_experiments)
     return ap
 

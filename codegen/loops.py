@@ -38,6 +38,8 @@ FULL_EXO = (
 # ... and with two force sensors (MARC_pf): noise on the load cell too.
 FORCE_EXO_2 = FORCE_EXO + (Signal("n_Fm", "N", "noise on the load-cell force"),)
 
+FLUID_FORCE_EXO = (Signal("n_Fp", "N", "noise on the fluid force (chamber pressures)"),)
+
 FULL_STATE_EXO = (
     Signal("n_X1", "m", "noise on the tyre deflection fed to LQ"),
     Signal("n_X2", "m/s", "noise on the wheel velocity fed to LQ"),
@@ -119,13 +121,15 @@ FULL_STATE_MEASURED = (("X1", "tyre"), ("X2", "v_w"), ("X3", "stroke"), ("X4", "
 def full_loop(plant: Block, controller: Block) -> Loop:
     """A full system (main loop + force loop) on the rig: the whole quarter car on a road."""
     lq = "X1" in controller.names("inputs")
+    two = "F_p" in controller.names("inputs")        # the two-sensor MARC: the fluid force too
     noise = {"stroke": "n_stroke", "acc_w": "n_acc_w", "acc_c": "n_acc_c", "F": "n_F", "v_rel": "n_v",
-             "X1": "n_X1", "X2": "n_X2", "X3": "n_X3", "X4": "n_X4"}
-    wiring = FULL_MEASURED + (FULL_STATE_MEASURED if lq else ())
+             "X1": "n_X1", "X2": "n_X2", "X3": "n_X3", "X4": "n_X4", "F_p": "n_Fp"}
+    wiring = FULL_MEASURED + (FULL_STATE_MEASURED if lq else ()) + ((("F_p", "F_a"),) if two else ())
     return Loop(
         name=f"sim_{controller.name}",
         doc=f"{controller.name.upper().replace('_', '-')} full system on the simulated quarter car",
-        plant=plant, controller=controller, exo=FULL_EXO + (FULL_STATE_EXO if lq else ()),
+        plant=plant, controller=controller,
+        exo=FULL_EXO + (FULL_STATE_EXO if lq else ()) + (FLUID_FORCE_EXO if two else ()),
         controller_inputs=tuple((dst, (Term("plant", src), Term("exo", noise[dst])))
                                 for dst, src in wiring),
         plant_inputs=(

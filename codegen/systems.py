@@ -254,7 +254,9 @@ def plant_block(cfg: Config) -> Block:
 
 FORCE_LAWS = LAWS + ("pd",)
 MAIN_LOOPS = ("lq", "lqg")
-FULL_SYSTEMS = tuple(f"{m}_{f}" for m in MAIN_LOOPS for f in FORCE_LAWS)
+# marc_pf: the two-sensor MARC (law on the fluid force F_p, e_1 on the load cell F)
+FULL_FORCE_LAWS = ("arc", "marc", "marc" + TWO_SENSOR_SUFFIX, "pd")
+FULL_SYSTEMS = tuple(f"{m}_{f}" for m in MAIN_LOOPS for f in FULL_FORCE_LAWS)
 
 
 def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
@@ -300,6 +302,8 @@ MEASUREMENTS = (
     ("F", "N", "measured actuator force (load cell)", "F_max"),
     ("v_rel", "m/s", "suspension deflection rate x_w' - x_c'", "v_max"),
 )
+# The fluid force, an input of the two-sensor (marc_pf) variants only.
+FLUID_FORCE = (("F_p", "N", "fluid force A_p (P_u - P_l) from the chamber pressures", "F_max"),)
 # The full state X of Eq. (3), an input of the LQ variants only.
 FULL_STATE = (
     ("X1", "m", "X1 = x_r - x_w, tyre deflection", "x_max"),
@@ -317,11 +321,12 @@ def full_system_block(cfg: Config, name: str) -> Block:
     """
     from .mainloop import kalman, lq   # numpy/scipy design; only the numbers enter the block
     main, law = name.split("_", 1)
-    if main not in MAIN_LOOPS or law not in FORCE_LAWS:
+    if main not in MAIN_LOOPS or law not in FULL_FORCE_LAWS:
         raise ValueError(f"unknown full system {name!r} (known: {', '.join(FULL_SYSTEMS)})")
     b = Builder(name, f"{main.upper()} main loop + {law.upper()} force loop "
                       "(Chantranuwathana & Peng 2004, Section 3.1 and 4.2)")
-    inputs = MEASUREMENTS + (FULL_STATE if main == "lq" else ())
+    two = law.endswith(TWO_SENSOR_SUFFIX)
+    inputs = MEASUREMENTS + (FULL_STATE if main == "lq" else ()) + (FLUID_FORCE if two else ())
     u = {n: b.input(n, unit, doc) for n, unit, doc, _ in inputs}
     lim = add_limits(b, cfg, ("F_max", "v_max", "x_max", "a_max"))
 
@@ -350,6 +355,9 @@ def full_system_block(cfg: Config, name: str) -> Block:
     if law == "pd":
         sig = add_pd_force_loop(b, cfg, F_d, u["F"])
         outs = PD_OUTPUTS
+    elif two:       # the law on the fluid force, e_1 on the load cell (Eq. 19-23 as printed)
+        sig = add_force_loop(b, cfg, "marc", F_d, u["F_p"], u["v_rel"], F_m=u["F"])
+        outs = FORCE_LOOP_OUTPUTS + MARC_OUTPUTS
     else:
         sig = add_force_loop(b, cfg, law, F_d, u["F"], u["v_rel"])
         outs = FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ())

@@ -43,6 +43,7 @@ def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.n
         "n_X2": 1e-3 * rng.standard_normal(n),
         "n_X3": 1e-4 * rng.standard_normal(n),
         "n_X4": 1e-3 * rng.standard_normal(n),
+        "n_Fp": 5.0 * rng.standard_normal(n),      # two-sensor full systems: the fluid force
     }
     return np.column_stack([cols[s.name] for s in loop.exo])
 

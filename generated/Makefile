@@ -2,7 +2,7 @@
 # (sha256 297a0ab1e43f5d00, double precision).
 # Do not edit: regenerate with `marc-codegen build --out DIR`.
 #
-# Build file for the generated C.  The controllers (arc.c, marc.c, marc_pf.c, lq_arc.c, lq_marc.c, lq_pd.c, lqg_arc.c, lqg_marc.c, lqg_pd.c) are what
+# Build file for the generated C.  The controllers (arc.c, marc.c, marc_pf.c, lq_arc.c, lq_marc.c, lq_marc_pf.c, lq_pd.c, lqg_arc.c, lqg_marc.c, lqg_marc_pf.c, lqg_pd.c) are what
 # goes on the target; plant.c, sim.c are the simulated rig and the closed-loop
 # simulators, for the host only.
 #
@@ -19,7 +19,7 @@
 # Cortex-M4F regenerate with --precision float: double arithmetic there is software.
 
 TARGET ?= host
-CTRL_SRCS := arc.c marc.c marc_pf.c lq_arc.c lq_marc.c lq_pd.c lqg_arc.c lqg_marc.c lqg_pd.c
+CTRL_SRCS := arc.c marc.c marc_pf.c lq_arc.c lq_marc.c lq_marc_pf.c lq_pd.c lqg_arc.c lqg_marc.c lqg_marc_pf.c lqg_pd.c
 SIM_SRCS := plant.c sim.c
 WARN ?= -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow
 CSTD ?= -std=c99

@@ -141,6 +141,38 @@ void sim_lq_marc_run(const plant_params_t *pp, plant_state_t *px,
     }
 }
 
+void sim_lq_marc_pf_run(const plant_params_t *pp, plant_state_t *px,
+    const lq_marc_pf_params_t *cp, lq_marc_pf_state_t *cx,
+    const sim_lq_marc_pf_exo_t *exo, sim_lq_marc_pf_log_t *log, size_t count)
+{
+    size_t k;
+    for (k = 0U; k < count; ++k) {
+        plant_inputs_t pu;
+        lq_marc_pf_inputs_t cu;
+        const sim_lq_marc_pf_exo_t *e = &exo[k];
+        sim_lq_marc_pf_log_t *r = &log[k];
+        r->x = *px;
+        r->xc = *cx;
+        pu.xr_dot = e->xr_dot;
+        pu.d = e->d;
+        pu.x_sp_cmd = 0.0;
+        plant_output(pp, px, &pu, &r->plant);
+        cu.stroke = r->plant.stroke + e->n_stroke;
+        cu.acc_w = r->plant.acc_w + e->n_acc_w;
+        cu.acc_c = r->plant.acc_c + e->n_acc_c;
+        cu.F = r->plant.F_m + e->n_F;
+        cu.v_rel = r->plant.v_rel + e->n_v;
+        cu.X1 = r->plant.tyre + e->n_X1;
+        cu.X2 = r->plant.v_w + e->n_X2;
+        cu.X3 = r->plant.stroke + e->n_X3;
+        cu.X4 = r->plant.v_c + e->n_X4;
+        cu.F_p = r->plant.F_a + e->n_Fp;
+        lq_marc_pf_step(cp, cx, &cu, &r->ctrl);
+        pu.x_sp_cmd = r->ctrl.x_sp;
+        plant_update(pp, px, &pu);
+    }
+}
+
 void sim_lq_pd_run(const plant_params_t *pp, plant_state_t *px,
     const lq_pd_params_t *cp, lq_pd_state_t *cx,
     const sim_lq_pd_exo_t *exo, sim_lq_pd_log_t *log, size_t count)
@@ -221,6 +253,34 @@ void sim_lqg_marc_run(const plant_params_t *pp, plant_state_t *px,
         cu.F = r->plant.F_m + e->n_F;
         cu.v_rel = r->plant.v_rel + e->n_v;
         lqg_marc_step(cp, cx, &cu, &r->ctrl);
+        pu.x_sp_cmd = r->ctrl.x_sp;
+        plant_update(pp, px, &pu);
+    }
+}
+
+void sim_lqg_marc_pf_run(const plant_params_t *pp, plant_state_t *px,
+    const lqg_marc_pf_params_t *cp, lqg_marc_pf_state_t *cx,
+    const sim_lqg_marc_pf_exo_t *exo, sim_lqg_marc_pf_log_t *log, size_t count)
+{
+    size_t k;
+    for (k = 0U; k < count; ++k) {
+        plant_inputs_t pu;
+        lqg_marc_pf_inputs_t cu;
+        const sim_lqg_marc_pf_exo_t *e = &exo[k];
+        sim_lqg_marc_pf_log_t *r = &log[k];
+        r->x = *px;
+        r->xc = *cx;
+        pu.xr_dot = e->xr_dot;
+        pu.d = e->d;
+        pu.x_sp_cmd = 0.0;
+        plant_output(pp, px, &pu, &r->plant);
+        cu.stroke = r->plant.stroke + e->n_stroke;
+        cu.acc_w = r->plant.acc_w + e->n_acc_w;
+        cu.acc_c = r->plant.acc_c + e->n_acc_c;
+        cu.F = r->plant.F_m + e->n_F;
+        cu.v_rel = r->plant.v_rel + e->n_v;
+        cu.F_p = r->plant.F_a + e->n_Fp;
+        lqg_marc_pf_step(cp, cx, &cu, &r->ctrl);
         pu.x_sp_cmd = r->ctrl.x_sp;
         plant_update(pp, px, &pu);
     }

@@ -13,9 +13,11 @@
 #include "marc_pf.h"
 #include "lq_arc.h"
 #include "lq_marc.h"
+#include "lq_marc_pf.h"
 #include "lq_pd.h"
 #include "lqg_arc.h"
 #include "lqg_marc.h"
+#include "lqg_marc_pf.h"
 #include "lqg_pd.h"
 #include "plant.h"
 
@@ -146,6 +148,35 @@ typedef struct {
 void sim_lq_marc_run(const plant_params_t *pp, plant_state_t *px,
     const lq_marc_params_t *cp, lq_marc_state_t *cx,
     const sim_lq_marc_exo_t *exo, sim_lq_marc_log_t *log, size_t count);
+/* LQ-MARC-PF full system on the simulated quarter car */
+typedef struct {
+    marc_real_t xr_dot; /* [m/s] road velocity (road displacement is implied: the rig's state holds the tyre deflection x_r - x_w) */
+    marc_real_t d; /* [N/s] disturbance on F_a' */
+    marc_real_t n_stroke; /* [m] noise on the stroke measurement */
+    marc_real_t n_acc_w; /* [m/s^2] noise on the wheel acceleration */
+    marc_real_t n_acc_c; /* [m/s^2] noise on the body acceleration */
+    marc_real_t n_F; /* [N] noise on the force measurement */
+    marc_real_t n_v; /* [m/s] noise on the deflection-rate measurement */
+    marc_real_t n_X1; /* [m] noise on the tyre deflection fed to LQ */
+    marc_real_t n_X2; /* [m/s] noise on the wheel velocity fed to LQ */
+    marc_real_t n_X3; /* [m] noise on the stroke fed to LQ as X3 */
+    marc_real_t n_X4; /* [m/s] noise on the body velocity fed to LQ */
+    marc_real_t n_Fp; /* [N] noise on the fluid force (chamber pressures) */
+} sim_lq_marc_pf_exo_t;
+
+/* One row of the record: the plant's and the controller's states at the start of
+   the step, the plant's outputs, and the controller's outputs. */
+typedef struct {
+    plant_state_t x;
+    lq_marc_pf_state_t xc;
+    plant_outputs_t plant;
+    lq_marc_pf_outputs_t ctrl;
+} sim_lq_marc_pf_log_t;
+
+/* Closed loop over count samples: exo[k] drives step k, log[k] records it. */
+void sim_lq_marc_pf_run(const plant_params_t *pp, plant_state_t *px,
+    const lq_marc_pf_params_t *cp, lq_marc_pf_state_t *cx,
+    const sim_lq_marc_pf_exo_t *exo, sim_lq_marc_pf_log_t *log, size_t count);
 /* LQ-PD full system on the simulated quarter car */
 typedef struct {
     marc_real_t xr_dot; /* [m/s] road velocity (road displacement is implied: the rig's state holds the tyre deflection x_r - x_w) */
@@ -222,6 +253,31 @@ typedef struct {
 void sim_lqg_marc_run(const plant_params_t *pp, plant_state_t *px,
     const lqg_marc_params_t *cp, lqg_marc_state_t *cx,
     const sim_lqg_marc_exo_t *exo, sim_lqg_marc_log_t *log, size_t count);
+/* LQG-MARC-PF full system on the simulated quarter car */
+typedef struct {
+    marc_real_t xr_dot; /* [m/s] road velocity (road displacement is implied: the rig's state holds the tyre deflection x_r - x_w) */
+    marc_real_t d; /* [N/s] disturbance on F_a' */
+    marc_real_t n_stroke; /* [m] noise on the stroke measurement */
+    marc_real_t n_acc_w; /* [m/s^2] noise on the wheel acceleration */
+    marc_real_t n_acc_c; /* [m/s^2] noise on the body acceleration */
+    marc_real_t n_F; /* [N] noise on the force measurement */
+    marc_real_t n_v; /* [m/s] noise on the deflection-rate measurement */
+    marc_real_t n_Fp; /* [N] noise on the fluid force (chamber pressures) */
+} sim_lqg_marc_pf_exo_t;
+
+/* One row of the record: the plant's and the controller's states at the start of
+   the step, the plant's outputs, and the controller's outputs. */
+typedef struct {
+    plant_state_t x;
+    lqg_marc_pf_state_t xc;
+    plant_outputs_t plant;
+    lqg_marc_pf_outputs_t ctrl;
+} sim_lqg_marc_pf_log_t;
+
+/* Closed loop over count samples: exo[k] drives step k, log[k] records it. */
+void sim_lqg_marc_pf_run(const plant_params_t *pp, plant_state_t *px,
+    const lqg_marc_pf_params_t *cp, lqg_marc_pf_state_t *cx,
+    const sim_lqg_marc_pf_exo_t *exo, sim_lqg_marc_pf_log_t *log, size_t count);
 /* LQG-PD full system on the simulated quarter car */
 typedef struct {
     marc_real_t xr_dot; /* [m/s] road velocity (road displacement is implied: the rig's state holds the tyre deflection x_r - x_w) */

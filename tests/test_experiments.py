@@ -97,3 +97,27 @@ def test_quick_experiments_end_to_end(tmp_path):
             assert (tmp_path / fig).stat().st_size > 1000
     assert "ARC" in res["force_loop"]["bandwidth_3dB_Hz"]
     assert "Measured run time" in (tmp_path / "REPORT.md").read_text()
+    cl = json.loads((tmp_path / "claims.json").read_text())
+    assert [c["id"] for c in cl] == [f"C{i}" for i in range(1, 10)]
+    assert all(c["verdict"] in ("reproduced", "partly", "not reproduced") and c["paper"] and c["measured"]
+               for c in cl)
+    c7 = cl[6]
+    e = res["estimation"]["per_seed"]["LQ-MARC"][str(res["seed"])]
+    assert c7["theta_ratio"] == e["theta_hat_end"] / res["estimation"]["theta_1"]
+    assert c7["k_f_ratio"] == e["k_f_hat_end"] / res["estimation"]["k_f"]
+
+
+def test_experiments_bad_seed_is_one_line_and_writes_nothing(tmp_path, capsys):
+    from codegen.cli import main
+    out = tmp_path / "x"
+    assert main(["experiments", "--quick", "--seed", "-3", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("marc-codegen: error: seed:") and "\n" not in err and len(err) <= 300
+    assert not out.exists()
+
+
+def test_claim_coverage_rule():
+    from codegen.experiments.claims import _coverage
+    assert _coverage([[0.1, 1.0]], 0.1, 10.0) == pytest.approx(0.5)
+    assert _coverage([[0.1, 1.0], [3.0, 20.0]], 1.0, 10.0) == pytest.approx(1 - math.log10(3))
+    assert _coverage([], 0.1, 10.0) == 0.0

@@ -216,6 +216,8 @@ def test_full_system_interface(model, name):
     b = model.block(name)
     inputs = b.names("inputs")
     assert inputs[:5] == ["stroke", "acc_w", "acc_c", "F", "v_rel"]
+    assert (inputs[-1] == "F_p") == name.endswith("_pf")        # the fluid force, two sensors
+    inputs = [n for n in inputs if n != "F_p"]
     assert (inputs[5:] == ["X1", "X2", "X3", "X4"]) == name.startswith("lq_")
     assert all(f"K{i}" in b.names("params") for i in range(1, 5))
     if name.startswith("lqg"):

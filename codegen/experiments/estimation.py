@@ -1,11 +1,19 @@
 """Experiment 3, Section 4.3 (Figures 11-12): estimation of theta_1 = beta / beta_nom.
 
-LQ-MARC from theta_hat(t0) = 0.5 theta_1 and LQ-ARC (adaptation on) from
-theta_hat(t0) = 2 theta_1, both with Appendix A.2's parameters ([marc]; the ARC
-gets the same c1, eps, d_M, bounds and gamma_1), on the paper's road with sensor
-noise.  When the toolkit has no lq_marc / lq_arc systems the force loops run alone
-with the force command an LQ main loop with an ideal force loop would give on the
-same road (linear, computed beforehand): "force command from the road".
+C7: LQ-MARC from theta_hat(t0) = 0.5 theta_1 (Appendix A.2, the identifier of
+docs/identifier.md) on the paper's road with sensor noise, the default rig (valve lag,
+friction), over several road and noise seeds, with one force sensor (lq_marc,
+lqg_marc) and two (lq_marc_pf, lqg_marc_pf); the two-sensor force loop alone (marc_pf,
+F_d the LQ-ideal force on the same road) as an extra run; sensitivity to the identifier's valve time constant, the noise
+level and theta_1 on the first seed.
+
+C8: LQ-ARC with adaptation from 2 theta_1, run as the paper printed it: Eq. (9)
+without our sampled-data cap kappa (a configuration of the generated lq_arc:
+kappa = 1e12) and the adaptation slowed (gamma_1 = C8_GAMMA_1) so that theta_hat falls
+from 2 theta_1 to its lower bound in about 40 s on the default seed (with A.2's
+gamma_1 = 0.05 on the normalised theta it is there within a second, bound to bound);
+the same with the cap on; onset of instability per seed.  Also A.2's ARC as
+configured (gamma_1 = 0.05, cap on), for C9 (spool RMS ARC / MARC).
 """
 from __future__ import annotations
 
@@ -18,7 +26,16 @@ from .complete_system import lq_gain
 from .rig import Rig, disturbance, noise
 
 A2_COMMON = ("c1", "eps11", "eps12", "d_M", "theta_1m", "theta_1M", "gamma_1", "a_f", "pi_delta", "kappa")
-WINDOW = 0.25     # s, for the windowed indices
+WINDOW = 0.25       # s, for the windowed indices
+ONSET_SPAN = 5.0    # s: lost stability = from the first 5 s stretch with most windows bad
+N_SEEDS = 5         # seeds for C7 and C8 (seed, seed + 1, ...)
+C8_GAMMA_1 = 2.0e-7     # Eq. (9) rate for C8: theta_hat from 2 theta_1 to the bound in ~40 s
+CAP_OFF = 1e12          # kappa: the sampled-data cap disabled (the paper's law)
+NOISE_SEED_OFFSET = 22  # noise seed = road seed + 22 (31 for the default road seed 9)
+# marc_pf alone, driven by the smooth LQ-ideal force: its Omega is ~20x smaller than in
+# the closed main loop, so P_1(t0) and the floor p_1 are scaled to it (docs/identifier.md).
+PF_COVARIANCE = {"P1_0": 0.4, "p_1": 0.2}
+TAU_ID_MS = (3.5, 4.0, 5.2, 5.7)
 
 
 def arc_a2_params(cfg, theta_hat0: float) -> dict:
@@ -37,8 +54,8 @@ def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
     """Windowed tracking error and spool saturation.  A window is 'bad' when the spool
     is saturated more than 20 % of the time, |F_m| exceeds F_max, a measurement
     faults or a value is not finite.  The first bad window alone can be one rough
-    patch of road; a loop that has lost stability stays bad, so the fraction of bad
-    windows after the first one tells the two apart."""
+    patch of road; a loop that has lost stability stays bad: the onset is the start
+    of the first ONSET_SPAN stretch in which more than half the windows are bad."""
     n = int(round(WINDOW / T))
     z = windows(log["z1"], n)
     xs = windows(log["x_sp"], n)
@@ -49,8 +66,13 @@ def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
     if "fault" in log:
         bad |= np.any(windows(log["fault"], n) != 0, axis=1)
     first = int(np.argmax(bad)) if bad.any() else None
-    return {"lost_stability_at_s": None if first is None else first * WINDOW,
+    span = int(round(ONSET_SPAN / WINDOW))
+    onset = next((i for i in range(len(bad) - span + 1) if np.mean(bad[i:i + span]) > 0.5), None)
+    return {"lost_stability_at_s": None if onset is None else onset * WINDOW,
+            "first_bad_window_s": None if first is None else first * WINDOW,
             "bad_fraction_after_first": None if first is None else float(np.mean(bad[first:])),
+            "bad_fraction_after_onset": None if onset is None else float(np.mean(bad[onset:])),
+            "saturated_fraction_after_onset": None if onset is None else float(np.mean(sat[onset:])),
             "window_s": WINDOW, "rms_z1_windows": rms_z.tolist(), "saturated_windows": sat.tolist()}
 
 
@@ -59,118 +81,162 @@ def first_time(x: np.ndarray, cond, T: float):
     return None if idx.size == 0 else float(idx[0] * T)
 
 
-def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
+def _summary(log, params, pp, theta_1, k_f, cfg, T, used) -> dict:
+    th = log["theta_hat"]
+    n = len(th)
+    lo = params.get("theta_1m", cfg["marc"]["theta_1m"])
+    r = {"params": {k: float(v) for k, v in params.items()}, "plant": pp, "theta_1": theta_1,
+         "theta_hat_end": float(th[-1]), "theta_ratio": float(th[-1] / theta_1),
+         "theta_hat_end_over_theta_1": float(th[-1] / theta_1),
+         "theta_ratio_mean_last_10pct": float(np.mean(th[-max(1, n // 10):]) / theta_1),
+         "rms_x_sp_m": metrics.rms(log["x_sp"]), "peak_x_sp_m": float(np.max(np.abs(log["x_sp"]))),
+         "rms_z1_N": metrics.rms(log["z1"]),
+         "time_theta_hat_at_lower_bound_s": first_time(th, lambda x: x <= lo * 1.001, T),
+         "noise_std": used}
+    if "k_f_hat" in log:
+        r |= {"k_f_hat_end": float(log["k_f_hat"][-1]), "k_f_true": k_f,
+              "k_f_ratio": float(log["k_f_hat"][-1] / k_f) if k_f else None,
+              "identifier_faults": int(np.sum(log["fault_id"] != 0))}
+    r |= instability(log, T, cfg["actuator"]["x_sp_max"], cfg["limits"]["F_max"])
+    on = r["lost_stability_at_s"]
+    r["theta_ratio_at_onset"] = None if on is None else float(th[min(n - 1, int(round(on / T)))] / theta_1)
+    return r
+
+
+def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict:
     cfg, T = rig.cfg, rig.T
     dur = 4.0 if quick else 60.0
     n = int(round(dur / T))
     t = np.arange(n) * T
     theta_1 = cfg["rig"]["beta"] / cfg["actuator"]["beta"]
-    road = signals.paper_road_velocity(dur, T, seed=9)
-    x_max, F_max = cfg["actuator"]["x_sp_max"], cfg["limits"]["F_max"]
-    full = rig.has("lq_marc") and rig.has("lq_arc")
-    names = {"MARC": "lq_marc", "ARC": "lq_arc"} if full else {"MARC": "marc", "ARC": "arc"}
-    exo = {"xr_dot": road, "d": disturbance(t)}
-    mode = "LQ main loop (lq_marc, lq_arc) on the rig"
-    if not full:
-        ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), cfg["mainloop"]["f_ideal"])
-        exo["F_d"] = ideal.simulate(road, T)["F"]
-        mode = ("force loops alone (no lq_marc / lq_arc in the toolkit): F_d precomputed as the "
-                "LQ-ideal force on the same road")
-    # Force-loop-only runs (the two-sensor MARC has no main-loop variant) get F_d as the
-    # LQ-ideal force on the same road; the LQ loops ignore it.
-    exo.setdefault("F_d", linear.lq_ideal(cfg["suspension"], lq_gain(cfg),
-                                          cfg["mainloop"]["f_ideal"]).simulate(road, T)["F"])
+    k_f = float(cfg["rig"]["k_f"])
+    seeds = [seed] if quick else [seed + i for i in range(N_SEEDS)]
+    lq_ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), cfg["mainloop"]["f_ideal"])
+    base_plant = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": k_f,
+                  "beta": float(cfg["rig"]["beta"])}
+    roads = {}
+
+    def exo_for(s):
+        if s not in roads:
+            road = signals.paper_road_velocity(dur, T, seed=s)
+            roads[s] = {"xr_dot": road, "d": disturbance(t), "F_d": lq_ideal.simulate(road, T)["F"]}
+        return roads[s]
+
+    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
+        nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
+        pp = base_plant | (plant or {})
+        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp)
+        return log, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
+                             {k: (v * noise_scale if v else v) for k, v in used.items()})
+
     marc_p = {"theta_hat0": 0.5 * theta_1}
-    runs = {
-        "MARC": (names["MARC"], marc_p),
-        "ARC": (names["ARC"], arc_a2_params(cfg, 2.0 * theta_1)),
-        # the same ARC with a larger lower bound: does the bound make the difference?
-        "ARC theta_1m=0.5": (names["ARC"], arc_a2_params(cfg, 2.0 * theta_1) | {
-            "theta_1m": 0.5 * theta_1, "Pi_1": cfg["marc"]["theta_1M"] - 0.5 * theta_1}),
-        # MARC's m_1 and kappa (not in the paper): what they do
-        "MARC m_1=1e12": (names["MARC"], marc_p | {"m_1": 1e12}),
-        "MARC kappa=1.5": (names["MARC"], marc_p | {"kappa": 1.5}),
-        "ARC kappa=0.25": (names["ARC"], arc_a2_params(cfg, 2.0 * theta_1) | {"kappa": 0.25}),
-        # what biases the estimate: the valve lag (unmodelled by Eq. 4), and the units
-        # of Appendix A.2's eps (read as N^2/s by default; as kN^2/s they are 1e6 x
-        # larger and the robust term, which shrinks the regressor Omega, all but vanishes)
-        "MARC no valve lag": (names["MARC"], marc_p),
-        "MARC eps in kN^2/s": (names["MARC"], marc_p | {"eps11": 1e6 * cfg["marc"]["eps11"],
-                                                         "eps12": 1e6 * cfg["marc"]["eps12"]}),
-        "MARC eps in kN^2/s, no valve lag": (names["MARC"], marc_p | {
-            "eps11": 1e6 * cfg["marc"]["eps11"], "eps12": 1e6 * cfg["marc"]["eps12"]}),
-        # the friction estimate: started at the rig's true k_f and frozen, the theta
-        # identifier alone (its regressor zeta is small, so k_f_hat moves slowly)
-        "MARC k_f_hat = k_f": (names["MARC"], marc_p | {"k_f_hat0": float(cfg["rig"]["k_f"]),
-                                                         "gamma_2": 0.0}),
-        "MARC k_f_hat = k_f, no valve lag": (names["MARC"], marc_p | {
-            "k_f_hat0": float(cfg["rig"]["k_f"]), "gamma_2": 0.0}),
-        # diagnostic: MARC on an ideal rig (no valve lag, no friction), no noise, road x 0.1
-        "MARC ideal rig": (names["MARC"], marc_p),
-    }
-    if rig.has("marc_pf"):
-        # two force sensors: the law on the fluid force, e_1 on the load cell, where
-        # Eq. (19)-(23) hold as printed (force loop alone, F_d = LQ-ideal force)
-        runs |= {"MARC two sensors": ("marc_pf", marc_p),
-                 "MARC two sensors, no valve lag": ("marc_pf", marc_p),
-                 "MARC two sensors, eps in kN^2/s, no valve lag": ("marc_pf", marc_p | {
-                     "eps11": 1e6 * cfg["marc"]["eps11"], "eps12": 1e6 * cfg["marc"]["eps12"]})}
-    plant_over = {"MARC no valve lag": {"valve_lag": 0.0},
-                  "MARC eps in kN^2/s, no valve lag": {"valve_lag": 0.0},
-                  "MARC k_f_hat = k_f, no valve lag": {"valve_lag": 0.0},
-                  "MARC two sensors, no valve lag": {"valve_lag": 0.0},
-                  "MARC two sensors, eps in kN^2/s, no valve lag": {"valve_lag": 0.0}}
-    plant_diag = {"MARC ideal rig": {"valve_lag": 0.0, "k_f": 0.0}}
+    pf_p = marc_p | PF_COVARIANCE
+    c8_p = arc_a2_params(cfg, 2.0 * theta_1) | {"gamma_1": C8_GAMMA_1, "kappa": CAP_OFF}
+    per_seed = {"LQ-MARC": ("lq_marc", marc_p), "LQG-MARC": ("lqg_marc", marc_p),
+                "LQ-MARC two sensors": ("lq_marc_pf", marc_p), "LQG-MARC two sensors": ("lqg_marc_pf", marc_p),
+                "LQ-ARC printed law (cap off)": ("lq_arc", c8_p),
+                "LQ-ARC same, cap on": ("lq_arc", c8_p | {"kappa": float(cfg["marc"]["kappa"])})}
     if quick:
-        runs = {k: v for k, v in runs.items() if k in ("MARC", "ARC")}
-    logs, res = {}, {}
-    for label, (name, params) in runs.items():
+        per_seed = {k: v for k, v in per_seed.items() if k in ("LQ-MARC", "LQ-ARC printed law (cap off)")}
+    logs, seeds_res = {}, {k: {} for k in per_seed}
+    for s in seeds:
+        for label, (name, params) in per_seed.items():
+            progress(f"  seed {s}: {label} ({name}), {dur:g} s")
+            log, r = one(name, s, params)
+            seeds_res[label][s] = r
+            if s == seed:
+                logs[label] = log
+
+    # sensitivity and the paper's A.2 ARC, on the first seed
+    runs = {}
+    extra = {"LQ-ARC A.2 (gamma_1 = 0.05, cap on)": ("lq_arc", arc_a2_params(cfg, 2.0 * theta_1), {}, 1.0, theta_1)}
+    if not quick:
+        for ms in TAU_ID_MS:
+            extra[f"LQ-MARC tau_id = {ms:g} ms"] = ("lq_marc", marc_p | {"tau": ms * 1e-3}, {}, 1.0, theta_1)
+        extra["LQ-MARC noise x3"] = ("lq_marc", marc_p, {}, 3.0, theta_1)
+        extra["LQ-MARC no valve lag (tau_id -> 0)"] = ("lq_marc", marc_p | {"tau": 1e-9}, {"valve_lag": 0.0},
+                                                       1.0, theta_1)
+        for th in (0.7, 1.3):
+            extra[f"LQ-MARC theta_1 = {th:g}"] = ("lq_marc", {"theta_hat0": 0.5 * th},
+                                                  {"beta": th * float(cfg["actuator"]["beta"])}, 1.0, th)
+        # control: the same softer rig with the estimates frozen at the truth (is a loss
+        # of stability the identifier's or the rig's, with the assumed 1 mm stroke?)
+        extra["LQ-MARC theta_1 = 0.7, frozen at the truth"] = (
+            "lq_marc", {"theta_hat0": 0.7, "k_f_hat0": k_f, "adapt": 0.0},
+            {"beta": 0.7 * float(cfg["actuator"]["beta"])}, 1.0, 0.7)
+        extra["LQ-MARC from 1.8 theta_1"] = ("lq_marc", {"theta_hat0": 1.8 * theta_1}, {}, 1.0, theta_1)
+        extra["MARC two sensors, force loop alone"] = ("marc_pf", pf_p, {}, 1.0, theta_1)
+        extra["MARC two sensors, force loop alone, one-sensor covariances"] = ("marc_pf", marc_p, {}, 1.0, theta_1)
+    for label, (name, params, plant, ns, th1) in extra.items():
         progress(f"  {label} ({name}), {dur:g} s")
-        nz, used = noise(rig.sim(name).exo_names, n, 31)
-        e = exo | nz
-        pp = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": float(cfg["rig"]["k_f"])}
-        pp |= plant_over.get(label, {})
-        if label in plant_diag:
-            pp |= plant_diag[label]
-            e = {k: (0.1 * v if k in ("xr_dot", "F_d") else v) for k, v in exo.items()}
-            used = {k: None for k in used}
-        log = rig.run(name, e, n, ctrl_params=params, plant_params=pp)
-        logs[label] = log
-        th = log["theta_hat"]
-        lo = params.get("theta_1m", cfg["marc"]["theta_1m"])
-        r = {"loop": name, "params": {k: float(v) for k, v in params.items()}, "plant": pp,
-             "theta_hat_end": float(th[-1]), "theta_hat_end_over_theta_1": float(th[-1] / theta_1),
-             "theta_hat_mean_last_10pct": float(np.mean(th[-n // 10:])),
-             "rms_x_sp_m": metrics.rms(log["x_sp"]), "peak_x_sp_m": float(np.max(np.abs(log["x_sp"]))),
-             "rms_z1_N": metrics.rms(log["z1"]),
-             "time_theta_hat_at_lower_bound_s": first_time(th, lambda x: x <= lo * 1.001, T),
-             "noise_std": used}
-        if "k_f_hat" in log:
-            r["k_f_hat_end"] = float(log["k_f_hat"][-1])
-            r["k_f_true"] = float(cfg["rig"]["k_f"])
-        if "e1" in log and "Omega" in log:
-            m1 = params.get("m_1", cfg["marc"]["m_1"])
-            r["fraction_Omega_e1_saturated_by_m_1"] = float(np.mean(np.abs(log["Omega"] * log["e1"]) > m1))
-            r["peak_abs_Omega_e1"] = float(np.max(np.abs(log["Omega"] * log["e1"])))
-        r |= instability(log, T, x_max, F_max)
-        res[label] = r
+        log, r = one(name, seed, params, plant, ns, th1)
+        runs[label] = r
+        if label.startswith("LQ-ARC A.2"):
+            logs[label] = log
+
+    def stats(label, key):
+        v = [seeds_res[label][s][key] for s in seeds]
+        return {"per_seed": dict(zip(map(str, seeds), v)),
+                "min": None if None in v else float(min(v)), "max": None if None in v else float(max(v))}
+
+    c7 = {lab: {"theta_ratio": stats(lab, "theta_ratio"), "k_f_ratio": stats(lab, "k_f_ratio"),
+                "all_within_5pct": all(abs(seeds_res[lab][s]["theta_ratio"] - 1) <= 0.05
+                                       and abs(seeds_res[lab][s]["k_f_ratio"] - 1) <= 0.05 for s in seeds)}
+          for lab in ("LQ-MARC", "LQG-MARC", "LQ-MARC two sensors", "LQG-MARC two sensors")
+          if lab in seeds_res}
+    c8 = {lab: {"onset_s": stats(lab, "lost_stability_at_s"),
+                "theta_hat_at_lower_bound_s": stats(lab, "time_theta_hat_at_lower_bound_s"),
+                "first_bad_window_s": stats(lab, "first_bad_window_s"),
+                "theta_ratio_at_onset": stats(lab, "theta_ratio_at_onset"),
+                "unstable_seeds": sum(seeds_res[lab][s]["lost_stability_at_s"] is not None for s in seeds)}
+          for lab in ("LQ-ARC printed law (cap off)", "LQ-ARC same, cap on", "LQ-MARC") if lab in seeds_res}
+
     # figures
     step = max(1, int(round(0.01 / T)))
     ts = t[::step]
+    m = cfg["marc"]
+    bounds = {"truth": 1.0, "theta_1m": m["theta_1m"] / theta_1, "theta_1M": m["theta_1M"] / theta_1}
+    c = logs["LQ-MARC"]
+    th_curves = {"LQ-MARC": c["theta_hat"][::step] / theta_1}
+    kf_curves = {"LQ-MARC": c["k_f_hat"][::step]}
+    if "LQ-MARC two sensors" in logs:
+        th_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["theta_hat"][::step] / theta_1
+        kf_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["k_f_hat"][::step]
+    x_lim = 1e3 * cfg["actuator"]["x_sp_max"]
     figs = [plots.histories(out / "fig11_marc_estimates.png", ts, {
-        "theta_hat / theta_1": {"LQ-MARC": logs["MARC"]["theta_hat"][::step] / theta_1},
-        "k_f_hat (N s/m)": {"LQ-MARC": logs["MARC"]["k_f_hat"][::step],
-                            "true k_f": np.full(ts.size, cfg["rig"]["k_f"])},
-        "x_sp (mm)": {"LQ-MARC": 1e3 * logs["MARC"]["x_sp"][::step]}},
-        "LQ-MARC, theta_hat(t0) = 0.5 theta_1 (Figure 11)"),
-        plots.histories(out / "fig12_arc_estimates.png", ts, {
-            "theta_hat / theta_1": {k: logs[k]["theta_hat"][::step] / theta_1 for k in logs if k.startswith("ARC")},
-            "x_sp (mm)": {k: 1e3 * logs[k]["x_sp"][::step] for k in logs if k.startswith("ARC")},
-            "z1 (N)": {k: logs[k]["z1"][::step] for k in logs if k.startswith("ARC")}},
-            "LQ-ARC, theta_hat(t0) = 2 theta_1 (Figure 12)")]
-    return {"mode": mode, "duration_s": dur, "theta_1": theta_1,
+        "theta_hat / theta_1": th_curves, "k_f_hat (N s/m)": kf_curves,
+        "x_sp (mm)": {"LQ-MARC": 1e3 * c["x_sp"][::step]}},
+        f"MARC from theta_hat(t0) = 0.5 theta_1, default rig, seed {seed} (Figure 11)",
+        lines={"theta_hat / theta_1": bounds,
+               "k_f_hat (N s/m)": {"true k_f": k_f, "k_f_M": m["k_f_M"]},
+               "x_sp (mm)": {"+limit": x_lim, "-limit": -x_lim}})]
+    a_off = logs["LQ-ARC printed law (cap off)"]
+    a_lab = [k for k in ("LQ-ARC same, cap on", "LQ-ARC printed law (cap off)") if k in logs]
+    onset = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
+    figs.append(plots.histories(out / "fig12_arc_estimates.png", ts, {
+        "theta_hat / theta_1": {k: logs[k]["theta_hat"][::step] / theta_1 for k in a_lab},
+        "x_sp (mm), cap off": {"LQ-ARC printed law": 1e3 * a_off["x_sp"][::step]},
+        "z1 (N)": {k: logs[k]["z1"][::step] for k in a_lab}},
+        f"LQ-ARC from 2 theta_1, Eq. (9) with gamma_1 = {C8_GAMMA_1:g}, seed {seed} (Figure 12)",
+        lines={"theta_hat / theta_1": bounds, "x_sp (mm), cap off": {"+limit": x_lim, "-limit": -x_lim}},
+        marks={"instability onset (cap off)": onset}))
+    mr, ar = seeds_res["LQ-MARC"][seed], runs["LQ-ARC A.2 (gamma_1 = 0.05, cap on)"]
+    # C9 for the printed law: its spool effort over MARC's before it loses stability
+    on_s = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
+    k_on = n if on_s is None else max(1, int(round(on_s / T)))
+    pre = metrics.rms(a_off["x_sp"][:k_on]) / metrics.rms(c["x_sp"][:k_on])
+    return {"mode": "main loop + force loop on the rig (lq_marc, lqg_marc, lq_marc_pf, lqg_marc_pf, lq_arc); "
+                    "marc_pf alone with F_d the LQ-ideal force on the same road",
+            "duration_s": dur, "theta_1": theta_1, "k_f": k_f, "seed": seed, "seeds": seeds,
+            "noise_seed_offset": NOISE_SEED_OFFSET, "c8_gamma_1": C8_GAMMA_1, "cap_off_kappa": CAP_OFF,
+            "pf_covariance": PF_COVARIANCE,
             "road": {"kind": "white noise through a first-order 10 Hz low-pass, as x_r'",
                      "level_1_10Hz_m2_s2_per_Hz": signals.iso8608_velocity_psd("C", 20.0),
-                     "rms_xr_dot": metrics.rms(road)},
-            "runs": res, "spool_rms_ratio_ARC_over_MARC": res["ARC"]["rms_x_sp_m"] / res["MARC"]["rms_x_sp_m"],
+                     "rms_xr_dot": metrics.rms(roads[seed]["xr_dot"])},
+            "per_seed": {k: {str(s): v for s, v in d.items()} for k, d in seeds_res.items()},
+            "runs": runs, "c7": c7, "c8": c8,
+            "spool_rms_ratio_ARC_over_MARC": ar["rms_x_sp_m"] / mr["rms_x_sp_m"],
+            "rms_z1_ARC_MARC_N": [ar["rms_z1_N"], mr["rms_z1_N"]],
+            "spool_rms_ratio_printed_ARC_over_MARC_before_onset": pre,
+            "before_onset_s": k_on * T,
             "figures": [p.name for p in figs]}

@@ -73,15 +73,24 @@ def gains_two(path: Path, f, panels: dict[str, dict], title: str) -> Path:
     return _save(fig, path)
 
 
-def histories(path: Path, t, series: dict[str, dict], title: str) -> Path:
-    """Stacked time histories, series {ylabel: {curve: samples}}."""
+def histories(path: Path, t, series: dict[str, dict], title: str,
+              lines: dict[str, dict] | None = None, marks: dict[str, float] | None = None) -> Path:
+    """Stacked time histories, series {ylabel: {curve: samples}}; lines {ylabel: {label:
+    value}} are dashed horizontal references (bounds, the truth), marks {label: time}
+    vertical ones on every panel (an onset)."""
+    lines, marks = lines or {}, marks or {}
     fig, ax = plt.subplots(len(series), 1, figsize=(8, 2.4 * len(series)), sharex=True, squeeze=False)
     for a, (lab, curves) in zip(ax[:, 0], series.items()):
         for k, y in curves.items():
             a.plot(t[:len(y)], y, lw=0.9, label=k)
+        for i, (k, v) in enumerate(lines.get(lab, {}).items()):
+            a.axhline(v, color=("k", "r", "0.5", "g")[i % 4], lw=0.8, ls="--", label=k)
+        for i, (k, v) in enumerate(marks.items()):
+            if v is not None:
+                a.axvline(v, color=("m", "c", "y")[i % 3], lw=1.0, ls=":", label=k if a is ax[0, 0] else None)
         a.set_ylabel(lab)
         a.grid(alpha=0.3)
-        a.legend(fontsize=8, loc="upper right")
+        a.legend(fontsize=7, loc="upper right")
     ax[0, 0].set_title(title)
     ax[-1, 0].set_xlabel("time (s)")
     return _save(fig, path)

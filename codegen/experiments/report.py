@@ -93,44 +93,51 @@ def markdown(r: dict) -> str:
         w(f"\nSpool at its 1 mm limit on this road (fraction of samples): {rd['spool_saturated_fraction']}.")
 
     e = r["estimation"]
-    runs = e["runs"]
     w("\n## 3. Parameter estimation (Section 4.3, Figures 11-12)\n")
     w(f"Mode: {e['mode']}. {e['duration_s']:g} s on the paper's road ({e['road']['kind']}, mean PSD over "
       f"1-10 Hz set to {e['road']['level_1_10Hz_m2_s2_per_Hz']:.3g} (m/s)^2/Hz, RMS x_r' = "
-      f"{e['road']['rms_xr_dot']:.3f} m/s), with noise. theta_1 = {e['theta_1']:g}.\n")
-    w("| run | theta_hat end / theta_1 | at lower bound from (s) | k_f_hat end (true) | RMS x_sp (mm) | "
-      "RMS z1 (N) | first bad window (s) | bad windows after it |\n|---|---|---|---|---|---|---|---|")
-    for k, v in runs.items():
-        kf = f"{v['k_f_hat_end']:.0f} ({v['k_f_true']:.0f})" if "k_f_hat_end" in v else "-"
-        w(f"| {k} | {v['theta_hat_end_over_theta_1']:.3f} | {_n(v['time_theta_hat_at_lower_bound_s'], '.2f')} | "
-          f"{kf} | {1e3 * v['rms_x_sp_m']:.3f} | {v['rms_z1_N']:.1f} | {_n(v['lost_stability_at_s'], '.2f')} | "
-          f"{_pct(v.get('bad_fraction_after_first'))} |")
-    w(f"\nSpool command RMS, ARC / MARC: {e['spool_rms_ratio_ARC_over_MARC']:.2f}. "
-      "A bad window: a 0.25 s window with the spool saturated > 20 % of the time, abs(F_m) > F_max, "
-      "a fault or a non-finite value.")
-    if "fraction_Omega_e1_saturated_by_m_1" in runs["MARC"]:
-        w(f"m_1 = {runs['MARC']['params'].get('m_1', 'default')}: |Omega e1| exceeds m_1 in "
-          f"{100 * runs['MARC']['fraction_Omega_e1_saturated_by_m_1']:.2f} % of the samples "
-          f"(peak {runs['MARC']['peak_abs_Omega_e1']:.3g} N^2).")
-    w("\n| paper | reproduced |\n|---|---|")
-    w(f"| LQ-MARC from 0.5 theta_1 converges to the neighbourhood of theta_1 | ends at "
-      f"{runs['MARC']['theta_hat_end_over_theta_1']:.3f} theta_1 |")
-    w(f"| k_f_hat converges (true value unknown) | ends at {_n(runs['MARC'].get('k_f_hat_end'), '.0f')} "
-      f"N s/m, true {_n(runs['MARC'].get('k_f_true'), '.0f')} |")
-    w(f"| LQ-ARC from 2 theta_1 diverges to the lower limit | ends at "
-      f"{runs['ARC']['theta_hat_end_over_theta_1']:.3f} theta_1; first at the lower bound at "
-      f"{_n(runs['ARC']['time_theta_hat_at_lower_bound_s'], '.2f')} s |")
-    w(f"| ARC uses higher gain than MARC | RMS spool ARC/MARC = {e['spool_rms_ratio_ARC_over_MARC']:.2f} |")
-    a, a5 = runs["ARC"], runs.get("ARC theta_1m=0.5", {})
-    w(f"| with a small lower bound ARC becomes unstable (t > 30 s) | first bad window at "
-      f"{_n(a['lost_stability_at_s'], '.2f')} s, {_pct(a.get('bad_fraction_after_first'))} of the windows "
-      f"after it bad (theta_1m = 0.1); with theta_1m = 0.5: {_n(a5.get('lost_stability_at_s'), '.2f')} s, "
-      f"{_pct(a5.get('bad_fraction_after_first'))} |")
-    if "MARC ideal rig" in runs:
-        v = runs["MARC ideal rig"]
-        w(f"\nDiagnostic - MARC on an ideal rig (no valve lag, k_f = 0, no noise, road x 0.1): theta_hat ends at "
-          f"{v['theta_hat_end_over_theta_1']:.3f} theta_1, k_f_hat at {v.get('k_f_hat_end', float('nan')):.0f}.")
+      f"{e['road']['rms_xr_dot']:.3f} m/s on seed {e['seed']}), with noise, valve lag and friction "
+      f"k_f = {e['k_f']:g} N s/m; theta_1 = {e['theta_1']:g}. Road seeds {e['seeds']} (noise seed = road seed "
+      f"+ {e['noise_seed_offset']}). MARC: the identifier of docs/identifier.md; marc_pf with P_1(t0), p_1 = "
+      f"{e['pf_covariance']}.\n")
+    w("C7, estimates at the end (theta_hat / theta_1, k_f_hat / k_f) per seed:\n")
+    labs = list(e["c7"])
+    w("| seed | " + " | ".join(f"{k} theta_ratio | {k} k_f_ratio" for k in labs) + " |")
+    w("|---|" + "---|---|" * len(labs))
+    for sd in e["seeds"]:
+        w(f"| {sd} | " + " | ".join(f"{e['per_seed'][k][str(sd)]['theta_ratio']:.3f} | "
+                                    f"{e['per_seed'][k][str(sd)]['k_f_ratio']:.3f}" for k in labs) + " |")
+    w("\nC8, LQ-ARC from 2 theta_1, Eq. (9) with gamma_1 = " + f"{e['c8_gamma_1']:g}" + " (slowed so that the "
+      "estimate reaches its bound in about 40 s on the default seed); onset = start of the first 5 s stretch "
+      "with more than half of the 0.25 s windows bad (spool saturated > 20 % of a window, abs(F_m) > F_max, a "
+      "fault or a non-finite value):\n")
+    c8l = list(e["c8"])
+    w("| seed | " + " | ".join(f"{k}: at bound from (s) | onset (s) | bad after onset" for k in c8l) + " |")
+    w("|---|" + "---|---|---|" * len(c8l))
+    for sd in e["seeds"]:
+        cells = []
+        for k in c8l:
+            v = e["per_seed"][k][str(sd)]
+            cells.append(f"{_n(v['time_theta_hat_at_lower_bound_s'], '.1f')} | {_n(v['lost_stability_at_s'], '.2f')} | "
+                         f"{_pct(v.get('bad_fraction_after_onset'))}")
+        w(f"| {sd} | " + " | ".join(cells) + " |")
+    runs = e["runs"]
+    w("\nOther runs (seed " + str(e["seed"]) + "):\n")
+    w("| run | theta_hat end / theta_1 | k_f_hat end / k_f | RMS x_sp (mm) | RMS z1 (N) | onset (s) | "
+      "identifier faults |\n|---|---|---|---|---|---|---|")
+    allruns = {k: e["per_seed"][k][str(e["seed"])] for k in e["per_seed"]} | runs
+    for k, v in allruns.items():
+        w(f"| {k} | {v['theta_ratio']:.3f} | {_n(v.get('k_f_ratio'), '.3f')} | {1e3 * v['rms_x_sp_m']:.3f} | "
+          f"{v['rms_z1_N']:.1f} | {_n(v['lost_stability_at_s'], '.2f')} | {v.get('identifier_faults', '-')} |")
+    w(f"\nSpool command RMS, A.2's ARC / MARC: {e['spool_rms_ratio_ARC_over_MARC']:.2f}.")
+    cl = r.get("claims", [])
+    if cl:
+        w("\n## Claims and verdicts (claims.json)\n")
+        w("| id | paper | measured | verdict |\n|---|---|---|---|")
+        for c_ in cl:
+            w(f"| {c_['id']} | {c_['paper']} | {c_['measured']} | **{c_['verdict']}** |")
+        w("\nEach verdict is the rule stored with it in claims.json, applied to the measured numbers.")
     w("\n## Where the simulation does not reproduce the paper, and why\n")
-    w("See docs/experiments.md, section \"Discrepancies\", for the discussion of each point; the numbers "
-      "above are the evidence. Figures: " + ", ".join(f["figures"] + c["figures"] + e["figures"]) + ".")
+    w("See docs/experiments.md and docs/identifier.md; the numbers above are the evidence. Figures: "
+      + ", ".join(f["figures"] + c["figures"] + e["figures"]) + ".")
     return "\n".join(L) + "\n"

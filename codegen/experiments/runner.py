@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import config as config_mod
-from . import complete_system, estimation, force_loop, report
+from . import claims, complete_system, estimation, force_loop, report
 from .rig import Rig
 
 
@@ -27,7 +27,8 @@ def _clean(x):
     return x
 
 
-def run_all(out: Path, quick: bool = False, cfg=None, progress=print) -> dict:
+def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int = 9) -> dict:
+    """seed: the road and noise seed of the estimation runs (C7, C8 use seed .. seed + 4)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cfg = cfg or config_mod.load()
@@ -36,14 +37,14 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print) -> dict:
     rig = Rig.load(cfg)
     t_load = time.perf_counter() - t0
     progress(f"  loops: {', '.join(rig.names())} ({t_load:.1f} s)")
-    res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T}
+    res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T, "seed": seed}
     timing = {"compile_s": t_load}
     for key, title, fn in (
             ("force_loop", "1/3 force loop (Section 4.1)", lambda: force_loop.run(rig, out, quick, progress)),
             ("complete_system", "2/3 complete system (Section 4.2)",
              lambda: complete_system.run(rig, out, quick, {k: res["force_loop"]["pd_search"][k]
                                                            for k in ("kp", "kd")}, progress)),
-            ("estimation", "3/3 parameter estimation (Section 4.3)", lambda: estimation.run(rig, out, quick, progress))):
+            ("estimation", "3/3 parameter estimation (Section 4.3)", lambda: estimation.run(rig, out, quick, progress, seed))):
         progress(title)
         t1 = time.perf_counter()
         res[key] = fn()
@@ -53,8 +54,10 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print) -> dict:
     res["machine"] = {"python": platform.python_version(), "machine": platform.machine(),
                       "cpus": __import__("os").cpu_count()}
     res = _clean(res)
+    res["claims"] = _clean(claims.claims(res))
+    (out / "claims.json").write_text(json.dumps(res["claims"], indent=1) + "\n", encoding="utf-8")
     (out / "experiments.json").write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     (out / "REPORT.md").write_text(report.markdown(res), encoding="utf-8")
-    progress(f"wrote {out}/experiments.json, {out}/REPORT.md and {len(list(out.glob('*.png')))} figures "
+    progress(f"wrote {out}/experiments.json, {out}/claims.json, {out}/REPORT.md and {len(list(out.glob('*.png')))} figures "
              f"in {timing['total_s']:.1f} s")
     return res

@@ -1,0 +1,177 @@
+"""The paper's claims C1..C9, each with a verdict computed from the experiments' results.
+
+Every verdict is a rule on measured numbers (written here, next to the claim), never
+a judgement typed in: `reproduced`, `partly` or `not reproduced`.  `claims(res)` takes
+the dict `runner.run_all` builds; the runner writes the list to claims.json.
+"""
+from __future__ import annotations
+
+import math
+
+REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not reproduced"
+
+
+def _coverage(bands, lo: float, hi: float) -> float:
+    """Fraction of [lo, hi] (log frequency) covered by the bands [[f1, f2], ...]."""
+    span = math.log(hi / lo)
+    cov = sum(max(0.0, math.log(min(b, hi) / max(a, lo))) for a, b in bands if b > lo and a < hi)
+    return cov / span
+
+
+def _db_at(freqs, g1, g2, f):
+    i = min(range(len(freqs)), key=lambda k: abs(freqs[k] - f))
+    return 20 * math.log10(g1[i] / g2[i]), freqs[i]
+
+
+def _fmt(x, f=".3f"):
+    return "n/a" if x is None else format(x, f)
+
+
+def claims(res: dict) -> list[dict]:
+    f, c, e = res["force_loop"], res["complete_system"], res["estimation"]
+    out = []
+
+    up = f["upper_3dB_Hz"]["ARC"]
+    cov = _coverage(f["within_3dB_of_ideal"]["ARC"], 0.1, 10.0)
+    out.append({"id": "C1", "paper": "ARC force loop: bandwidth around 8 Hz, works quite well up to 10 Hz "
+                                     "(Section 4.1, Figures 6-8)",
+                "measured": f"upper -3 dB frequency {_fmt(up, '.2f')} Hz; within 3 dB of the ideal 10 Hz "
+                            f"response over {100 * cov:.0f} % of 0.1-10 Hz (log), the gaps at the body mode",
+                "verdict": (REPRODUCED if up and 6 <= up <= 12 and cov >= 0.9 else
+                            PARTLY if up and 6 <= up <= 12 else NOT),
+                "numbers": {"upper_3dB_Hz": up, "coverage_within_3dB_of_ideal_0.1_10Hz": cov},
+                "rule": "reproduced: upper -3 dB in 6-12 Hz and within 3 dB of ideal over >= 90 % of "
+                        "0.1-10 Hz; partly: the first only"})
+
+    pd_cmd = f["within_3dB_of_command"]["PD"]
+    pd_cov = _coverage(pd_cmd, 5.5, 10.0)
+    out.append({"id": "C2", "paper": "PD force loop performs well only up to 0.5 Hz and between 3 and 5 Hz",
+                "measured": f"brute-force PD within 3 dB of the command over {pd_cmd}; "
+                            f"{100 * pd_cov:.0f} % of 5.5-10 Hz covered",
+                "verdict": REPRODUCED if pd_cov < 0.2 else PARTLY if pd_cov < 0.6 else NOT,
+                "numbers": {"pd_within_3dB_of_command": pd_cmd, "coverage_5p5_10Hz": pd_cov,
+                            "kp": f["pd_search"]["kp"], "kd": f["pd_search"]["kd"]},
+                "rule": "reproduced: PD within 3 dB over < 20 % of 5.5-10 Hz; partly < 60 %",
+                "note": "the simulated rig lacks what limits a PD on the real one (not analysed further here)"})
+
+    b = c["bands"].get("LQ-ARC")
+    if b:
+        covs = {f"{o}_{k}": _coverage(b[o][k], 0.5, 10.0) for o in ("acc_c", "tyre")
+                for k in ("within_3dB_of_LQ_ideal", "below_passive")}
+        acc_ok = covs["acc_c_within_3dB_of_LQ_ideal"] >= 0.9 and covs["acc_c_below_passive"] >= 0.9
+        out.append({"id": "C3", "paper": "LQ-ARC within +-3 dB of LQ-ideal except above 10 Hz and better than "
+                                         "passive up to 10 Hz, body acceleration and tyre deflection (Figure 9)",
+                    "measured": ", ".join(f"{k} {100 * v:.0f} %" for k, v in covs.items())
+                                + " of 0.5-10 Hz (log)",
+                    "verdict": REPRODUCED if min(covs.values()) >= 0.9 else PARTLY if acc_ok else NOT,
+                    "numbers": covs | {"bands": b},
+                    "rule": "reproduced: every coverage >= 90 %; partly: the body-acceleration ones"})
+
+    vs = c["road"]["vs_passive"]
+    if "LQ-ARC" in vs:
+        r = vs["LQ-ARC"]["rms_acc_c"]
+        out.append({"id": "C4", "paper": "on a random road the active suspension (LQ-ARC) improves ride over "
+                                         "passive",
+                    "measured": f"ISO 8608 class C road: RMS x_c'' LQ-ARC / passive = {r:.2f} (LQ-ideal "
+                                f"{vs['LQ-ideal']['rms_acc_c']:.2f}); spool at its assumed 1 mm limit "
+                                f"{c['road']['spool_saturated_fraction']}",
+                    "verdict": REPRODUCED if r < 0.9 else PARTLY if r < 1.0 else NOT,
+                    "numbers": {"rms_acc_c_LQ_ARC_over_passive": r, "vs_passive": vs,
+                                "spool_saturated_fraction": c["road"]["spool_saturated_fraction"]},
+                    "rule": "reproduced: ratio < 0.9; partly < 1",
+                    "note": "the verdict depends on the assumed spool stroke x_sp_max (not in the paper); "
+                            "no stroke sensitivity in this run"})
+
+    g = c["gain"]["acc_c"]
+    if "LQ-ARC" in g and "LQG-ARC" in g:
+        fr = c["freq_Hz"]
+        d05, f05 = _db_at(fr, g["LQG-ARC"], g["LQ-ARC"], 0.5)
+        d2, f2 = _db_at(fr, g["LQG-ARC"], g["LQ-ARC"], 2.0)
+        worst = max(abs(20 * math.log10(a / b)) for a, b, fq in zip(g["LQG-ARC"], g["LQ-ARC"], fr) if fq <= 10)
+        out.append({"id": "C5", "paper": "LQG-ARC about as good as LQ-ARC for body acceleration "
+                                         "(slightly worse tyre deflection at 3-5 Hz)",
+                    "measured": f"x_c'' gain LQG-ARC / LQ-ARC: {d05:+.1f} dB at {f05:g} Hz, {d2:+.1f} dB at "
+                                f"{f2:g} Hz, worst {worst:.1f} dB up to 10 Hz",
+                    "verdict": REPRODUCED if worst <= 3 else PARTLY if worst <= 6 else NOT,
+                    "numbers": {"dB_at_0.5Hz": d05, "dB_at_2Hz": d2, "worst_dB_to_10Hz": worst},
+                    "rule": "reproduced: within 3 dB up to 10 Hz; partly within 6 dB",
+                    "note": "no linear LQG-ideal baseline in this run to separate the observer from the force loop"})
+
+    pd = c["bands"].get("LQ-PD")
+    if pd:
+        cov_pd = _coverage(pd["acc_c"]["below_passive"], 2.0, 10.0)
+        out.append({"id": "C6", "paper": "LQ-PD / LQG-PD very poor at 3-10 Hz; LQ-PD better than passive "
+                                         "only up to 2 Hz (Figure 10)",
+                    "measured": f"LQ-PD x_c'' below passive over {pd['acc_c']['below_passive']}: "
+                                f"{100 * cov_pd:.0f} % of 2-10 Hz",
+                    "verdict": REPRODUCED if cov_pd < 0.2 else PARTLY if cov_pd < 0.6 else NOT,
+                    "numbers": {"coverage_below_passive_2_10Hz": cov_pd, "bands": pd},
+                    "rule": "reproduced: below passive over < 20 % of 2-10 Hz; partly < 60 %"})
+
+    c7 = e["c7"]
+    one, two = c7.get("LQ-MARC"), c7.get("LQ-MARC two sensors")
+    seeds = e["seeds"]
+    ok_one = bool(one and one["all_within_5pct"])
+    ok_two = bool(two and two["all_within_5pct"])
+    d = e["per_seed"]["LQ-MARC"][str(e["seed"])]
+    table = {lab: {s: {"theta_ratio": e["per_seed"][lab][str(s)]["theta_ratio"],
+                       "k_f_ratio": e["per_seed"][lab][str(s)]["k_f_ratio"]} for s in seeds}
+             for lab in c7}
+    rng = lambda v: f"{_fmt(v['min'])}-{_fmt(v['max'])}"  # noqa: E731
+    out.append({"id": "C7", "paper": "LQ-MARC started at 0.5 theta_1 converges to the neighbourhood of "
+                                     "theta_1, and k_f_hat converges (Figure 11)",
+                "measured": f"after {e['duration_s']:g} s over {len(seeds)} seed(s): "
+                            + "; ".join(f"{lab}: theta_ratio {rng(v['theta_ratio'])}, k_f_ratio "
+                                        f"{rng(v['k_f_ratio'])}" for lab, v in c7.items()),
+                "verdict": REPRODUCED if ok_one and ok_two else PARTLY if ok_one or ok_two else NOT,
+                "theta_ratio": d["theta_ratio"], "k_f_ratio": d["k_f_ratio"],
+                "numbers": {"seed": e["seed"], "seeds": seeds, "per_seed": table,
+                            "duration_s": e["duration_s"]},
+                "rule": "reproduced: theta_ratio and k_f_ratio within 5 % at the end on every seed for one "
+                        "sensor (LQ-MARC) and two (LQ-MARC two sensors); partly: one of them (the LQG "
+                        "variants reported, not ruled)"})
+
+    c8 = e["c8"]
+    off = c8["LQ-ARC printed law (cap off)"]
+    on = c8.get("LQ-ARC same, cap on")
+    onsets = off["onset_s"]["per_seed"]
+    n_unst = off["unstable_seeds"]
+    at_on = off["theta_ratio_at_onset"]["per_seed"]
+    low = [v for v in at_on.values() if v is not None and v < 0.7]
+    n_on = on["unstable_seeds"] if on else None
+    out.append({"id": "C8", "paper": "LQ-ARC with adaptation from 2 theta_1: the estimate drifts to the lower "
+                                     "limit and, with a small lower bound, the loop becomes unstable (t > 30 s) "
+                                     "(Figure 12)",
+                "measured": f"Eq. (9) as printed (cap off), gamma_1 = {e['c8_gamma_1']:g}: unstable on "
+                            f"{n_unst} of {len(onsets)} seeds, onset (s) per seed {onsets}, theta_hat / theta_1 "
+                            f"at the onset {at_on}; theta_hat at the lower bound from (s) "
+                            f"{off['theta_hat_at_lower_bound_s']['per_seed']}"
+                            + (f"; the same law with our sampled-data cap on: unstable on {n_on} of "
+                               f"{len(onsets)} seeds" if on else ""),
+                "verdict": (REPRODUCED if n_unst == len(onsets) and len(low) == len(onsets) else
+                            PARTLY if n_unst > 0 else NOT),
+                "numbers": {"printed_law_cap_off": off, "cap_on": on, "gamma_1": e["c8_gamma_1"],
+                            "kappa_cap_off": e["cap_off_kappa"]},
+                "rule": "reproduced: the printed law loses stability on every seed, each time after theta_hat "
+                        "has drifted below 0.7 theta_1 (the mechanism the paper names); partly: on some seeds. "
+                        "The onset time follows the adaptation rate, which A.2 does not give for a "
+                        "normalised theta (gamma_1 chosen so that the bound is reached in ~40 s on the "
+                        "default seed), so t > 30 s is not ruled on"})
+
+    ratio = e["spool_rms_ratio_ARC_over_MARC"]
+    pre = e["spool_rms_ratio_printed_ARC_over_MARC_before_onset"]
+    out.append({"id": "C9", "paper": "ARC uses a higher gain than MARC (its low estimate), hence more control "
+                                     "effort",
+                "measured": f"RMS spool ARC / MARC: A.2's ARC (gamma_1 = 0.05, cap on) {ratio:.2f} over the run; "
+                            f"the printed law (cap off, slowed) {pre:.2f} over its first {e['before_onset_s']:.1f} s "
+                            f"(before its onset); RMS z1 A.2's ARC, MARC {e['rms_z1_ARC_MARC_N'][0]:.0f}, "
+                            f"{e['rms_z1_ARC_MARC_N'][1]:.0f} N",
+                "verdict": REPRODUCED if ratio > 1.1 and pre > 1.1 else PARTLY if max(ratio, pre) > 1.1 else NOT,
+                "numbers": {"spool_rms_ratio_A2_ARC_over_MARC": ratio,
+                            "spool_rms_ratio_printed_ARC_over_MARC_before_onset": pre,
+                            "before_onset_s": e["before_onset_s"], "rms_z1_ARC_MARC_N": e["rms_z1_ARC_MARC_N"]},
+                "rule": "reproduced: spool RMS ratio > 1.1 for A.2's ARC and for the printed law before its "
+                        "onset; partly: one of them",
+                "note": "with our cap kappa the ARC's gain is bounded whatever its estimate, which is why the "
+                        "capped ARC cannot use a higher gain"})
+    return out
