@@ -23,6 +23,17 @@ def _db_at(freqs, g1, g2, f):
     return 20 * math.log10(g1[i] / g2[i]), freqs[i]
 
 
+def _r(x, digits=3):
+    """Numbers rounded for the measured text (the numbers field keeps them whole)."""
+    if isinstance(x, dict):
+        return {k: _r(v, digits) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_r(v, digits) for v in x]
+    if isinstance(x, float):
+        return float(f"{x:.{digits}g}")
+    return x
+
+
 def _fmt(x, f=".3f"):
     return "n/a" if x is None else format(x, f)
 
@@ -46,7 +57,7 @@ def claims(res: dict) -> list[dict]:
     pd_cmd = f["within_3dB_of_command"]["PD"]
     pd_cov = _coverage(pd_cmd, 5.5, 10.0)
     out.append({"id": "C2", "paper": "PD force loop performs well only up to 0.5 Hz and between 3 and 5 Hz",
-                "measured": f"brute-force PD within 3 dB of the command over {pd_cmd}; "
+                "measured": f"brute-force PD within 3 dB of the command over {_r(pd_cmd)} Hz; "
                             f"{100 * pd_cov:.0f} % of 5.5-10 Hz covered",
                 "verdict": REPRODUCED if pd_cov < 0.2 else PARTLY if pd_cov < 0.6 else NOT,
                 "numbers": {"pd_within_3dB_of_command": pd_cmd, "coverage_5p5_10Hz": pd_cov,
@@ -70,17 +81,22 @@ def claims(res: dict) -> list[dict]:
     vs = c["road"]["vs_passive"]
     if "LQ-ARC" in vs:
         r = vs["LQ-ARC"]["rms_acc_c"]
+        st = c["road"].get("lq_arc_stroke_sensitivity") or {}
+        r2 = st["rms_acc_c_over_passive"][1] if st else math.inf
         out.append({"id": "C4", "paper": "on a random road the active suspension (LQ-ARC) improves ride over "
                                          "passive",
                     "measured": f"ISO 8608 class C road: RMS x_c'' LQ-ARC / passive = {r:.2f} (LQ-ideal "
                                 f"{vs['LQ-ideal']['rms_acc_c']:.2f}); spool at its assumed 1 mm limit "
-                                f"{c['road']['spool_saturated_fraction']}",
-                    "verdict": REPRODUCED if r < 0.9 else PARTLY if r < 1.0 else NOT,
+                                f"{_r(c['road']['spool_saturated_fraction'])} of the samples"
+                                + (f"; with a 2 mm stroke LQ-ARC / passive = {r2:.2f} (spool at its limit "
+                                   f"{st['spool_saturated_fraction'][1]:.3f})" if st else ""),
+                    "verdict": REPRODUCED if r < 0.9 else PARTLY if r < 1.0 or r2 < 0.9 else NOT,
                     "numbers": {"rms_acc_c_LQ_ARC_over_passive": r, "vs_passive": vs,
-                                "spool_saturated_fraction": c["road"]["spool_saturated_fraction"]},
-                    "rule": "reproduced: ratio < 0.9; partly < 1",
-                    "note": "the verdict depends on the assumed spool stroke x_sp_max (not in the paper); "
-                            "no stroke sensitivity in this run"})
+                                "spool_saturated_fraction": c["road"]["spool_saturated_fraction"],
+                                "stroke_sensitivity": st},
+                    "rule": "reproduced: ratio < 0.9 with the configured stroke; partly: < 1, or < 0.9 "
+                            "with twice the stroke",
+                    "note": "the spool stroke x_sp_max is an assumption of the configuration (not in the paper)"})
 
     g = c["gain"]["acc_c"]
     if "LQ-ARC" in g and "LQG-ARC" in g:
@@ -88,21 +104,33 @@ def claims(res: dict) -> list[dict]:
         d05, f05 = _db_at(fr, g["LQG-ARC"], g["LQ-ARC"], 0.5)
         d2, f2 = _db_at(fr, g["LQG-ARC"], g["LQ-ARC"], 2.0)
         worst = max(abs(20 * math.log10(a / b)) for a, b, fq in zip(g["LQG-ARC"], g["LQ-ARC"], fr) if fq <= 10)
+        base = {}
+        if "LQG-ideal" in g:
+            base = {"dB_at_0.5Hz": _db_at(fr, g["LQG-ideal"], g["LQ-ideal"], 0.5)[0],
+                    "dB_at_2Hz": _db_at(fr, g["LQG-ideal"], g["LQ-ideal"], 2.0)[0]}
         out.append({"id": "C5", "paper": "LQG-ARC about as good as LQ-ARC for body acceleration "
                                          "(slightly worse tyre deflection at 3-5 Hz)",
-                    "measured": f"x_c'' gain LQG-ARC / LQ-ARC: {d05:+.1f} dB at {f05:g} Hz, {d2:+.1f} dB at "
-                                f"{f2:g} Hz, worst {worst:.1f} dB up to 10 Hz",
+                    "measured": f"x_c'' gain LQG-ARC / LQ-ARC: {d05:+.1f} dB at {f05:.3g} Hz, {d2:+.1f} dB at "
+                                f"{f2:.3g} Hz, worst {worst:.1f} dB up to 10 Hz",
                     "verdict": REPRODUCED if worst <= 3 else PARTLY if worst <= 6 else NOT,
-                    "numbers": {"dB_at_0.5Hz": d05, "dB_at_2Hz": d2, "worst_dB_to_10Hz": worst},
+                    "numbers": {"dB_at_0.5Hz": d05, "dB_at_2Hz": d2, "worst_dB_to_10Hz": worst,
+                                "linear_LQG_ideal_over_LQ_ideal": base},
                     "rule": "reproduced: within 3 dB up to 10 Hz; partly within 6 dB",
-                    "note": "no linear LQG-ideal baseline in this run to separate the observer from the force loop"})
+                    "note": ("linear, noise-free LQG-ideal (the generated LQG's observer gain, ideal 10 Hz force "
+                             f"loop) over LQ-ideal: {base['dB_at_0.5Hz']:+.1f} dB at 0.5 Hz, "
+                             f"{base['dB_at_2Hz']:+.1f} dB at 2 Hz"
+                             + (": the same gap (within 2 dB), so it comes with the observer design, not with "
+                                "the force loop or the sensor noise"
+                                if abs(base["dB_at_0.5Hz"] - d05) <= 2 and abs(base["dB_at_2Hz"] - d2) <= 2 else
+                                ": not the same gap, the force loop or the noise adds to it"))
+                            if base else "no LQG-ideal baseline"})
 
     pd = c["bands"].get("LQ-PD")
     if pd:
         cov_pd = _coverage(pd["acc_c"]["below_passive"], 2.0, 10.0)
         out.append({"id": "C6", "paper": "LQ-PD / LQG-PD very poor at 3-10 Hz; LQ-PD better than passive "
                                          "only up to 2 Hz (Figure 10)",
-                    "measured": f"LQ-PD x_c'' below passive over {pd['acc_c']['below_passive']}: "
+                    "measured": f"LQ-PD x_c'' below passive over {_r(pd['acc_c']['below_passive'])} Hz: "
                                 f"{100 * cov_pd:.0f} % of 2-10 Hz",
                     "verdict": REPRODUCED if cov_pd < 0.2 else PARTLY if cov_pd < 0.6 else NOT,
                     "numbers": {"coverage_below_passive_2_10Hz": cov_pd, "bands": pd},
@@ -143,9 +171,9 @@ def claims(res: dict) -> list[dict]:
                                      "limit and, with a small lower bound, the loop becomes unstable (t > 30 s) "
                                      "(Figure 12)",
                 "measured": f"Eq. (9) as printed (cap off), gamma_1 = {e['c8_gamma_1']:g}: unstable on "
-                            f"{n_unst} of {len(onsets)} seeds, onset (s) per seed {onsets}, theta_hat / theta_1 "
-                            f"at the onset {at_on}; theta_hat at the lower bound from (s) "
-                            f"{off['theta_hat_at_lower_bound_s']['per_seed']}"
+                            f"{n_unst} of {len(onsets)} seeds, onset (s) per seed {_r(onsets)}, theta_hat / theta_1 "
+                            f"at the onset {_r(at_on, 2)}; theta_hat at the lower bound from (s) "
+                            f"{_r(off['theta_hat_at_lower_bound_s']['per_seed'])}"
                             + (f"; the same law with our sampled-data cap on: unstable on {n_on} of "
                                f"{len(onsets)} seeds" if on else ""),
                 "verdict": (REPRODUCED if n_unst == len(onsets) and len(low) == len(onsets) else

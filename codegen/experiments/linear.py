@@ -89,6 +89,25 @@ def lq_ideal(cfg_suspension, K, bandwidth_hz: float) -> LinearSystem:
     return LinearSystem(f"LQ-ideal ({bandwidth_hz:g} Hz force loop)", A, G, C, E)
 
 
+def lqg_ideal(cfg_suspension, K, L, bandwidth_hz: float) -> LinearSystem:
+    """The LQG main loop (continuous observer gain L on Y = [x_w - x_c, x_w'', x_c''],
+    the force known to it) with the same ideal force loop: F' = wc (-K X_hat - F).
+    Linear and noise-free: what the observer alone does to the ride (C5's baseline)."""
+    m = suspension.linear_matrices(dict(cfg_suspension))
+    A4, B4, G4, C4, D4, E4 = m["A"], m["B"], m["G"], m["C"], m["D"], m["E"]
+    wc = 2 * math.pi * bandwidth_hz
+    K = np.asarray(K, float).reshape(1, 4)
+    L = np.asarray(L, float).reshape(4, 3)
+    Z, z = np.zeros((4, 4)), np.zeros((1, 4))
+    # z = [X, X_hat, F]; X_hat' = A X_hat + B F + L (Y - C X_hat - D F), Y = C X + D F + E r
+    A = np.block([[A4, Z, B4], [L @ C4, A4 - L @ C4, B4], [z, -wc * K, -wc * np.ones((1, 1))]])
+    G = np.vstack([G4, L @ E4, [[0.0]]])
+    C, E = _output_rows(A, None, G)
+    C[0], E[0] = A[3], G[3]         # acc_c = x_c''
+    C[3, 8] = 1.0                   # F
+    return LinearSystem(f"LQG-ideal ({bandwidth_hz:g} Hz force loop)", A, G, C, E)
+
+
 def first_order(f, bandwidth_hz: float = 10.0) -> np.ndarray:
     """The ideal force loop F/F_d = 1 / (1 + j f / f_c)."""
     return 1.0 / (1.0 + 1j * np.asarray(f, float) / bandwidth_hz)
