@@ -58,6 +58,19 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int 
     (out / "claims.json").write_text(json.dumps(res["claims"], indent=1) + "\n", encoding="utf-8")
     (out / "experiments.json").write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     (out / "REPORT.md").write_text(report.markdown(res), encoding="utf-8")
+    for line in c7_table(res["estimation"]):
+        progress(line)
     progress(f"wrote {out}/experiments.json, {out}/claims.json, {out}/REPORT.md and {len(list(out.glob('*.png')))} figures "
              f"in {timing['total_s']:.1f} s")
     return res
+
+
+def c7_table(e: dict) -> list[str]:
+    """C7 per seed: theta_hat / theta_1 and k_f_hat / k_f at the end of each run."""
+    labs = list(e["c7"])
+    lines = [f"C7 after {e['duration_s']:g} s (theta_ratio, k_f_ratio):", "seed  " + "  ".join(f"{k:>26}" for k in labs)]
+    for s in e["seeds"]:
+        cells = [f"{e['per_seed'][k][str(s)]['theta_ratio']:.3f}, {e['per_seed'][k][str(s)]['k_f_ratio']:.3f}"
+                 for k in labs]
+        lines.append(f"{s:<4}  " + "  ".join(f"{c:>26}" for c in cells))
+    return lines
