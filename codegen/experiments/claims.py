@@ -61,9 +61,14 @@ def claims(res: dict) -> list[dict]:
                             f"{100 * pd_cov:.0f} % of 5.5-10 Hz covered",
                 "verdict": REPRODUCED if pd_cov < 0.2 else PARTLY if pd_cov < 0.6 else NOT,
                 "numbers": {"pd_within_3dB_of_command": pd_cmd, "coverage_5p5_10Hz": pd_cov,
+                            "pd_limits": f.get("pd_limits", {}),
                             "kp": f["pd_search"]["kp"], "kd": f["pd_search"]["kd"]},
                 "rule": "reproduced: PD within 3 dB over < 20 % of 5.5-10 Hz; partly < 60 %",
-                "note": "the simulated rig lacks what limits a PD on the real one (not analysed further here)"})
+                "note": ("PD searched again and swept on rigs with what could limit it: " + "; ".join(
+                    f"{k}: within 3 dB of the command over {_r(v['within_3dB_of_command'])} Hz "
+                    f"({100 * _coverage(v['within_3dB_of_command'], 5.5, 10.0):.0f} % of 5.5-10 Hz)"
+                    for k, v in f.get("pd_limits", {}).items())) if f.get("pd_limits") else
+                        "no PD sensitivity in this run"})
 
     b = c["bands"].get("LQ-ARC")
     if b:

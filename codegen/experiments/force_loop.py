@@ -87,6 +87,39 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
     # within 3 dB of the command itself (0 dB), the paper's "performs well" for PD
     near_unity = {k: metrics.within_db(f, G[k], np.ones_like(f)) for k in ("ARC", "PD")}
 
+    # C2's sensitivity: what would limit a PD on a real rig.  The PD is searched again
+    # (same grid and criterion) on a rig with a slower valve, with more sensor
+    # noise, and with both, and swept: where is it still within 3 dB of the command?
+    pd_limits = {}
+    if not quick:
+        tau = float(rig.cfg["actuator"]["tau"])
+        for label, plant, scale in (("valve tau x3", {"tau": 3 * tau}, 1.0), ("sensor noise x10", {}, 10.0),
+                                    ("both", {"tau": 3 * tau}, 10.0)):
+            progress(f"  PD on a rig with {label}: search and sweep")
+
+            def run_v(kp, kd, tau_d, F_d, plant=plant, scale=scale):
+                n = len(F_d)
+                nz, _ = noise(rig.sim("pd_force").exo_names, n, 11, scale)
+                return rig.run("pd_force", {"F_d": F_d, "d": disturbance(np.arange(n) * T), **nz}, n,
+                               ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d}, plant_params=plant)
+
+            b = pd_force.search(run_v, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
+                                measure=s["search_measure"],
+                                ideal=lambda u: linear.first_order_response(u, T, f_ideal))
+
+            def sim_v(t, u, plant=plant, scale=scale, b=b):
+                nz, _ = noise(rig.sim("pd_force").exo_names, len(u), 7, scale)
+                log = rig.run("pd_force", {"F_d": u, "d": disturbance(t), **nz}, len(u),
+                              ctrl_params={"kp": b.kp, "kd": b.kd, "tau_d": b.tau_d}, plant_params=plant)
+                return {"F_m": log["F_m"]}
+
+            sw = signals.frequency_sweep(sim_v, f, T, AMPLITUDE, settle_periods=s["settle_periods"],
+                                         measure_periods=s["measure_periods"], min_settle=s["min_settle"],
+                                         min_measure=s["min_measure"])
+            pd_limits[label] = {"kp": b.kp, "kd": b.kd, "cost_N": b.cost,
+                                "within_3dB_of_command": metrics.within_db(f, sw.gain["F_m"], np.ones_like(f)),
+                                "upper_3dB_Hz": metrics.upper_3db(f, sw.gain["F_m"])}
+
     figs = [plots.bode(out / "fig8_force_loop_bode.png", f, G, P,
                        "Force loop F_m / F_d (Figure 8)", ref="ideal 10 Hz")]
     time_plots = {}
@@ -116,5 +149,6 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
         "pd_search": {"kp": best.kp, "kd": best.kd, "tau_d": best.tau_d, "cost_N": best.cost,
                       "criterion": best.criterion, "grid": best.grid},
         "time_plots": time_plots,
+        "pd_limits": pd_limits,
         "figures": [p.name for p in figs],
     }
