@@ -126,15 +126,21 @@ class Builder:
             syms.append(u)
             safe.append(ca.if_else(ok, u, 0.0))
             fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
-        sub = lambda e: ca.substitute([e], syms, safe)[0]  # noqa: E731
+        # One substitution over every expression at once, so the subexpressions the
+        # outputs and next states share stay shared (one per output rebuilt them).
+        on = [n for n in self._outputs if n in self._on_fault]
+        exprs = ([e for _, e in self._outputs.values()] + list(self._next.values())
+                 + [self._on_fault[n] for n in on])
+        done = ca.substitute(exprs, syms, safe)
+        ny, nn = len(self._outputs), len(self._next)
         bad = fault > 0.5
-        for n, (sig, e) in list(self._outputs.items()):
-            e = sub(e)
-            if n in self._on_fault:
-                e = ca.if_else(bad, sub(self._on_fault[n]), e)
+        fault_value = dict(zip(on, done[ny + nn:]))
+        for (n, (sig, _)), e in zip(list(self._outputs.items()), done[:ny]):
+            if n in fault_value:
+                e = ca.if_else(bad, fault_value[n], e)
             self._outputs[n] = (sig, e)
-        for n, e in list(self._next.items()):
-            self._next[n] = ca.if_else(bad, self._state[n][1], sub(e))
+        for n, e in zip(list(self._next), done[ny:ny + nn]):
+            self._next[n] = ca.if_else(bad, self._state[n][1], e)
         self.output("fault", fault, "-", "bit i set: guarded input i invalid (" +
                     ", ".join(f"{2 ** i}={n}" for i, (n, _) in enumerate(self._guards)) +
                     "); state held, spool 0")
@@ -164,6 +170,14 @@ class Builder:
         un = ["u_" + n for n in self._inputs]
         yn = ["y_" + n for n in self._outputs]
         nn = ["xn_" + n for n in xn]
+        # Identical subexpressions built separately (e.g. expm1(-a_f T) in the command
+        # filter's output and update) become one node: CasADi's evaluator and the C do
+        # each once.  Values are unchanged (the same operations on the same operands).
+        outs = ca.cse([e for _, e in self._outputs.values()] + [self._next[n] for n in xn])
+        for (n, (sig, _)), e in zip(list(self._outputs.items()), outs):
+            self._outputs[n] = (sig, e)
+        for n, e in zip(xn, outs[len(self._outputs):]):
+            self._next[n] = e
         reset = ca.Function(f"{self.name}_reset", P, [ca.SX(i) for _, _, i in self._state.values()],
                             pn, nn)
         output = ca.Function(f"{self.name}_output", P + X + U, [e for _, e in self._outputs.values()],

@@ -13,7 +13,7 @@ symbols), and a real single-precision variant (float literals and sqrtf, expf,
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Sequence
 
 import casadi as ca
@@ -60,15 +60,87 @@ def literal(value: float, precision: str) -> str:
 @dataclass(frozen=True)
 class Emitted:
     lines: list[str]          # statements, without indentation
-    n_work: int               # number of work variables declared in `lines`
+    n_work: int               # work variables `lines` needs declared first (0: declared in place)
     used_inputs: set[int]     # indices of the function inputs that are read
+    prepare: list[str] = field(default_factory=list)   # statements filling the derived values
+    derived: list[str] = field(default_factory=list)   # lvalues the prepare statements assign
+
+
+@dataclass
+class _Node:
+    op: int
+    args: tuple[int, ...] = ()
+    value: float = 0.0        # OP_CONST
+    index: int = -1           # OP_INPUT: which function input
+
+
+_FUSED = -1                    # if_else_zero(c, a) + if_else_zero(!c, b), printed as one conditional
+
+
+def _graph(f: ca.Function) -> tuple[list[_Node], list[int]]:
+    """f's algorithm as a DAG: one node per instruction (inputs and constants too)
+    and, per output, the node it takes."""
+    nodes: list[_Node] = []
+    where: dict[int, int] = {}            # work variable -> node that last wrote it
+    outs = [-1] * f.n_out()
+    for k in range(f.n_instructions()):
+        op = f.instruction_id(k)
+        a = f.instruction_input(k)
+        o = f.instruction_output(k)
+        if op == ca.OP_OUTPUT:
+            outs[o[0]] = where[a[0]]
+            continue
+        if op == ca.OP_INPUT:
+            node = _Node(op, index=a[0])
+        elif op == ca.OP_CONST:
+            node = _Node(op, value=f.instruction_constant(k))
+        elif op == ca.OP_ASSIGN:
+            where[o[0]] = where[a[0]]
+            continue
+        else:
+            node = _Node(op, tuple(where[i] for i in a))
+        where[o[0]] = len(nodes)
+        nodes.append(node)
+    return nodes, outs
+
+
+def _fuse_if_else(nodes: list[_Node]) -> None:
+    """CasADi's if_else(c, a, b) is if_else_zero(c, a) + if_else_zero(!c, b); print it
+    as one conditional.  The add maps -0 to +0 in the taken half; an add of +0 after
+    the select keeps that (left out when both halves are constants)."""
+    for n in nodes:
+        if n.op != ca.OP_ADD:
+            continue
+        t, e = (nodes[i] for i in n.args)
+        if t.op != ca.OP_IF_ELSE_ZERO or e.op != ca.OP_IF_ELSE_ZERO:
+            continue
+        inv = nodes[e.args[0]]
+        if inv.op == ca.OP_NOT and inv.args[0] == t.args[0]:
+            n.op, n.args = _FUSED, (t.args[0], t.args[1], e.args[1])
+        elif nodes[t.args[0]].op == ca.OP_NOT and nodes[t.args[0]].args[0] == e.args[0]:
+            n.op, n.args = _FUSED, (e.args[0], e.args[1], t.args[1])
+
+
+def _live(nodes: list[_Node], roots: Sequence[int]) -> list[bool]:
+    live = [False] * len(nodes)
+    for r in roots:
+        live[r] = True
+    for k in range(len(nodes) - 1, -1, -1):
+        if live[k]:
+            for a in nodes[k].args:
+                live[a] = True
+    return live
 
 
 def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precision: str = "double",
-         real: str = "real_t", work: str = "w") -> Emitted:
+         real: str = "real_t", work: str = "w", hoist: Sequence[int] = (),
+         derived: str = "d") -> Emitted:
     """Statements computing `outputs[i] = f(inputs)[i]` for a function of scalars.
 
     inputs: one C rvalue per function input; outputs: one C lvalue per output.
+    hoist: indices of inputs that change rarely (parameters).  Every value computed
+    from them alone is then computed by the `prepare` statements into the lvalues
+    f"{derived}{j}" (listed in `derived`) and read back by `lines`.
     """
     if precision not in PRECISIONS:
         raise EmitError(f"precision must be one of {PRECISIONS}, got {precision!r}")
@@ -83,65 +155,113 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     if len(inputs) != f.n_in() or len(outputs) != f.n_out():
         raise EmitError(f"{f.name()}: {f.n_in()} inputs / {f.n_out()} outputs expected")
 
+    # Identical subexpressions built separately become one node; one work variable
+    # per operation (gcc allocates registers better than a reused work array).
+    f = ca.Function(f.name(), f.sx_in(), ca.cse(f.call(f.sx_in())), {"live_variables": False})
+    nodes, outs = _graph(f)
+    _fuse_if_else(nodes)
+    live = _live(nodes, outs)
+
     sfx = "f" if precision == "float" else ""
     zero, one = literal(0.0, precision), literal(1.0, precision)
-
-    def w(i: int) -> str:
-        return f"{work}{i}"
+    hoist = set(hoist)
+    slow = [False] * len(nodes)           # computed from hoisted inputs and constants only
+    for k, n in enumerate(nodes):
+        slow[k] = (n.index in hoist) if n.op == ca.OP_INPUT else all(slow[a] for a in n.args)
+    names: dict[int, str] = {}
+    derived_names: list[str] = []
+    prep_roots = []
+    for k, n in enumerate(nodes):
+        if live[k] and slow[k] and n.op not in (ca.OP_INPUT, ca.OP_CONST) and (
+                k in outs or any(live[j] and not slow[j] and k in nodes[j].args
+                                 for j in range(k + 1, len(nodes)))):
+            prep_roots.append(k)
+    prep_live = _live(nodes, prep_roots) if prep_roots else [False] * len(nodes)
 
     def lit(v: float) -> str:
         text = literal(v, precision)
         return f"({text})" if text.startswith("-") else text
 
-    lines: list[str] = []
-    used: set[int] = set()
-    for k in range(f.n_instructions()):
-        op = f.instruction_id(k)
-        a = f.instruction_input(k)
-        o = f.instruction_output(k)
-        if op == ca.OP_INPUT:
-            used.add(a[0])
-            rhs = inputs[a[0]]
-        elif op == ca.OP_OUTPUT:
-            lines.append(f"{outputs[o[0]]} = {w(a[0])};")
-            continue
-        elif op == ca.OP_CONST:
-            rhs = lit(f.instruction_constant(k))
-        elif op == ca.OP_ASSIGN:
-            rhs = w(a[0])
-        elif op in _BINARY_OP:
-            rhs = f"{w(a[0])} {_BINARY_OP[op]} {w(a[1])}"
-        elif op in _UNARY_FUN:
-            rhs = f"{_UNARY_FUN[op]}{sfx}({w(a[0])})"
-        elif op in _BINARY_FUN:
-            rhs = f"{_BINARY_FUN[op]}{sfx}({w(a[0])}, {w(a[1])})"
-        elif op in _COMPARE:
-            rhs = f"({w(a[0])} {_COMPARE[op]} {w(a[1])}) ? {one} : {zero}"
-        elif op == ca.OP_NEG:
-            rhs = f"-{w(a[0])}"
-        elif op == ca.OP_SQ:
-            rhs = f"{w(a[0])} * {w(a[0])}"
-        elif op == ca.OP_TWICE:
-            rhs = f"{w(a[0])} + {w(a[0])}"
-        elif op == ca.OP_INV:
-            rhs = f"{one} / {w(a[0])}"
-        elif op == ca.OP_SIGN:
+    def ref(k: int, names: dict[int, str]) -> str:
+        n = nodes[k]
+        if n.op == ca.OP_INPUT:
+            return inputs[n.index]
+        if n.op == ca.OP_CONST:
+            return lit(n.value)
+        return names[k]
+
+    def rhs(n: _Node, names: dict[int, str]) -> str:
+        r = [ref(a, names) for a in n.args]
+        op = n.op
+        if op in _BINARY_OP:
+            return f"{r[0]} {_BINARY_OP[op]} {r[1]}"
+        if op in _UNARY_FUN:
+            return f"{_UNARY_FUN[op]}{sfx}({r[0]})"
+        if op in (ca.OP_FMIN, ca.OP_FMAX):
+            # C99 fmin/fmax inline: a NaN argument yields the other one; on a tie
+            # (+0, -0) the first, as CasADi's evaluator (glibc's fmin gives the second).
+            cmp = "<=" if op == ca.OP_FMIN else ">="
+            return f"(({r[0]} {cmp} {r[1]}) || (isnan({r[1]}) != 0)) ? {r[0]} : {r[1]}"
+        if op in _BINARY_FUN:
+            return f"{_BINARY_FUN[op]}{sfx}({r[0]}, {r[1]})"
+        if op in _COMPARE:
+            return f"({r[0]} {_COMPARE[op]} {r[1]}) ? {one} : {zero}"
+        if op == ca.OP_NEG:
+            return f"-{r[0]}"
+        if op == ca.OP_SQ:
+            return f"{r[0]} * {r[0]}"
+        if op == ca.OP_TWICE:
+            return f"{r[0]} + {r[0]}"
+        if op == ca.OP_INV:
+            return f"{one} / {r[0]}"
+        if op == ca.OP_SIGN:
             # CasADi's sign: -1, 1, or x itself for 0 (and NaN).
-            rhs = (f"({w(a[0])} < {zero}) ? -{one} : (({w(a[0])} > {zero}) ? {one} : {w(a[0])})")
-        elif op == ca.OP_NOT:
-            rhs = f"({w(a[0])} == {zero}) ? {one} : {zero}"
-        elif op == ca.OP_AND:
-            rhs = f"(({w(a[0])} != {zero}) && ({w(a[1])} != {zero})) ? {one} : {zero}"
-        elif op == ca.OP_OR:
-            rhs = f"(({w(a[0])} != {zero}) || ({w(a[1])} != {zero})) ? {one} : {zero}"
-        elif op == ca.OP_IF_ELSE_ZERO:
-            rhs = f"({w(a[0])} != {zero}) ? {w(a[1])} : {zero}"
-        else:
-            raise EmitError(f"{f.name()}: CasADi operation {op} has no C form here")
-        lines.append(f"{w(o[0])} = {rhs};")
-    n_work = 1 + max((i for k in range(f.n_instructions()) if f.instruction_id(k) != ca.OP_OUTPUT
-                      for i in f.instruction_output(k)[:1]), default=-1)
-    return Emitted(lines=lines, n_work=n_work, used_inputs=used)
+            return f"({r[0]} < {zero}) ? -{one} : (({r[0]} > {zero}) ? {one} : {r[0]})"
+        if op == ca.OP_NOT:
+            return f"({r[0]} == {zero}) ? {one} : {zero}"
+        if op == ca.OP_AND:
+            return f"(({r[0]} != {zero}) && ({r[1]} != {zero})) ? {one} : {zero}"
+        if op == ca.OP_OR:
+            return f"(({r[0]} != {zero}) || ({r[1]} != {zero})) ? {one} : {zero}"
+        if op == ca.OP_IF_ELSE_ZERO:
+            return f"({r[0]} != {zero}) ? {r[1]} : {zero}"
+        if op == _FUSED:
+            return f"({r[0]} != {zero}) ? {r[1]} : {r[2]}"
+        raise EmitError(f"{f.name()}: CasADi operation {op} has no C form here")
+
+    def statements(which: list[bool], names: dict[int, str], skip: list[bool]) -> list[str]:
+        lines = []
+        for k, n in enumerate(nodes):
+            if which[k] and not skip[k] and n.op not in (ca.OP_INPUT, ca.OP_CONST):
+                names[k] = f"{work}{k}"
+                if n.op == _FUSED and any(nodes[i].op != ca.OP_CONST for i in n.args[1:]):
+                    # the taken half's add maps -0 to +0: one add after the select
+                    # (a separate statement: MISRA 12.1 as cppcheck reads it)
+                    lines.append(f"const {real} {names[k]}s = {rhs(n, names)};")
+                    lines.append(f"const {real} {names[k]} = {names[k]}s + {zero};")
+                    continue
+                lines.append(f"const {real} {names[k]} = {rhs(n, names)};")
+        return lines
+
+    never = [False] * len(nodes)
+    prepare: list[str] = []
+    if prep_roots:
+        pnames: dict[int, str] = {}
+        prepare = statements(prep_live, pnames, never)
+        for j, k in enumerate(prep_roots):
+            derived_names.append(f"{derived}{j}")
+            prepare.append(f"{derived}{j} = {pnames[k]};")
+            names[k] = f"{derived}{j}"
+    hoisted = [k in names for k in range(len(nodes))]
+    in_step = [live[k] and not (hoist and slow[k]) for k in range(len(nodes))]
+    lines = statements(in_step, names, hoisted)
+    used = {n.index for k, n in enumerate(nodes) if n.op == ca.OP_INPUT and (
+        k in outs or any(in_step[j] and k in nodes[j].args for j in range(len(nodes))))}
+    if prep_roots:
+        used |= hoist     # read through the derived values
+    for i, k in enumerate(outs):
+        lines.append(f"{outputs[i]} = {ref(k, names)};")
+    return Emitted(lines=lines, n_work=0, used_inputs=used, prepare=prepare, derived=derived_names)
 
 
 def declarations(n_work: int, real: str = "real_t", work: str = "w", per_line: int = 1) -> list[str]:

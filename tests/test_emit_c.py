@@ -25,7 +25,7 @@ def _ops():
 @pytest.fixture(scope="module")
 def compiled(tmp_path_factory):
     f, n = _ops()
-    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)])
+    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)], real="double")
     body = "\n    ".join(emit_c.declarations(e.n_work, real="double") + e.lines)
     src = ("#include <math.h>\n"
            f"void ops(const double *in, double *out)\n{{\n    {body}\n}}\n")
@@ -43,6 +43,10 @@ def test_every_operation_evaluates_as_casadi_does(compiled):
     f, n, lib = compiled
     rng = np.random.default_rng(5)
     points = [(0.3, -1.7), (-2.5, 0.4), (1.0, 1.0), (0.0, 2.0), (-0.0, -3.0)]
+    # signed zeros, NaN and infinities: fmin/fmax's NaN rule, the sign of a zero that
+    # an if_else passes on, the tie of two zeros
+    special = [0.0, -0.0, float("nan"), float("inf"), -float("inf"), 1.5, -1.5]
+    points += [(a, b) for a in special for b in special]
     points += [tuple(v) for v in rng.normal(0, 2, (200, 2))]
     for x, y in points:
         ref = np.array([float(v) for v in f(x, y)])
@@ -50,7 +54,8 @@ def test_every_operation_evaluates_as_casadi_does(compiled):
         out = (ctypes.c_double * n)()
         lib.ops(inp, out)
         got = np.array(out[:])
-        same = (got == ref) | (np.isnan(got) & np.isnan(ref))
+        # bit for bit (so +0 and -0 differ); any NaN matches any NaN
+        same = (got.view(np.int64) == ref.view(np.int64)) | (np.isnan(got) & np.isnan(ref))
         assert same.all(), [(i, got[i], ref[i]) for i in np.flatnonzero(~same)]
 
 
