@@ -135,11 +135,13 @@ class _Structs:
         self.ext, self.block = ext, block
         self.ffi, self.lib = ext.ffi, ext.lib
         size = np.dtype(ext.dtype).itemsize
-        for group, ctype in (("params", "params"), ("state", "state"), ("inputs", "inputs"),
-                             ("outputs", "outputs")):
+        for group in ("params", "state", "inputs", "outputs"):
             n = len(getattr(block, group))
-            if self.ffi.sizeof(f"{block.name}_{ctype}_t") != n * size:
-                raise RuntimeError(f"{block.name}_{ctype}_t is padded; cannot map it to numpy")
+            ctype = f"{block.name}_{group}_t"
+            # params: the runtime fields, then the derived struct d (written by prepare)
+            end = self.ffi.offsetof(ctype, "d") if group == "params" else self.ffi.sizeof(ctype)
+            if end != n * size:
+                raise RuntimeError(f"{ctype} is padded; cannot map it to numpy")
 
     def array(self, ptr, n_fields: int, count: int = 1) -> np.ndarray:
         buf = self.ffi.buffer(ptr, count * n_fields * np.dtype(self.ext.dtype).itemsize)
@@ -164,7 +166,18 @@ class Controller:
         self._step = getattr(lib, f"{name}_step")
         self._run = getattr(lib, f"{name}_run")
         self._reset = getattr(lib, f"{name}_reset")
-        self.params = _FieldView(self._p, self.block.names("params"))
+        self._prepare = getattr(lib, f"{name}_prepare")
+        self._check = getattr(lib, f"{name}_check_params")
+        # Every parameter write re-prepares p (derived terms, range check), so a
+        # stale p->d cannot be reached through this API.
+        self.params = _FieldView(self._p, self.block.names("params"), self._prepare)
+        # step(): preallocated C structs and numpy views of them (no per-call allocation)
+        nu, ny = len(self.block.inputs), len(self.block.outputs)
+        self._u1 = ffi.new(f"{name}_inputs_t *")
+        self._y1 = ffi.new(f"{name}_outputs_t *")
+        self._u1v = self._s.array(self._u1, nu)[0]
+        self._y1v = self._s.array(self._y1, ny)[0]
+        self._nu = nu
         if params:
             for k, v in params.items():
                 self.params[k] = v
@@ -182,15 +195,21 @@ class Controller:
     def state(self) -> dict[str, float]:
         return {n: float(getattr(self._x, n)) for n in self.block.names("state")}
 
+    @property
+    def param_fault(self) -> int:
+        """<name>_check_params of the current parameters: bit mask of violated rules
+        (0: all in range); while not 0 the step outputs the fault values."""
+        return int(self._check(self._p))
+
     def reset(self) -> None:
         self._reset(self._p, self._x)
 
     def step(self, u) -> np.ndarray:
-        u = np.ascontiguousarray(u, dtype=self.ext.dtype).reshape(len(self.input_names))
-        y = self.ext.ffi.new(f"{self.block.name}_outputs_t *")
-        cu = self.ext.ffi.cast(f"{self.block.name}_inputs_t *", self.ext.ffi.from_buffer(u))
-        self._step(self._p, self._x, cu, y)
-        return self._s.array(y, len(self.output_names))[0].copy()
+        """One step; u has len(input_names) values.  Returns a new array of outputs."""
+        uv = self._u1v
+        uv[:] = u if len(u) == self._nu else np.reshape(u, self._nu)
+        self._step(self._p, self._x, self._u1, self._y1)
+        return self._y1v.copy()
 
     def run(self, U) -> np.ndarray:
         """Run len(U) steps inside C; U has one row per step, columns input_names."""
@@ -208,8 +227,8 @@ class Controller:
 class _FieldView:
     """dict-like access to the fields of a C struct."""
 
-    def __init__(self, ptr, names: list[str]):
-        self._ptr, self._names = ptr, names
+    def __init__(self, ptr, names: list[str], changed=None):
+        self._ptr, self._names, self._changed = ptr, names, changed
 
     def __getitem__(self, key: str) -> float:
         self._check(key)
@@ -218,6 +237,8 @@ class _FieldView:
     def __setitem__(self, key: str, value: float) -> None:
         self._check(key)
         setattr(self._ptr, key, float(value))
+        if self._changed is not None:
+            self._changed(self._ptr)
 
     def _check(self, key: str) -> None:
         if key not in self._names:
@@ -249,13 +270,25 @@ class ClosedLoop:
         self.plant.reset()
         self.controller.reset()
 
-    def run(self, E) -> np.ndarray:
-        """Simulate len(E) samples; E has columns exo_names; returns rows of log_names."""
+    def run(self, E, out: np.ndarray | None = None) -> np.ndarray:
+        """Simulate len(E) samples; E has columns exo_names; returns rows of log_names.
+
+        out: a C-contiguous (len(E), len(log_names)) array of the extension's dtype to
+        write the log into (and return), e.g. the same one for every run of a long
+        study: a fresh log's pages are first touched inside the C loop, which on long
+        runs costs more than the simulation."""
         E = np.ascontiguousarray(E, dtype=self.ext.dtype)
         if E.ndim != 2 or E.shape[1] != len(self.exo_names):
             raise ValueError(f"exogenous record must be (n, {len(self.exo_names)}): {self.exo_names}")
         n = E.shape[0]
-        log = np.zeros((n, len(self.log_names)), dtype=self.ext.dtype)
+        shape = (n, len(self.log_names))
+        if out is None:
+            log = np.empty(shape, dtype=self.ext.dtype)
+        elif (out.shape != shape or out.dtype != self.ext.dtype or not out.flags.c_contiguous
+              or not out.flags.writeable):
+            raise ValueError(f"out must be a writable C-contiguous {shape} {np.dtype(self.ext.dtype)} array")
+        else:
+            log = out
         ffi, name = self.ext.ffi, self.loop.name
         self._run(self.plant._p, self.plant._x, self.controller._p, self.controller._x,
                   ffi.cast(f"{name}_exo_t *", ffi.from_buffer(E)),

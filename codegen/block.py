@@ -28,6 +28,19 @@ class Signal:
 
 
 @dataclass(frozen=True)
+class Rule:
+    """A parameter's range, checked at run time by the generated NAME_check_params:
+    `lhs rel rhs` must hold; lhs is a parameter, rhs a parameter or a number."""
+    lhs: str
+    rel: str                 # one of RELATIONS
+    rhs: str | float
+    doc: str = ""
+
+
+RELATIONS = ("<", "<=", ">", ">=", "!=")
+
+
+@dataclass(frozen=True)
 class Block:
     name: str
     doc: str
@@ -39,6 +52,17 @@ class Block:
     step: ca.Function
     output: ca.Function
     update: ca.Function
+    # Fault handling: the guarded inputs (bit i of the `fault` output) and the constant
+    # values some outputs take on a fault; parameter rules (NAME_check_params), whose
+    # violation sets bit len(guarded) and takes the same fault values.
+    guarded: tuple[str, ...] = ()
+    fault_values: tuple[tuple[str, float], ...] = ()
+    rules: tuple[Rule, ...] = ()
+
+    @property
+    def param_fault_bit(self) -> int:
+        """The `fault` output's value for bad or unprepared parameters."""
+        return 2 ** len(self.guarded)
 
     def names(self, group: str) -> list[str]:
         return [s.name for s in getattr(self, group)]
@@ -63,6 +87,7 @@ class Builder:
     _next: dict[str, ca.SX] = field(default_factory=dict)
     _guards: list[tuple[str, ca.SX]] = field(default_factory=list)
     _on_fault: dict[str, ca.SX] = field(default_factory=dict)
+    _rules: list[Rule] = field(default_factory=list)
 
     def _check_new(self, name: str) -> None:
         if name in self._params or name in self._state or name in self._inputs:
@@ -104,10 +129,19 @@ class Builder:
             raise ValueError(f"{self.name}: {name!r} is not an input")
         self._guards.append((name, ca.SX(limit)))
 
-    def on_fault(self, output: str, expr) -> None:
-        """What an output is while any guarded input is invalid (default: computed
-        from the sanitised inputs)."""
-        self._on_fault[output] = ca.SX(expr)
+    def on_fault(self, output: str, value: float) -> None:
+        """The constant an output takes while any guarded input is invalid or the
+        parameters are bad (default: computed from the sanitised inputs)."""
+        self._on_fault[output] = ca.SX(float(value))
+
+    def require(self, lhs: str, rel: str, rhs, doc: str = "") -> None:
+        """A parameter rule: at run time `lhs rel rhs` must hold (NaN fails it)."""
+        for n in (lhs, rhs):
+            if isinstance(n, str) and n not in self._params:
+                raise ValueError(f"{self.name}: {n!r} is not a parameter")
+        if rel not in RELATIONS:
+            raise ValueError(f"{self.name}: relation {rel!r} not in {RELATIONS}")
+        self._rules.append(Rule(lhs, rel, rhs if isinstance(rhs, str) else float(rhs), doc))
 
     def _apply_guards(self) -> None:
         """Fault handling, the same for every block that declares guards.
@@ -143,7 +177,8 @@ class Builder:
             self._next[n] = ca.if_else(bad, self._state[n][1], e)
         self.output("fault", fault, "-", "bit i set: guarded input i invalid (" +
                     ", ".join(f"{2 ** i}={n}" for i, (n, _) in enumerate(self._guards)) +
-                    "); state held, spool 0")
+                    f"), {2 ** len(self._guards)}=parameters (check_params, prepare); "
+                    "state held, spool 0")
 
     def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
         if name in self._outputs:
@@ -196,4 +231,7 @@ class Builder:
             state=tuple(s for s, _, _ in self._state.values()),
             inputs=tuple(s for s, _ in self._inputs.values()),
             outputs=tuple(s for s, _ in self._outputs.values()),
-            reset=reset, step=step, output=output, update=update)
+            reset=reset, step=step, output=output, update=update,
+            guarded=tuple(n for n, _ in self._guards),
+            fault_values=tuple((n, float(ca.evalf(e))) for n, e in self._on_fault.items()),
+            rules=tuple(self._rules))

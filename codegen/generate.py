@@ -102,14 +102,22 @@ def banner(cfg: Config, precision: str) -> str:
 class _Fn:
     prologue: list[str] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
+    prepare: list[str] = field(default_factory=list)   # fills the derived parameters
+    derived: list[str] = field(default_factory=list)   # their field names in p->d
+
+
+DERIVED = "p->d."
 
 
 def _emit_fn(f: ca.Function, groups: list[tuple[str, list[str]]], outputs: list[str],
-             precision: str) -> _Fn:
-    """Emit f whose inputs are the concatenation of `groups` (C pointer, field names)."""
+             precision: str, hoist_first: int = 0) -> _Fn:
+    """Emit f whose inputs are the concatenation of `groups` (C pointer, field names).
+    hoist_first: the first inputs (the parameters) whose terms go to NAME_prepare."""
     inputs = [f"{ptr}->{name}" for ptr, names in groups for name in names]
-    e = emit_c.emit(f, inputs, outputs, precision, real="marc_real_t")
-    fn = _Fn(prologue=emit_c.declarations(e.n_work, real="marc_real_t"), lines=e.lines)
+    e = emit_c.emit(f, inputs, outputs, precision, real="marc_real_t",
+                    hoist=range(hoist_first), derived=DERIVED + "d")
+    fn = _Fn(prologue=emit_c.declarations(e.n_work, real="marc_real_t"), lines=e.lines,
+             prepare=e.prepare, derived=[d[len(DERIVED):] for d in e.derived])
     # Silence nothing: a struct argument the maths does not read is cast to void.
     offset = 0
     for ptr, names in groups:
@@ -124,8 +132,10 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
     Y = b.names("outputs")
     fns = {
         "reset": _emit_fn(b.reset, [("p", P)], [f"x->{n}" for n in X], precision),
+        # parameter-only terms of a controller's step are computed by NAME_prepare
         "step": _emit_fn(b.step, [("p", P), ("x", X), ("u", U)],
-                         [f"y->{n}" for n in Y] + [f"xn.{n}" for n in X], precision),
+                         [f"y->{n}" for n in Y] + [f"xn.{n}" for n in X], precision,
+                         hoist_first=0 if split else len(P)),
     }
     if split:
         fns["output"] = _emit_fn(b.output, [("p", P), ("x", X), ("u", U)], [f"y->{n}" for n in Y],
@@ -150,7 +160,12 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
         split = b is model.plant
         ctx = dict(banner=head, b=b, n=b.name, split=split,
                    fns=block_functions(b, prec, split),
-                   literals={s.name: emit_c.literal(s.default, prec) for s in b.params})
+                   literals={s.name: emit_c.literal(s.default, prec) for s in b.params},
+                   zero=emit_c.literal(0.0, prec), seal="0x4D415243U",
+                   rule_rhs=[f"p->{r.rhs}" if isinstance(r.rhs, str) else emit_c.literal(r.rhs, prec)
+                             for r in b.rules],
+                   fault_literals={o: emit_c.literal(v, prec) for o, v in b.fault_values},
+                   param_fault_literal=emit_c.literal(float(b.param_fault_bit), prec))
         for template, pattern in backend.block_files:
             files[pattern.format(name=b.name)] = render(template, **ctx)
     zero = emit_c.literal(0.0, prec)
@@ -173,7 +188,7 @@ def cdef(model: Model, backend: CBackend = CBackend()) -> str:
     """Declarations for cffi, rendered from the same templates as the headers."""
     parts = [f"typedef {backend.ctype} marc_real_t;"]
     for b in model.blocks:
-        parts.append(render("block_decls.h.jinja", b=b, n=b.name, split=b is model.plant))
+        parts.append(render("block_decls.h.jinja", b=b, n=b.name, split=b is model.plant, cffi=True))
     parts.append(render("sim_decls.h.jinja", loops=_loop_context(model, "0.0")))
     return "\n".join(parts)
 

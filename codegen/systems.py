@@ -127,6 +127,17 @@ MARC_OUTPUTS = (
 )
 
 
+def add_param_rules(b: Builder, law: str) -> None:
+    """Ranges checked at run time by NAME_check_params (a bad value set from the
+    application must not become a saturated spool command)."""
+    b.require("T", ">", 0.0, "sample period T > 0")
+    b.require("x_sp_max", ">", 0.0, "spool limit x_sp_max > 0")
+    b.require("K_sv", "!=", 0.0, "valve gain K_sv != 0 (i_sv = x_sp / K_sv)")
+    if law in LAWS:
+        b.require("theta_1m", "<", "theta_1M", "bound order theta_1m < theta_1M")
+        b.require("pi_delta", ">", 0.0, "projection width pi_delta > 0")
+
+
 def add_limits(b: Builder, cfg: Config, names) -> dict[str, ca.SX]:
     """Plausibility limits of measurements (config [limits]) as parameters."""
     return b.params_from(cfg["limits"], cfg.units["limits"], names,
@@ -161,6 +172,9 @@ def force_loop_block(cfg: Config, law: str, two_sensors: bool = False) -> Block:
         b.guard(inp, lim["v_max"] if inp == "v_rel" else lim["F_max"])
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
+    add_param_rules(b, law)
+    for n in ("F_max", "v_max"):
+        b.require(n, ">", 0.0, f"limit {n} > 0")
     return b.build()
 
 
@@ -200,6 +214,7 @@ def plant_block(cfg: Config) -> Block:
         return dX + [actuator.force_rate(p, p["beta"], v_rel, x[4], x_sp) + d,
                      lag * actuator.spool_rate(p, x[5], cmd)]
 
+    b.require("T", ">", 0.0, "sample period T > 0")
     x_next = rk4(rhs, X, T, cfg["rig"]["substeps"])
     for (n, _, _), e in zip(PLANT_STATE, x_next):
         b.next(n, e)
@@ -334,4 +349,7 @@ def full_system_block(cfg: Config, name: str) -> Block:
         b.guard(n, lim[limit])
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
+    add_param_rules(b, law)
+    for n in ("F_max", "v_max", "x_max", "a_max"):
+        b.require(n, ">", 0.0, f"limit {n} > 0")
     return b.build()

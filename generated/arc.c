@@ -4,6 +4,154 @@
 #include <math.h>
 #include "arc.h"
 
+unsigned int arc_check_params(const arc_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int arc_prepare(arc_params_t *p)
+{
+    const unsigned int bad = arc_check_params(p);
+    const marc_real_t w28 = p->A_p * p->A_p;
+    const marc_real_t w29 = p->k_as * w28;
+    const marc_real_t w31 = w29 / p->V;
+    const marc_real_t w35 = p->V + p->V;
+    const marc_real_t w36 = p->k_p / w35;
+    const marc_real_t w43 = p->a_f * p->T;
+    const marc_real_t w44 = -w43;
+    const marc_real_t w45 = expm1(w44);
+    const marc_real_t w75 = 0.5 * p->theta_1m;
+    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
+    const marc_real_t w91 = p->A_p * p->K_xd;
+    const marc_real_t w93 = 1.4142135623730951 * p->V;
+    const marc_real_t w94 = w91 / w93;
+    const marc_real_t w95 = p->beta * w94;
+    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w104 = p->d_M * p->d_M;
+    const marc_real_t w106 = w104 / p->eps12;
+    const marc_real_t w108 = 4.0 * p->theta_1m;
+    const marc_real_t w109 = w108 * w95;
+    const marc_real_t w112 = p->theta_1M * w95;
+    const marc_real_t w113 = w112 * p->T;
+    const marc_real_t w114 = p->kappa / w113;
+    const marc_real_t w136 = -p->x_sp_max;
+    const marc_real_t w153 = p->adapt * p->T;
+    const marc_real_t w155 = w153 * p->gamma_1;
+    p->d.d0 = w31;
+    p->d.d1 = w36;
+    p->d.d2 = w45;
+    p->d.d3 = w76;
+    p->d.d4 = w95;
+    p->d.d5 = w98;
+    p->d.d6 = w106;
+    p->d.d7 = w109;
+    p->d.d8 = w114;
+    p->d.d9 = w136;
+    p->d.d10 = w155;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void arc_init(arc_params_t *p, arc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -33,14 +181,16 @@ void arc_init(arc_params_t *p, arc_state_t *x)
         0.0002, /* T */
         0.0, /* adapt */
         0.20000000000000007, /* Pi_1 */
-        1.1 /* theta_hat0 */
+        1.1, /* theta_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     arc_reset(p, x);
 }
 
-void arc_reset(const arc_params_t *p, arc_state_t *x)
+void arc_reset(arc_params_t *p, arc_state_t *x)
 {
+    (void)arc_prepare(p);
     x->started = 0.0;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
@@ -65,26 +215,18 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w22 = w14 + w21;
     const marc_real_t w23 = (0.5 < w22) ? 1.0 : 0.0;
     const marc_real_t w24 = (w23 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w28 = p->A_p * p->A_p;
-    const marc_real_t w29 = p->k_as * w28;
-    const marc_real_t w31 = w29 / p->V;
-    const marc_real_t w32 = w31 * u->v_rel;
+    const marc_real_t w32 = p->d.d0 * u->v_rel;
     const marc_real_t w33 = (w18 != 0.0) ? w32 : 0.0;
-    const marc_real_t w35 = p->V + p->V;
-    const marc_real_t w36 = p->k_p / w35;
-    const marc_real_t w37 = w36 * u->F;
+    const marc_real_t w37 = p->d.d1 * u->F;
     const marc_real_t w38 = (w10 != 0.0) ? w37 : 0.0;
     const marc_real_t w39 = w33 - w38;
     const marc_real_t w40 = p->beta * w39;
-    const marc_real_t w43 = p->a_f * p->T;
-    const marc_real_t w44 = -w43;
-    const marc_real_t w45 = expm1(w44);
     const marc_real_t w46 = (w4 != 0.0) ? u->F_d : 0.0;
     const marc_real_t w48 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w53s = (w48 != 0.0) ? x->x_f : w46;
     const marc_real_t w53 = w53s + 0.0;
     const marc_real_t w54 = w46 - w53;
-    const marc_real_t w55 = w45 * w54;
+    const marc_real_t w55 = p->d.d2 * w54;
     const marc_real_t w56 = w55 / p->T;
     const marc_real_t w58 = (w10 != 0.0) ? u->F : 0.0;
     const marc_real_t w59 = w58 - w53;
@@ -97,12 +239,10 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w69 = p->pi_delta * w68;
     const marc_real_t w70 = p->theta_1M + w69;
     const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w75 = 0.5 * p->theta_1m;
-    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
     const marc_real_t w77 = p->theta_1m - x->theta_hat;
-    const marc_real_t w78 = w77 / w76;
+    const marc_real_t w78 = w77 / p->d.d3;
     const marc_real_t w79 = tanh(w78);
-    const marc_real_t w80 = w76 * w79;
+    const marc_real_t w80 = p->d.d3 * w79;
     const marc_real_t w81 = p->theta_1m - w80;
     const marc_real_t w85s = (w74 != 0.0) ? w81 : x->theta_hat;
     const marc_real_t w85 = w85s + 0.0;
@@ -110,27 +250,15 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w87 = w87s + 0.0;
     const marc_real_t w88 = w61 / w87;
     const marc_real_t w89 = w40 + w88;
-    const marc_real_t w91 = p->A_p * p->K_xd;
-    const marc_real_t w93 = 1.4142135623730951 * p->V;
-    const marc_real_t w94 = w91 / w93;
-    const marc_real_t w95 = p->beta * w94;
-    const marc_real_t w96 = w89 / w95;
-    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w96 = w89 / p->d.d4;
     const marc_real_t w99 = w88 * w88;
-    const marc_real_t w100 = w98 * w99;
+    const marc_real_t w100 = p->d.d5 * w99;
     const marc_real_t w102 = w100 / p->eps11;
-    const marc_real_t w104 = p->d_M * p->d_M;
-    const marc_real_t w106 = w104 / p->eps12;
-    const marc_real_t w107 = w102 + w106;
-    const marc_real_t w108 = 4.0 * p->theta_1m;
-    const marc_real_t w109 = w108 * w95;
-    const marc_real_t w110 = w107 / w109;
-    const marc_real_t w112 = p->theta_1M * w95;
-    const marc_real_t w113 = w112 * p->T;
-    const marc_real_t w114 = p->kappa / w113;
-    const marc_real_t w115 = w87 * w95;
+    const marc_real_t w107 = w102 + p->d.d6;
+    const marc_real_t w110 = w107 / p->d.d7;
+    const marc_real_t w115 = w87 * p->d.d4;
     const marc_real_t w116 = p->c1 / w115;
-    const marc_real_t w117 = w114 - w116;
+    const marc_real_t w117 = p->d.d8 - w116;
     const marc_real_t w119 = ((w117 >= 0.0) || (isnan(0.0) != 0)) ? w117 : 0.0;
     const marc_real_t w120 = ((w110 <= w119) || (isnan(w119) != 0)) ? w110 : w119;
     const marc_real_t w121 = w59 * w120;
@@ -145,8 +273,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w132 = sqrt(w131);
     const marc_real_t w133 = w122 / w132;
     const marc_real_t w134 = -w133;
-    const marc_real_t w136 = -p->x_sp_max;
-    const marc_real_t w137 = ((w134 >= w136) || (isnan(w136) != 0)) ? w134 : w136;
+    const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
     const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
     const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
     const marc_real_t w141 = w138 / p->K_sv;
@@ -157,9 +284,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w148 = w53 - w55;
     const marc_real_t w150s = (w23 != 0.0) ? x->x_f : w148;
     const marc_real_t w150 = w150s + 0.0;
-    const marc_real_t w153 = p->adapt * p->T;
-    const marc_real_t w155 = w153 * p->gamma_1;
-    const marc_real_t w156 = w155 * w59;
+    const marc_real_t w156 = p->d.d10 * w59;
     const marc_real_t w157 = w156 * w88;
     const marc_real_t w158 = x->theta_hat - w157;
     const marc_real_t w159 = ((w158 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w158 : p->theta_1m;
@@ -178,7 +303,14 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     xn.started = w146;
     xn.x_f = w150;
     xn.theta_hat = w162;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 8.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y, size_t count)

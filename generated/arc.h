@@ -12,7 +12,27 @@
 extern "C" {
 #endif
 
-/* Parameters: runtime values; arc_init() loads the configured ones. */
+/* Derived parameters: terms of the step computed from the parameters alone, and
+ * the seal of the parameter check.  Written by arc_prepare() only. */
+typedef struct {
+    marc_real_t d0;
+    marc_real_t d1;
+    marc_real_t d2;
+    marc_real_t d3;
+    marc_real_t d4;
+    marc_real_t d5;
+    marc_real_t d6;
+    marc_real_t d7;
+    marc_real_t d8;
+    marc_real_t d9;
+    marc_real_t d10;
+    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+                           * zeroed struct never prepared) is a parameter fault */
+} arc_derived_t;
+
+/* Parameters: runtime values; arc_init() loads the configured ones.
+ * Contract: after changing any field, call arc_prepare(p) (arc_init and
+ * arc_reset do) before the next step; the step reads the derived terms in p->d. */
 typedef struct {
     marc_real_t F_max; /* [N] largest plausible |measurement|; beyond it, a fault */
     marc_real_t v_max; /* [m/s] largest plausible |measurement|; beyond it, a fault */
@@ -40,6 +60,7 @@ typedef struct {
     marc_real_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
     marc_real_t Pi_1; /* [1] bound |theta_1 - pi(theta_hat)| < Pi_1 used by u_1s */
     marc_real_t theta_hat0; /* [1] theta_hat(t0) */
+    arc_derived_t d; /* written by arc_prepare() */
 } arc_params_t;
 
 /* State: everything the controller remembers between steps. */
@@ -66,13 +87,27 @@ typedef struct {
     marc_real_t z1; /* [N] force tracking error F - F_df */
     marc_real_t theta_hat; /* [1] estimate of theta_1 (state at the start of the step) */
     marc_real_t theta_hat_pi; /* [1] pi(theta_hat), used by the control law */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel); state held, spool 0 */
+    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel), 8=parameters (check_params, prepare); state held, spool 0 */
 } arc_outputs_t;
 
-/* Load the configured parameters into p and reset x. */
+/* Bit mask of the parameter rules p violates (0: all in range):
+ * 1 = a parameter is NaN or infinite
+ * 2 = sample period T > 0
+ * 4 = spool limit x_sp_max > 0
+ * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
+ * 16 = bound order theta_1m < theta_1M
+ * 32 = projection width pi_delta > 0
+ * 64 = limit F_max > 0
+ * 128 = limit v_max > 0 */
+unsigned int arc_check_params(const arc_params_t *p);
+/* Fill p->d from the other fields of p and seal it; returns arc_check_params(p).
+ * While the mask is not 0 (or p was never prepared), arc_step outputs
+ * x_sp = 0.0, i_sv = 0.0, sets bit 8 of fault and holds the state. */
+unsigned int arc_prepare(arc_params_t *p);
+/* Load the configured parameters into p, prepare them and reset x. */
 void arc_init(arc_params_t *p, arc_state_t *x);
-/* Put x in its initial state for the parameters p. */
-void arc_reset(const arc_params_t *p, arc_state_t *x);
+/* Prepare p and put x in its initial state for the parameters p. */
+void arc_reset(arc_params_t *p, arc_state_t *x);
 /* One sample period: y from (x, u), then x advanced. */
 void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */

@@ -4,6 +4,206 @@
 #include <math.h>
 #include "lq_marc.h"
 
+unsigned int lq_marc_check_params(const lq_marc_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->m_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P1_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P2_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_f_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 256U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 512U;
+    }
+    return bad;
+}
+
+unsigned int lq_marc_prepare(lq_marc_params_t *p)
+{
+    const unsigned int bad = lq_marc_check_params(p);
+    const marc_real_t w71 = p->a_f * p->T;
+    const marc_real_t w72 = -w71;
+    const marc_real_t w73 = expm1(w72);
+    const marc_real_t w118 = 0.5 * p->theta_1m;
+    const marc_real_t w119 = ((p->pi_delta <= w118) || (isnan(w118) != 0)) ? p->pi_delta : w118;
+    const marc_real_t w135 = p->A_p * p->A_p;
+    const marc_real_t w136 = p->k_as * w135;
+    const marc_real_t w138 = w136 / p->V;
+    const marc_real_t w142 = p->V + p->V;
+    const marc_real_t w143 = p->k_p / w142;
+    const marc_real_t w150 = p->A_p * p->K_xd;
+    const marc_real_t w152 = 1.4142135623730951 * p->V;
+    const marc_real_t w153 = w150 / w152;
+    const marc_real_t w154 = p->beta * w153;
+    const marc_real_t w157 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w163 = p->d_M * p->d_M;
+    const marc_real_t w165 = w163 / p->eps12;
+    const marc_real_t w167 = 4.0 * p->theta_1m;
+    const marc_real_t w168 = w167 * w154;
+    const marc_real_t w171 = p->theta_1M * w154;
+    const marc_real_t w172 = w171 * p->T;
+    const marc_real_t w173 = p->kappa / w172;
+    const marc_real_t w193 = -p->x_sp_max;
+    const marc_real_t w229 = p->adapt * p->T;
+    const marc_real_t w241 = -p->m_1;
+    const marc_real_t w248 = p->theta_1m - w119;
+    const marc_real_t w250 = p->theta_1M + p->pi_delta;
+    const marc_real_t w295 = w229 * p->gamma_2;
+    p->d.d0 = w73;
+    p->d.d1 = w119;
+    p->d.d2 = w138;
+    p->d.d3 = w143;
+    p->d.d4 = w154;
+    p->d.d5 = w157;
+    p->d.d6 = w165;
+    p->d.d7 = w168;
+    p->d.d8 = w173;
+    p->d.d9 = w193;
+    p->d.d10 = w229;
+    p->d.d11 = w241;
+    p->d.d12 = w248;
+    p->d.d13 = w250;
+    p->d.d14 = w295;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lq_marc_init(lq_marc_params_t *p, lq_marc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -46,14 +246,16 @@ void lq_marc_init(lq_marc_params_t *p, lq_marc_state_t *x)
         0.5, /* theta_hat0 */
         1.0, /* P1_0 */
         1.0, /* P2_0 */
-        3000.0 /* k_f_hat0 */
+        3000.0, /* k_f_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lq_marc_reset(p, x);
 }
 
-void lq_marc_reset(const lq_marc_params_t *p, lq_marc_state_t *x)
+void lq_marc_reset(lq_marc_params_t *p, lq_marc_state_t *x)
 {
+    (void)lq_marc_prepare(p);
     x->started = 0.0;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
@@ -114,9 +316,6 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w66 = w59 + w65;
     const marc_real_t w67 = (0.5 < w66) ? 1.0 : 0.0;
     const marc_real_t w68 = (w67 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w71 = p->a_f * p->T;
-    const marc_real_t w72 = -w71;
-    const marc_real_t w73 = expm1(w72);
     const marc_real_t w75 = p->K1 * u->X1;
     const marc_real_t w76 = (w41 != 0.0) ? w75 : 0.0;
     const marc_real_t w78 = p->K2 * u->X2;
@@ -133,7 +332,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w96s = (w90 != 0.0) ? x->x_f : w94;
     const marc_real_t w96 = w96s + 0.0;
     const marc_real_t w97 = w88 + w96;
-    const marc_real_t w98 = w73 * w97;
+    const marc_real_t w98 = p->d.d0 * w97;
     const marc_real_t w99 = w98 / p->T;
     const marc_real_t w101 = (w26 != 0.0) ? u->F : 0.0;
     const marc_real_t w102 = w101 - w96;
@@ -146,51 +345,32 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w112 = p->pi_delta * w111;
     const marc_real_t w113 = p->theta_1M + w112;
     const marc_real_t w117 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w118 = 0.5 * p->theta_1m;
-    const marc_real_t w119 = ((p->pi_delta <= w118) || (isnan(w118) != 0)) ? p->pi_delta : w118;
     const marc_real_t w120 = p->theta_1m - x->theta_hat;
-    const marc_real_t w121 = w120 / w119;
+    const marc_real_t w121 = w120 / p->d.d1;
     const marc_real_t w122 = tanh(w121);
-    const marc_real_t w123 = w119 * w122;
+    const marc_real_t w123 = p->d.d1 * w122;
     const marc_real_t w124 = p->theta_1m - w123;
     const marc_real_t w128s = (w117 != 0.0) ? w124 : x->theta_hat;
     const marc_real_t w128 = w128s + 0.0;
     const marc_real_t w130s = (w107 != 0.0) ? w113 : w128;
     const marc_real_t w130 = w130s + 0.0;
     const marc_real_t w131 = w104 / w130;
-    const marc_real_t w135 = p->A_p * p->A_p;
-    const marc_real_t w136 = p->k_as * w135;
-    const marc_real_t w138 = w136 / p->V;
-    const marc_real_t w139 = w138 * u->v_rel;
+    const marc_real_t w139 = p->d.d2 * u->v_rel;
     const marc_real_t w140 = (w34 != 0.0) ? w139 : 0.0;
-    const marc_real_t w142 = p->V + p->V;
-    const marc_real_t w143 = p->k_p / w142;
-    const marc_real_t w144 = w143 * u->F;
+    const marc_real_t w144 = p->d.d3 * u->F;
     const marc_real_t w145 = (w26 != 0.0) ? w144 : 0.0;
     const marc_real_t w146 = w140 - w145;
     const marc_real_t w147 = p->beta * w146;
     const marc_real_t w148 = w131 - w147;
-    const marc_real_t w150 = p->A_p * p->K_xd;
-    const marc_real_t w152 = 1.4142135623730951 * p->V;
-    const marc_real_t w153 = w150 / w152;
-    const marc_real_t w154 = p->beta * w153;
-    const marc_real_t w155 = w148 / w154;
-    const marc_real_t w157 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w155 = w148 / p->d.d4;
     const marc_real_t w158 = w131 * w131;
-    const marc_real_t w159 = w157 * w158;
+    const marc_real_t w159 = p->d.d5 * w158;
     const marc_real_t w161 = w159 / p->eps11;
-    const marc_real_t w163 = p->d_M * p->d_M;
-    const marc_real_t w165 = w163 / p->eps12;
-    const marc_real_t w166 = w161 + w165;
-    const marc_real_t w167 = 4.0 * p->theta_1m;
-    const marc_real_t w168 = w167 * w154;
-    const marc_real_t w169 = w166 / w168;
-    const marc_real_t w171 = p->theta_1M * w154;
-    const marc_real_t w172 = w171 * p->T;
-    const marc_real_t w173 = p->kappa / w172;
-    const marc_real_t w174 = w130 * w154;
+    const marc_real_t w166 = w161 + p->d.d6;
+    const marc_real_t w169 = w166 / p->d.d7;
+    const marc_real_t w174 = w130 * p->d.d4;
     const marc_real_t w175 = p->c1 / w174;
-    const marc_real_t w176 = w173 - w175;
+    const marc_real_t w176 = p->d.d8 - w175;
     const marc_real_t w178 = ((w176 >= 0.0) || (isnan(0.0) != 0)) ? w176 : 0.0;
     const marc_real_t w179 = ((w169 <= w178) || (isnan(w178) != 0)) ? w169 : w178;
     const marc_real_t w180 = w102 * w179;
@@ -203,8 +383,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w189 = ((w187 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w187 : p->dp_min;
     const marc_real_t w190 = sqrt(w189);
     const marc_real_t w191 = w181 / w190;
-    const marc_real_t w193 = -p->x_sp_max;
-    const marc_real_t w194 = ((w191 >= w193) || (isnan(w193) != 0)) ? w191 : w193;
+    const marc_real_t w194 = ((w191 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w191 : p->d.d9;
     const marc_real_t w195 = ((w194 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w194 : p->x_sp_max;
     const marc_real_t w196 = (w68 != 0.0) ? w195 : 0.0;
     const marc_real_t w198 = w195 / p->K_sv;
@@ -227,7 +406,6 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w224 = w96 + w98;
     const marc_real_t w226s = (w67 != 0.0) ? x->x_f : w224;
     const marc_real_t w226 = w226s + 0.0;
-    const marc_real_t w229 = p->adapt * p->T;
     const marc_real_t w232 = x->P1 + p->p_1;
     const marc_real_t w233 = p->gamma_1 * w232;
     const marc_real_t w235 = p->theta_1M - x->theta_hat;
@@ -235,20 +413,17 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w238s = (w117 != 0.0) ? w120 : w236;
     const marc_real_t w238 = w238s + 0.0;
     const marc_real_t w239 = x->Omega * w218;
-    const marc_real_t w241 = -p->m_1;
-    const marc_real_t w242 = ((w239 >= w241) || (isnan(w241) != 0)) ? w239 : w241;
+    const marc_real_t w242 = ((w239 >= p->d.d11) || (isnan(p->d.d11) != 0)) ? w239 : p->d.d11;
     const marc_real_t w243 = ((w242 <= p->m_1) || (isnan(p->m_1) != 0)) ? w242 : p->m_1;
     const marc_real_t w244 = w238 + w243;
     const marc_real_t w245 = w233 * w244;
-    const marc_real_t w246 = w229 * w245;
+    const marc_real_t w246 = p->d.d10 * w245;
     const marc_real_t w247 = x->theta_hat + w246;
-    const marc_real_t w248 = p->theta_1m - w119;
-    const marc_real_t w249 = ((w247 >= w248) || (isnan(w248) != 0)) ? w247 : w248;
-    const marc_real_t w250 = p->theta_1M + p->pi_delta;
-    const marc_real_t w251 = ((w249 <= w250) || (isnan(w250) != 0)) ? w249 : w250;
+    const marc_real_t w249 = ((w247 >= p->d.d12) || (isnan(p->d.d12) != 0)) ? w247 : p->d.d12;
+    const marc_real_t w251 = ((w249 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w249 : p->d.d13;
     const marc_real_t w253s = (w67 != 0.0) ? x->theta_hat : w251;
     const marc_real_t w253 = w253s + 0.0;
-    const marc_real_t w255 = w229 * x->P1;
+    const marc_real_t w255 = p->d.d10 * x->P1;
     const marc_real_t w256 = x->Omega * x->Omega;
     const marc_real_t w257 = w255 * w256;
     const marc_real_t w258 = fabs(w239);
@@ -267,7 +442,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w272 = ((w271 >= 0.0) || (isnan(0.0) != 0)) ? w271 : 0.0;
     const marc_real_t w273 = sqrt(w272);
     const marc_real_t w274 = w195 * w273;
-    const marc_real_t w275 = w154 * w274;
+    const marc_real_t w275 = p->d.d4 * w274;
     const marc_real_t w276 = w147 + w275;
     const marc_real_t w277 = w174 * w179;
     const marc_real_t w278 = p->c1 + w277;
@@ -284,15 +459,14 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w290 = w207 + w289;
     const marc_real_t w292s = (w67 != 0.0) ? x->Omega_0 : w290;
     const marc_real_t w292 = w292s + 0.0;
-    const marc_real_t w295 = w229 * p->gamma_2;
     const marc_real_t w298 = x->P2 + p->p_2;
-    const marc_real_t w299 = w295 * w298;
+    const marc_real_t w299 = p->d.d14 * w298;
     const marc_real_t w300 = w299 * w216;
     const marc_real_t w301 = w300 * w218;
     const marc_real_t w302 = x->k_f_hat + w301;
     const marc_real_t w304s = (w67 != 0.0) ? x->k_f_hat : w302;
     const marc_real_t w304 = w304s + 0.0;
-    const marc_real_t w306 = w229 * x->P2;
+    const marc_real_t w306 = p->d.d10 * x->P2;
     const marc_real_t w307 = w216 * w216;
     const marc_real_t w308 = w306 * w307;
     const marc_real_t w309 = 1.0 + w308;
@@ -326,7 +500,14 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     xn.k_f_hat = w304;
     xn.P2 = w312;
     xn.psi = w318;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 512.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lq_marc_run(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_inputs_t *u, lq_marc_outputs_t *y, size_t count)

@@ -12,7 +12,31 @@
 extern "C" {
 #endif
 
-/* Parameters: runtime values; lq_marc_init() loads the configured ones. */
+/* Derived parameters: terms of the step computed from the parameters alone, and
+ * the seal of the parameter check.  Written by lq_marc_prepare() only. */
+typedef struct {
+    marc_real_t d0;
+    marc_real_t d1;
+    marc_real_t d2;
+    marc_real_t d3;
+    marc_real_t d4;
+    marc_real_t d5;
+    marc_real_t d6;
+    marc_real_t d7;
+    marc_real_t d8;
+    marc_real_t d9;
+    marc_real_t d10;
+    marc_real_t d11;
+    marc_real_t d12;
+    marc_real_t d13;
+    marc_real_t d14;
+    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+                           * zeroed struct never prepared) is a parameter fault */
+} lq_marc_derived_t;
+
+/* Parameters: runtime values; lq_marc_init() loads the configured ones.
+ * Contract: after changing any field, call lq_marc_prepare(p) (lq_marc_init and
+ * lq_marc_reset do) before the next step; the step reads the derived terms in p->d. */
 typedef struct {
     marc_real_t F_max; /* [N] largest plausible |measurement|; beyond it, a fault */
     marc_real_t v_max; /* [m/s] largest plausible |measurement|; beyond it, a fault */
@@ -53,6 +77,7 @@ typedef struct {
     marc_real_t P1_0; /* [1/(N^2] P_1(t0) */
     marc_real_t P2_0; /* [s/m^2] P_2(t0) */
     marc_real_t k_f_hat0; /* [N/(m/s)] k_f_hat(t0) */
+    lq_marc_derived_t d; /* written by lq_marc_prepare() */
 } lq_marc_params_t;
 
 /* State: everything the controller remembers between steps. */
@@ -95,13 +120,29 @@ typedef struct {
     marc_real_t k_f_hat; /* [N/(m/s)] friction estimate */
     marc_real_t P1; /* [1/(N^2 s)] covariance of theta_hat */
     marc_real_t F_d; /* [N] desired force of the main loop, -K X */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4); state held, spool 0 */
+    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
 } lq_marc_outputs_t;
 
-/* Load the configured parameters into p and reset x. */
+/* Bit mask of the parameter rules p violates (0: all in range):
+ * 1 = a parameter is NaN or infinite
+ * 2 = sample period T > 0
+ * 4 = spool limit x_sp_max > 0
+ * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
+ * 16 = bound order theta_1m < theta_1M
+ * 32 = projection width pi_delta > 0
+ * 64 = limit F_max > 0
+ * 128 = limit v_max > 0
+ * 256 = limit x_max > 0
+ * 512 = limit a_max > 0 */
+unsigned int lq_marc_check_params(const lq_marc_params_t *p);
+/* Fill p->d from the other fields of p and seal it; returns lq_marc_check_params(p).
+ * While the mask is not 0 (or p was never prepared), lq_marc_step outputs
+ * x_sp = 0.0, i_sv = 0.0, sets bit 512 of fault and holds the state. */
+unsigned int lq_marc_prepare(lq_marc_params_t *p);
+/* Load the configured parameters into p, prepare them and reset x. */
 void lq_marc_init(lq_marc_params_t *p, lq_marc_state_t *x);
-/* Put x in its initial state for the parameters p. */
-void lq_marc_reset(const lq_marc_params_t *p, lq_marc_state_t *x);
+/* Prepare p and put x in its initial state for the parameters p. */
+void lq_marc_reset(lq_marc_params_t *p, lq_marc_state_t *x);
 /* One sample period: y from (x, u), then x advanced. */
 void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_inputs_t *u, lq_marc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */

@@ -4,6 +4,86 @@
 #include <math.h>
 #include "lq_pd.h"
 
+unsigned int lq_pd_check_params(const lq_pd_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kp) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->tau_d) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 16U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int lq_pd_prepare(lq_pd_params_t *p)
+{
+    const unsigned int bad = lq_pd_check_params(p);
+    const marc_real_t w101 = p->tau_d + p->T;
+    const marc_real_t w108 = -p->x_sp_max;
+    p->d.d0 = w101;
+    p->d.d1 = w108;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -21,14 +101,16 @@ void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x)
         0.0, /* tau_d */
         0.001, /* x_sp_max */
         0.0157, /* K_sv */
-        0.0002 /* T */
+        0.0002, /* T */
+        { 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lq_pd_reset(p, x);
 }
 
-void lq_pd_reset(const lq_pd_params_t *p, lq_pd_state_t *x)
+void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x)
 {
+    (void)lq_pd_prepare(p);
     (void)p;
     x->started = 0.0;
     x->e_prev = 0.0;
@@ -104,13 +186,11 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w98s = (w92 != 0.0) ? x->e_prev : w96;
     const marc_real_t w98 = w98s + 0.0;
     const marc_real_t w99 = w90 - w98;
-    const marc_real_t w101 = p->tau_d + p->T;
-    const marc_real_t w102 = w99 / w101;
+    const marc_real_t w102 = w99 / p->d.d0;
     const marc_real_t w103 = p->kd * w102;
     const marc_real_t w105 = p->kp * w89;
     const marc_real_t w106 = w103 - w105;
-    const marc_real_t w108 = -p->x_sp_max;
-    const marc_real_t w109 = ((w106 >= w108) || (isnan(w108) != 0)) ? w106 : w108;
+    const marc_real_t w109 = ((w106 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w106 : p->d.d1;
     const marc_real_t w110 = ((w109 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w109 : p->x_sp_max;
     const marc_real_t w111 = (w68 != 0.0) ? w110 : 0.0;
     const marc_real_t w113 = w110 / p->K_sv;
@@ -131,7 +211,14 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     xn.started = w118;
     xn.e_prev = w121;
     xn.D = w124;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 512.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lq_pd_run(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y, size_t count)

@@ -12,7 +12,18 @@
 extern "C" {
 #endif
 
-/* Parameters: runtime values; lq_pd_init() loads the configured ones. */
+/* Derived parameters: terms of the step computed from the parameters alone, and
+ * the seal of the parameter check.  Written by lq_pd_prepare() only. */
+typedef struct {
+    marc_real_t d0;
+    marc_real_t d1;
+    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+                           * zeroed struct never prepared) is a parameter fault */
+} lq_pd_derived_t;
+
+/* Parameters: runtime values; lq_pd_init() loads the configured ones.
+ * Contract: after changing any field, call lq_pd_prepare(p) (lq_pd_init and
+ * lq_pd_reset do) before the next step; the step reads the derived terms in p->d. */
 typedef struct {
     marc_real_t F_max; /* [N] largest plausible |measurement|; beyond it, a fault */
     marc_real_t v_max; /* [m/s] largest plausible |measurement|; beyond it, a fault */
@@ -28,6 +39,7 @@ typedef struct {
     marc_real_t x_sp_max; /* [m]  */
     marc_real_t K_sv; /* [m/A]  */
     marc_real_t T; /* [s] sample period */
+    lq_pd_derived_t d; /* written by lq_pd_prepare() */
 } lq_pd_params_t;
 
 /* State: everything the controller remembers between steps. */
@@ -57,13 +69,27 @@ typedef struct {
     marc_real_t e; /* [N] force error F_d - F */
     marc_real_t de; /* [N/s] its filtered rate D */
     marc_real_t F_d; /* [N] desired force of the main loop, -K X */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4); state held, spool 0 */
+    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
 } lq_pd_outputs_t;
 
-/* Load the configured parameters into p and reset x. */
+/* Bit mask of the parameter rules p violates (0: all in range):
+ * 1 = a parameter is NaN or infinite
+ * 2 = sample period T > 0
+ * 4 = spool limit x_sp_max > 0
+ * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
+ * 16 = limit F_max > 0
+ * 32 = limit v_max > 0
+ * 64 = limit x_max > 0
+ * 128 = limit a_max > 0 */
+unsigned int lq_pd_check_params(const lq_pd_params_t *p);
+/* Fill p->d from the other fields of p and seal it; returns lq_pd_check_params(p).
+ * While the mask is not 0 (or p was never prepared), lq_pd_step outputs
+ * x_sp = 0.0, i_sv = 0.0, sets bit 512 of fault and holds the state. */
+unsigned int lq_pd_prepare(lq_pd_params_t *p);
+/* Load the configured parameters into p, prepare them and reset x. */
 void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x);
-/* Put x in its initial state for the parameters p. */
-void lq_pd_reset(const lq_pd_params_t *p, lq_pd_state_t *x);
+/* Prepare p and put x in its initial state for the parameters p. */
+void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x);
 /* One sample period: y from (x, u), then x advanced. */
 void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */

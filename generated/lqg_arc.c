@@ -4,6 +4,274 @@
 #include <math.h>
 #include "lqg_arc.h"
 
+unsigned int lqg_arc_check_params(const lqg_arc_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi14) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi24) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi34) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi44) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 256U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 512U;
+    }
+    return bad;
+}
+
+unsigned int lqg_arc_prepare(lqg_arc_params_t *p)
+{
+    const unsigned int bad = lqg_arc_check_params(p);
+    const marc_real_t w43 = p->a_f * p->T;
+    const marc_real_t w44 = -w43;
+    const marc_real_t w45 = expm1(w44);
+    const marc_real_t w90 = 0.5 * p->theta_1m;
+    const marc_real_t w91 = ((p->pi_delta <= w90) || (isnan(w90) != 0)) ? p->pi_delta : w90;
+    const marc_real_t w107 = p->A_p * p->A_p;
+    const marc_real_t w108 = p->k_as * w107;
+    const marc_real_t w110 = w108 / p->V;
+    const marc_real_t w114 = p->V + p->V;
+    const marc_real_t w115 = p->k_p / w114;
+    const marc_real_t w122 = p->A_p * p->K_xd;
+    const marc_real_t w124 = 1.4142135623730951 * p->V;
+    const marc_real_t w125 = w122 / w124;
+    const marc_real_t w126 = p->beta * w125;
+    const marc_real_t w129 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w135 = p->d_M * p->d_M;
+    const marc_real_t w137 = w135 / p->eps12;
+    const marc_real_t w139 = 4.0 * p->theta_1m;
+    const marc_real_t w140 = w139 * w126;
+    const marc_real_t w143 = p->theta_1M * w126;
+    const marc_real_t w144 = w143 * p->T;
+    const marc_real_t w145 = p->kappa / w144;
+    const marc_real_t w165 = -p->x_sp_max;
+    const marc_real_t w301 = p->adapt * p->T;
+    const marc_real_t w303 = w301 * p->gamma_1;
+    p->d.d0 = w45;
+    p->d.d1 = w91;
+    p->d.d2 = w110;
+    p->d.d3 = w115;
+    p->d.d4 = w126;
+    p->d.d5 = w129;
+    p->d.d6 = w137;
+    p->d.d7 = w140;
+    p->d.d8 = w145;
+    p->d.d9 = w165;
+    p->d.d10 = w303;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lqg_arc_init(lqg_arc_params_t *p, lqg_arc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -71,14 +339,16 @@ void lqg_arc_init(lqg_arc_params_t *p, lqg_arc_state_t *x)
         0.0002, /* T */
         0.0, /* adapt */
         0.20000000000000007, /* Pi_1 */
-        1.1 /* theta_hat0 */
+        1.1, /* theta_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lqg_arc_reset(p, x);
 }
 
-void lqg_arc_reset(const lqg_arc_params_t *p, lqg_arc_state_t *x)
+void lqg_arc_reset(lqg_arc_params_t *p, lqg_arc_state_t *x)
 {
+    (void)lqg_arc_prepare(p);
     x->X_hat1 = 0.0;
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
@@ -117,9 +387,6 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w38 = w30 + w37;
     const marc_real_t w39 = (0.5 < w38) ? 1.0 : 0.0;
     const marc_real_t w40 = (w39 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w43 = p->a_f * p->T;
-    const marc_real_t w44 = -w43;
-    const marc_real_t w45 = expm1(w44);
     const marc_real_t w48 = p->K1 * x->X_hat1;
     const marc_real_t w51 = p->K2 * x->X_hat2;
     const marc_real_t w52 = w48 + w51;
@@ -132,7 +399,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w68s = (w62 != 0.0) ? x->x_f : w66;
     const marc_real_t w68 = w68s + 0.0;
     const marc_real_t w69 = w60 + w68;
-    const marc_real_t w70 = w45 * w69;
+    const marc_real_t w70 = p->d.d0 * w69;
     const marc_real_t w71 = w70 / p->T;
     const marc_real_t w73 = (w26 != 0.0) ? u->F : 0.0;
     const marc_real_t w74 = w73 - w68;
@@ -145,51 +412,32 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w84 = p->pi_delta * w83;
     const marc_real_t w85 = p->theta_1M + w84;
     const marc_real_t w89 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w90 = 0.5 * p->theta_1m;
-    const marc_real_t w91 = ((p->pi_delta <= w90) || (isnan(w90) != 0)) ? p->pi_delta : w90;
     const marc_real_t w92 = p->theta_1m - x->theta_hat;
-    const marc_real_t w93 = w92 / w91;
+    const marc_real_t w93 = w92 / p->d.d1;
     const marc_real_t w94 = tanh(w93);
-    const marc_real_t w95 = w91 * w94;
+    const marc_real_t w95 = p->d.d1 * w94;
     const marc_real_t w96 = p->theta_1m - w95;
     const marc_real_t w100s = (w89 != 0.0) ? w96 : x->theta_hat;
     const marc_real_t w100 = w100s + 0.0;
     const marc_real_t w102s = (w79 != 0.0) ? w85 : w100;
     const marc_real_t w102 = w102s + 0.0;
     const marc_real_t w103 = w76 / w102;
-    const marc_real_t w107 = p->A_p * p->A_p;
-    const marc_real_t w108 = p->k_as * w107;
-    const marc_real_t w110 = w108 / p->V;
-    const marc_real_t w111 = w110 * u->v_rel;
+    const marc_real_t w111 = p->d.d2 * u->v_rel;
     const marc_real_t w112 = (w34 != 0.0) ? w111 : 0.0;
-    const marc_real_t w114 = p->V + p->V;
-    const marc_real_t w115 = p->k_p / w114;
-    const marc_real_t w116 = w115 * u->F;
+    const marc_real_t w116 = p->d.d3 * u->F;
     const marc_real_t w117 = (w26 != 0.0) ? w116 : 0.0;
     const marc_real_t w118 = w112 - w117;
     const marc_real_t w119 = p->beta * w118;
     const marc_real_t w120 = w103 - w119;
-    const marc_real_t w122 = p->A_p * p->K_xd;
-    const marc_real_t w124 = 1.4142135623730951 * p->V;
-    const marc_real_t w125 = w122 / w124;
-    const marc_real_t w126 = p->beta * w125;
-    const marc_real_t w127 = w120 / w126;
-    const marc_real_t w129 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w127 = w120 / p->d.d4;
     const marc_real_t w130 = w103 * w103;
-    const marc_real_t w131 = w129 * w130;
+    const marc_real_t w131 = p->d.d5 * w130;
     const marc_real_t w133 = w131 / p->eps11;
-    const marc_real_t w135 = p->d_M * p->d_M;
-    const marc_real_t w137 = w135 / p->eps12;
-    const marc_real_t w138 = w133 + w137;
-    const marc_real_t w139 = 4.0 * p->theta_1m;
-    const marc_real_t w140 = w139 * w126;
-    const marc_real_t w141 = w138 / w140;
-    const marc_real_t w143 = p->theta_1M * w126;
-    const marc_real_t w144 = w143 * p->T;
-    const marc_real_t w145 = p->kappa / w144;
-    const marc_real_t w146 = w102 * w126;
+    const marc_real_t w138 = w133 + p->d.d6;
+    const marc_real_t w141 = w138 / p->d.d7;
+    const marc_real_t w146 = w102 * p->d.d4;
     const marc_real_t w147 = p->c1 / w146;
-    const marc_real_t w148 = w145 - w147;
+    const marc_real_t w148 = p->d.d8 - w147;
     const marc_real_t w150 = ((w148 >= 0.0) || (isnan(0.0) != 0)) ? w148 : 0.0;
     const marc_real_t w151 = ((w141 <= w150) || (isnan(w150) != 0)) ? w141 : w150;
     const marc_real_t w152 = w74 * w151;
@@ -202,8 +450,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w161 = ((w159 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w159 : p->dp_min;
     const marc_real_t w162 = sqrt(w161);
     const marc_real_t w163 = w153 / w162;
-    const marc_real_t w165 = -p->x_sp_max;
-    const marc_real_t w166 = ((w163 >= w165) || (isnan(w165) != 0)) ? w163 : w165;
+    const marc_real_t w166 = ((w163 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w163 : p->d.d9;
     const marc_real_t w167 = ((w166 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w166 : p->x_sp_max;
     const marc_real_t w168 = (w40 != 0.0) ? w167 : 0.0;
     const marc_real_t w170 = w167 / p->K_sv;
@@ -297,9 +544,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w296 = w68 + w70;
     const marc_real_t w298s = (w39 != 0.0) ? x->x_f : w296;
     const marc_real_t w298 = w298s + 0.0;
-    const marc_real_t w301 = p->adapt * p->T;
-    const marc_real_t w303 = w301 * p->gamma_1;
-    const marc_real_t w304 = w303 * w74;
+    const marc_real_t w304 = p->d.d10 * w74;
     const marc_real_t w305 = w304 * w103;
     const marc_real_t w306 = x->theta_hat + w305;
     const marc_real_t w307 = ((w306 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w306 : p->theta_1m;
@@ -327,7 +572,14 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     xn.started = w294;
     xn.x_f = w298;
     xn.theta_hat = w310;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 32.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lqg_arc_run(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_inputs_t *u, lqg_arc_outputs_t *y, size_t count)

@@ -4,6 +4,302 @@
 #include <math.h>
 #include "lqg_marc.h"
 
+unsigned int lqg_marc_check_params(const lqg_marc_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi14) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi24) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi34) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi44) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->m_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P1_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P2_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_f_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 256U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 512U;
+    }
+    return bad;
+}
+
+unsigned int lqg_marc_prepare(lqg_marc_params_t *p)
+{
+    const unsigned int bad = lqg_marc_check_params(p);
+    const marc_real_t w43 = p->a_f * p->T;
+    const marc_real_t w44 = -w43;
+    const marc_real_t w45 = expm1(w44);
+    const marc_real_t w90 = 0.5 * p->theta_1m;
+    const marc_real_t w91 = ((p->pi_delta <= w90) || (isnan(w90) != 0)) ? p->pi_delta : w90;
+    const marc_real_t w107 = p->A_p * p->A_p;
+    const marc_real_t w108 = p->k_as * w107;
+    const marc_real_t w110 = w108 / p->V;
+    const marc_real_t w114 = p->V + p->V;
+    const marc_real_t w115 = p->k_p / w114;
+    const marc_real_t w122 = p->A_p * p->K_xd;
+    const marc_real_t w124 = 1.4142135623730951 * p->V;
+    const marc_real_t w125 = w122 / w124;
+    const marc_real_t w126 = p->beta * w125;
+    const marc_real_t w129 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w135 = p->d_M * p->d_M;
+    const marc_real_t w137 = w135 / p->eps12;
+    const marc_real_t w139 = 4.0 * p->theta_1m;
+    const marc_real_t w140 = w139 * w126;
+    const marc_real_t w143 = p->theta_1M * w126;
+    const marc_real_t w144 = w143 * p->T;
+    const marc_real_t w145 = p->kappa / w144;
+    const marc_real_t w165 = -p->x_sp_max;
+    const marc_real_t w321 = p->adapt * p->T;
+    const marc_real_t w333 = -p->m_1;
+    const marc_real_t w340 = p->theta_1m - w91;
+    const marc_real_t w342 = p->theta_1M + p->pi_delta;
+    const marc_real_t w387 = w321 * p->gamma_2;
+    p->d.d0 = w45;
+    p->d.d1 = w91;
+    p->d.d2 = w110;
+    p->d.d3 = w115;
+    p->d.d4 = w126;
+    p->d.d5 = w129;
+    p->d.d6 = w137;
+    p->d.d7 = w140;
+    p->d.d8 = w145;
+    p->d.d9 = w165;
+    p->d.d10 = w321;
+    p->d.d11 = w333;
+    p->d.d12 = w340;
+    p->d.d13 = w342;
+    p->d.d14 = w387;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lqg_marc_init(lqg_marc_params_t *p, lqg_marc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -78,14 +374,16 @@ void lqg_marc_init(lqg_marc_params_t *p, lqg_marc_state_t *x)
         0.5, /* theta_hat0 */
         1.0, /* P1_0 */
         1.0, /* P2_0 */
-        3000.0 /* k_f_hat0 */
+        3000.0, /* k_f_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lqg_marc_reset(p, x);
 }
 
-void lqg_marc_reset(const lqg_marc_params_t *p, lqg_marc_state_t *x)
+void lqg_marc_reset(lqg_marc_params_t *p, lqg_marc_state_t *x)
 {
+    (void)lqg_marc_prepare(p);
     x->X_hat1 = 0.0;
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
@@ -130,9 +428,6 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w38 = w30 + w37;
     const marc_real_t w39 = (0.5 < w38) ? 1.0 : 0.0;
     const marc_real_t w40 = (w39 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w43 = p->a_f * p->T;
-    const marc_real_t w44 = -w43;
-    const marc_real_t w45 = expm1(w44);
     const marc_real_t w48 = p->K1 * x->X_hat1;
     const marc_real_t w51 = p->K2 * x->X_hat2;
     const marc_real_t w52 = w48 + w51;
@@ -145,7 +440,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w68s = (w62 != 0.0) ? x->x_f : w66;
     const marc_real_t w68 = w68s + 0.0;
     const marc_real_t w69 = w60 + w68;
-    const marc_real_t w70 = w45 * w69;
+    const marc_real_t w70 = p->d.d0 * w69;
     const marc_real_t w71 = w70 / p->T;
     const marc_real_t w73 = (w26 != 0.0) ? u->F : 0.0;
     const marc_real_t w74 = w73 - w68;
@@ -158,51 +453,32 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w84 = p->pi_delta * w83;
     const marc_real_t w85 = p->theta_1M + w84;
     const marc_real_t w89 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w90 = 0.5 * p->theta_1m;
-    const marc_real_t w91 = ((p->pi_delta <= w90) || (isnan(w90) != 0)) ? p->pi_delta : w90;
     const marc_real_t w92 = p->theta_1m - x->theta_hat;
-    const marc_real_t w93 = w92 / w91;
+    const marc_real_t w93 = w92 / p->d.d1;
     const marc_real_t w94 = tanh(w93);
-    const marc_real_t w95 = w91 * w94;
+    const marc_real_t w95 = p->d.d1 * w94;
     const marc_real_t w96 = p->theta_1m - w95;
     const marc_real_t w100s = (w89 != 0.0) ? w96 : x->theta_hat;
     const marc_real_t w100 = w100s + 0.0;
     const marc_real_t w102s = (w79 != 0.0) ? w85 : w100;
     const marc_real_t w102 = w102s + 0.0;
     const marc_real_t w103 = w76 / w102;
-    const marc_real_t w107 = p->A_p * p->A_p;
-    const marc_real_t w108 = p->k_as * w107;
-    const marc_real_t w110 = w108 / p->V;
-    const marc_real_t w111 = w110 * u->v_rel;
+    const marc_real_t w111 = p->d.d2 * u->v_rel;
     const marc_real_t w112 = (w34 != 0.0) ? w111 : 0.0;
-    const marc_real_t w114 = p->V + p->V;
-    const marc_real_t w115 = p->k_p / w114;
-    const marc_real_t w116 = w115 * u->F;
+    const marc_real_t w116 = p->d.d3 * u->F;
     const marc_real_t w117 = (w26 != 0.0) ? w116 : 0.0;
     const marc_real_t w118 = w112 - w117;
     const marc_real_t w119 = p->beta * w118;
     const marc_real_t w120 = w103 - w119;
-    const marc_real_t w122 = p->A_p * p->K_xd;
-    const marc_real_t w124 = 1.4142135623730951 * p->V;
-    const marc_real_t w125 = w122 / w124;
-    const marc_real_t w126 = p->beta * w125;
-    const marc_real_t w127 = w120 / w126;
-    const marc_real_t w129 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w127 = w120 / p->d.d4;
     const marc_real_t w130 = w103 * w103;
-    const marc_real_t w131 = w129 * w130;
+    const marc_real_t w131 = p->d.d5 * w130;
     const marc_real_t w133 = w131 / p->eps11;
-    const marc_real_t w135 = p->d_M * p->d_M;
-    const marc_real_t w137 = w135 / p->eps12;
-    const marc_real_t w138 = w133 + w137;
-    const marc_real_t w139 = 4.0 * p->theta_1m;
-    const marc_real_t w140 = w139 * w126;
-    const marc_real_t w141 = w138 / w140;
-    const marc_real_t w143 = p->theta_1M * w126;
-    const marc_real_t w144 = w143 * p->T;
-    const marc_real_t w145 = p->kappa / w144;
-    const marc_real_t w146 = w102 * w126;
+    const marc_real_t w138 = w133 + p->d.d6;
+    const marc_real_t w141 = w138 / p->d.d7;
+    const marc_real_t w146 = w102 * p->d.d4;
     const marc_real_t w147 = p->c1 / w146;
-    const marc_real_t w148 = w145 - w147;
+    const marc_real_t w148 = p->d.d8 - w147;
     const marc_real_t w150 = ((w148 >= 0.0) || (isnan(0.0) != 0)) ? w148 : 0.0;
     const marc_real_t w151 = ((w141 <= w150) || (isnan(w150) != 0)) ? w141 : w150;
     const marc_real_t w152 = w74 * w151;
@@ -215,8 +491,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w161 = ((w159 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w159 : p->dp_min;
     const marc_real_t w162 = sqrt(w161);
     const marc_real_t w163 = w153 / w162;
-    const marc_real_t w165 = -p->x_sp_max;
-    const marc_real_t w166 = ((w163 >= w165) || (isnan(w165) != 0)) ? w163 : w165;
+    const marc_real_t w166 = ((w163 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w163 : p->d.d9;
     const marc_real_t w167 = ((w166 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w166 : p->x_sp_max;
     const marc_real_t w168 = (w40 != 0.0) ? w167 : 0.0;
     const marc_real_t w170 = w167 / p->K_sv;
@@ -323,7 +598,6 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w316 = w68 + w70;
     const marc_real_t w318s = (w39 != 0.0) ? x->x_f : w316;
     const marc_real_t w318 = w318s + 0.0;
-    const marc_real_t w321 = p->adapt * p->T;
     const marc_real_t w324 = x->P1 + p->p_1;
     const marc_real_t w325 = p->gamma_1 * w324;
     const marc_real_t w327 = p->theta_1M - x->theta_hat;
@@ -331,20 +605,17 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w330s = (w89 != 0.0) ? w92 : w328;
     const marc_real_t w330 = w330s + 0.0;
     const marc_real_t w331 = x->Omega * w190;
-    const marc_real_t w333 = -p->m_1;
-    const marc_real_t w334 = ((w331 >= w333) || (isnan(w333) != 0)) ? w331 : w333;
+    const marc_real_t w334 = ((w331 >= p->d.d11) || (isnan(p->d.d11) != 0)) ? w331 : p->d.d11;
     const marc_real_t w335 = ((w334 <= p->m_1) || (isnan(p->m_1) != 0)) ? w334 : p->m_1;
     const marc_real_t w336 = w330 + w335;
     const marc_real_t w337 = w325 * w336;
-    const marc_real_t w338 = w321 * w337;
+    const marc_real_t w338 = p->d.d10 * w337;
     const marc_real_t w339 = x->theta_hat + w338;
-    const marc_real_t w340 = p->theta_1m - w91;
-    const marc_real_t w341 = ((w339 >= w340) || (isnan(w340) != 0)) ? w339 : w340;
-    const marc_real_t w342 = p->theta_1M + p->pi_delta;
-    const marc_real_t w343 = ((w341 <= w342) || (isnan(w342) != 0)) ? w341 : w342;
+    const marc_real_t w341 = ((w339 >= p->d.d12) || (isnan(p->d.d12) != 0)) ? w339 : p->d.d12;
+    const marc_real_t w343 = ((w341 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w341 : p->d.d13;
     const marc_real_t w345s = (w39 != 0.0) ? x->theta_hat : w343;
     const marc_real_t w345 = w345s + 0.0;
-    const marc_real_t w347 = w321 * x->P1;
+    const marc_real_t w347 = p->d.d10 * x->P1;
     const marc_real_t w348 = x->Omega * x->Omega;
     const marc_real_t w349 = w347 * w348;
     const marc_real_t w350 = fabs(w331);
@@ -363,7 +634,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w364 = ((w363 >= 0.0) || (isnan(0.0) != 0)) ? w363 : 0.0;
     const marc_real_t w365 = sqrt(w364);
     const marc_real_t w366 = w167 * w365;
-    const marc_real_t w367 = w126 * w366;
+    const marc_real_t w367 = p->d.d4 * w366;
     const marc_real_t w368 = w119 + w367;
     const marc_real_t w369 = w146 * w151;
     const marc_real_t w370 = p->c1 + w369;
@@ -380,15 +651,14 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w382 = w179 + w381;
     const marc_real_t w384s = (w39 != 0.0) ? x->Omega_0 : w382;
     const marc_real_t w384 = w384s + 0.0;
-    const marc_real_t w387 = w321 * p->gamma_2;
     const marc_real_t w390 = x->P2 + p->p_2;
-    const marc_real_t w391 = w387 * w390;
+    const marc_real_t w391 = p->d.d14 * w390;
     const marc_real_t w392 = w391 * w188;
     const marc_real_t w393 = w392 * w190;
     const marc_real_t w394 = x->k_f_hat + w393;
     const marc_real_t w396s = (w39 != 0.0) ? x->k_f_hat : w394;
     const marc_real_t w396 = w396s + 0.0;
-    const marc_real_t w398 = w321 * x->P2;
+    const marc_real_t w398 = p->d.d10 * x->P2;
     const marc_real_t w399 = w188 * w188;
     const marc_real_t w400 = w398 * w399;
     const marc_real_t w401 = 1.0 + w400;
@@ -430,7 +700,14 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     xn.k_f_hat = w396;
     xn.P2 = w404;
     xn.psi = w410;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 32.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lqg_marc_run(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_marc_inputs_t *u, lqg_marc_outputs_t *y, size_t count)

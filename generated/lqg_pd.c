@@ -4,6 +4,182 @@
 #include <math.h>
 #include "lqg_pd.h"
 
+unsigned int lqg_pd_check_params(const lqg_pd_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi14) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi24) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi34) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Phi44) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF3) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->GF4) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld13) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld21) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld22) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld23) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld31) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld32) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld33) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld41) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld42) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Ld43) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kp) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->tau_d) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 16U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int lqg_pd_prepare(lqg_pd_params_t *p)
+{
+    const unsigned int bad = lqg_pd_check_params(p);
+    const marc_real_t w73 = p->tau_d + p->T;
+    const marc_real_t w80 = -p->x_sp_max;
+    p->d.d0 = w73;
+    p->d.d1 = w80;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lqg_pd_init(lqg_pd_params_t *p, lqg_pd_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -53,14 +229,16 @@ void lqg_pd_init(lqg_pd_params_t *p, lqg_pd_state_t *x)
         0.0, /* tau_d */
         0.001, /* x_sp_max */
         0.0157, /* K_sv */
-        0.0002 /* T */
+        0.0002, /* T */
+        { 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lqg_pd_reset(p, x);
 }
 
-void lqg_pd_reset(const lqg_pd_params_t *p, lqg_pd_state_t *x)
+void lqg_pd_reset(lqg_pd_params_t *p, lqg_pd_state_t *x)
 {
+    (void)lqg_pd_prepare(p);
     (void)p;
     x->X_hat1 = 0.0;
     x->X_hat2 = 0.0;
@@ -116,13 +294,11 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     const marc_real_t w70s = (w64 != 0.0) ? x->e_prev : w68;
     const marc_real_t w70 = w70s + 0.0;
     const marc_real_t w71 = w62 - w70;
-    const marc_real_t w73 = p->tau_d + p->T;
-    const marc_real_t w74 = w71 / w73;
+    const marc_real_t w74 = w71 / p->d.d0;
     const marc_real_t w75 = p->kd * w74;
     const marc_real_t w77 = p->kp * w61;
     const marc_real_t w78 = w75 - w77;
-    const marc_real_t w80 = -p->x_sp_max;
-    const marc_real_t w81 = ((w78 >= w80) || (isnan(w80) != 0)) ? w78 : w80;
+    const marc_real_t w81 = ((w78 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w78 : p->d.d1;
     const marc_real_t w82 = ((w81 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w81 : p->x_sp_max;
     const marc_real_t w83 = (w40 != 0.0) ? w82 : 0.0;
     const marc_real_t w85 = w82 / p->K_sv;
@@ -235,7 +411,14 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     xn.started = w210;
     xn.e_prev = w213;
     xn.D = w216;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 32.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lqg_pd_run(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y, size_t count)

@@ -4,6 +4,182 @@
 #include <math.h>
 #include "marc.h"
 
+unsigned int marc_check_params(const marc_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->m_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P1_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P2_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_f_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int marc_prepare(marc_params_t *p)
+{
+    const unsigned int bad = marc_check_params(p);
+    const marc_real_t w28 = p->A_p * p->A_p;
+    const marc_real_t w29 = p->k_as * w28;
+    const marc_real_t w31 = w29 / p->V;
+    const marc_real_t w35 = p->V + p->V;
+    const marc_real_t w36 = p->k_p / w35;
+    const marc_real_t w43 = p->a_f * p->T;
+    const marc_real_t w44 = -w43;
+    const marc_real_t w45 = expm1(w44);
+    const marc_real_t w75 = 0.5 * p->theta_1m;
+    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
+    const marc_real_t w91 = p->A_p * p->K_xd;
+    const marc_real_t w93 = 1.4142135623730951 * p->V;
+    const marc_real_t w94 = w91 / w93;
+    const marc_real_t w95 = p->beta * w94;
+    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w104 = p->d_M * p->d_M;
+    const marc_real_t w106 = w104 / p->eps12;
+    const marc_real_t w108 = 4.0 * p->theta_1m;
+    const marc_real_t w109 = w108 * w95;
+    const marc_real_t w112 = p->theta_1M * w95;
+    const marc_real_t w113 = w112 * p->T;
+    const marc_real_t w114 = p->kappa / w113;
+    const marc_real_t w136 = -p->x_sp_max;
+    const marc_real_t w173 = p->adapt * p->T;
+    const marc_real_t w185 = -p->m_1;
+    const marc_real_t w192 = p->theta_1m - w76;
+    const marc_real_t w194 = p->theta_1M + p->pi_delta;
+    const marc_real_t w239 = w173 * p->gamma_2;
+    p->d.d0 = w31;
+    p->d.d1 = w36;
+    p->d.d2 = w45;
+    p->d.d3 = w76;
+    p->d.d4 = w95;
+    p->d.d5 = w98;
+    p->d.d6 = w106;
+    p->d.d7 = w109;
+    p->d.d8 = w114;
+    p->d.d9 = w136;
+    p->d.d10 = w173;
+    p->d.d11 = w185;
+    p->d.d12 = w192;
+    p->d.d13 = w194;
+    p->d.d14 = w239;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void marc_init(marc_params_t *p, marc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -40,14 +216,16 @@ void marc_init(marc_params_t *p, marc_state_t *x)
         0.5, /* theta_hat0 */
         1.0, /* P1_0 */
         1.0, /* P2_0 */
-        3000.0 /* k_f_hat0 */
+        3000.0, /* k_f_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     marc_reset(p, x);
 }
 
-void marc_reset(const marc_params_t *p, marc_state_t *x)
+void marc_reset(marc_params_t *p, marc_state_t *x)
 {
+    (void)marc_prepare(p);
     x->started = 0.0;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
@@ -78,26 +256,18 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w22 = w14 + w21;
     const marc_real_t w23 = (0.5 < w22) ? 1.0 : 0.0;
     const marc_real_t w24 = (w23 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w28 = p->A_p * p->A_p;
-    const marc_real_t w29 = p->k_as * w28;
-    const marc_real_t w31 = w29 / p->V;
-    const marc_real_t w32 = w31 * u->v_rel;
+    const marc_real_t w32 = p->d.d0 * u->v_rel;
     const marc_real_t w33 = (w18 != 0.0) ? w32 : 0.0;
-    const marc_real_t w35 = p->V + p->V;
-    const marc_real_t w36 = p->k_p / w35;
-    const marc_real_t w37 = w36 * u->F;
+    const marc_real_t w37 = p->d.d1 * u->F;
     const marc_real_t w38 = (w10 != 0.0) ? w37 : 0.0;
     const marc_real_t w39 = w33 - w38;
     const marc_real_t w40 = p->beta * w39;
-    const marc_real_t w43 = p->a_f * p->T;
-    const marc_real_t w44 = -w43;
-    const marc_real_t w45 = expm1(w44);
     const marc_real_t w46 = (w4 != 0.0) ? u->F_d : 0.0;
     const marc_real_t w48 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w53s = (w48 != 0.0) ? x->x_f : w46;
     const marc_real_t w53 = w53s + 0.0;
     const marc_real_t w54 = w46 - w53;
-    const marc_real_t w55 = w45 * w54;
+    const marc_real_t w55 = p->d.d2 * w54;
     const marc_real_t w56 = w55 / p->T;
     const marc_real_t w58 = (w10 != 0.0) ? u->F : 0.0;
     const marc_real_t w59 = w58 - w53;
@@ -110,12 +280,10 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w69 = p->pi_delta * w68;
     const marc_real_t w70 = p->theta_1M + w69;
     const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w75 = 0.5 * p->theta_1m;
-    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
     const marc_real_t w77 = p->theta_1m - x->theta_hat;
-    const marc_real_t w78 = w77 / w76;
+    const marc_real_t w78 = w77 / p->d.d3;
     const marc_real_t w79 = tanh(w78);
-    const marc_real_t w80 = w76 * w79;
+    const marc_real_t w80 = p->d.d3 * w79;
     const marc_real_t w81 = p->theta_1m - w80;
     const marc_real_t w85s = (w74 != 0.0) ? w81 : x->theta_hat;
     const marc_real_t w85 = w85s + 0.0;
@@ -123,27 +291,15 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w87 = w87s + 0.0;
     const marc_real_t w88 = w61 / w87;
     const marc_real_t w89 = w40 + w88;
-    const marc_real_t w91 = p->A_p * p->K_xd;
-    const marc_real_t w93 = 1.4142135623730951 * p->V;
-    const marc_real_t w94 = w91 / w93;
-    const marc_real_t w95 = p->beta * w94;
-    const marc_real_t w96 = w89 / w95;
-    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w96 = w89 / p->d.d4;
     const marc_real_t w99 = w88 * w88;
-    const marc_real_t w100 = w98 * w99;
+    const marc_real_t w100 = p->d.d5 * w99;
     const marc_real_t w102 = w100 / p->eps11;
-    const marc_real_t w104 = p->d_M * p->d_M;
-    const marc_real_t w106 = w104 / p->eps12;
-    const marc_real_t w107 = w102 + w106;
-    const marc_real_t w108 = 4.0 * p->theta_1m;
-    const marc_real_t w109 = w108 * w95;
-    const marc_real_t w110 = w107 / w109;
-    const marc_real_t w112 = p->theta_1M * w95;
-    const marc_real_t w113 = w112 * p->T;
-    const marc_real_t w114 = p->kappa / w113;
-    const marc_real_t w115 = w87 * w95;
+    const marc_real_t w107 = w102 + p->d.d6;
+    const marc_real_t w110 = w107 / p->d.d7;
+    const marc_real_t w115 = w87 * p->d.d4;
     const marc_real_t w116 = p->c1 / w115;
-    const marc_real_t w117 = w114 - w116;
+    const marc_real_t w117 = p->d.d8 - w116;
     const marc_real_t w119 = ((w117 >= 0.0) || (isnan(0.0) != 0)) ? w117 : 0.0;
     const marc_real_t w120 = ((w110 <= w119) || (isnan(w119) != 0)) ? w110 : w119;
     const marc_real_t w121 = w59 * w120;
@@ -158,8 +314,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w132 = sqrt(w131);
     const marc_real_t w133 = w122 / w132;
     const marc_real_t w134 = -w133;
-    const marc_real_t w136 = -p->x_sp_max;
-    const marc_real_t w137 = ((w134 >= w136) || (isnan(w136) != 0)) ? w134 : w136;
+    const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
     const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
     const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
     const marc_real_t w141 = w138 / p->K_sv;
@@ -183,7 +338,6 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w168 = w53 - w55;
     const marc_real_t w170s = (w23 != 0.0) ? x->x_f : w168;
     const marc_real_t w170 = w170s + 0.0;
-    const marc_real_t w173 = p->adapt * p->T;
     const marc_real_t w176 = x->P1 + p->p_1;
     const marc_real_t w177 = p->gamma_1 * w176;
     const marc_real_t w179 = p->theta_1M - x->theta_hat;
@@ -191,20 +345,17 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w182s = (w74 != 0.0) ? w77 : w180;
     const marc_real_t w182 = w182s + 0.0;
     const marc_real_t w183 = x->Omega * w162;
-    const marc_real_t w185 = -p->m_1;
-    const marc_real_t w186 = ((w183 >= w185) || (isnan(w185) != 0)) ? w183 : w185;
+    const marc_real_t w186 = ((w183 >= p->d.d11) || (isnan(p->d.d11) != 0)) ? w183 : p->d.d11;
     const marc_real_t w187 = ((w186 <= p->m_1) || (isnan(p->m_1) != 0)) ? w186 : p->m_1;
     const marc_real_t w188 = w182 + w187;
     const marc_real_t w189 = w177 * w188;
-    const marc_real_t w190 = w173 * w189;
+    const marc_real_t w190 = p->d.d10 * w189;
     const marc_real_t w191 = x->theta_hat + w190;
-    const marc_real_t w192 = p->theta_1m - w76;
-    const marc_real_t w193 = ((w191 >= w192) || (isnan(w192) != 0)) ? w191 : w192;
-    const marc_real_t w194 = p->theta_1M + p->pi_delta;
-    const marc_real_t w195 = ((w193 <= w194) || (isnan(w194) != 0)) ? w193 : w194;
+    const marc_real_t w193 = ((w191 >= p->d.d12) || (isnan(p->d.d12) != 0)) ? w191 : p->d.d12;
+    const marc_real_t w195 = ((w193 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w193 : p->d.d13;
     const marc_real_t w197s = (w23 != 0.0) ? x->theta_hat : w195;
     const marc_real_t w197 = w197s + 0.0;
-    const marc_real_t w199 = w173 * x->P1;
+    const marc_real_t w199 = p->d.d10 * x->P1;
     const marc_real_t w200 = x->Omega * x->Omega;
     const marc_real_t w201 = w199 * w200;
     const marc_real_t w202 = fabs(w183);
@@ -223,7 +374,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w216 = ((w215 >= 0.0) || (isnan(0.0) != 0)) ? w215 : 0.0;
     const marc_real_t w217 = sqrt(w216);
     const marc_real_t w218 = w138 * w217;
-    const marc_real_t w219 = w95 * w218;
+    const marc_real_t w219 = p->d.d4 * w218;
     const marc_real_t w220 = w40 + w219;
     const marc_real_t w221 = w115 * w120;
     const marc_real_t w222 = p->c1 + w221;
@@ -240,15 +391,14 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w234 = w151 + w233;
     const marc_real_t w236s = (w23 != 0.0) ? x->Omega_0 : w234;
     const marc_real_t w236 = w236s + 0.0;
-    const marc_real_t w239 = w173 * p->gamma_2;
     const marc_real_t w242 = x->P2 + p->p_2;
-    const marc_real_t w243 = w239 * w242;
+    const marc_real_t w243 = p->d.d14 * w242;
     const marc_real_t w244 = w243 * w160;
     const marc_real_t w245 = w244 * w162;
     const marc_real_t w246 = x->k_f_hat + w245;
     const marc_real_t w248s = (w23 != 0.0) ? x->k_f_hat : w246;
     const marc_real_t w248 = w248s + 0.0;
-    const marc_real_t w250 = w173 * x->P2;
+    const marc_real_t w250 = p->d.d10 * x->P2;
     const marc_real_t w251 = w160 * w160;
     const marc_real_t w252 = w250 * w251;
     const marc_real_t w253 = 1.0 + w252;
@@ -281,7 +431,14 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     xn.k_f_hat = w248;
     xn.P2 = w256;
     xn.psi = w262;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 8.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void marc_run(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, marc_outputs_t *y, size_t count)

@@ -4,6 +4,182 @@
 #include <math.h>
 #include "marc_pf.h"
 
+unsigned int marc_pf_check_params(const marc_pf_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->F_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->v_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_sv) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->dp_min) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps11) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->eps12) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->d_M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1m) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_1M) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->a_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->pi_delta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->kappa) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->adapt) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->Pi_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->gamma_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->p_2) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->m_1) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->theta_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P1_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P2_0) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_f_hat0) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int marc_pf_prepare(marc_pf_params_t *p)
+{
+    const unsigned int bad = marc_pf_check_params(p);
+    const marc_real_t w35 = p->A_p * p->A_p;
+    const marc_real_t w36 = p->k_as * w35;
+    const marc_real_t w38 = w36 / p->V;
+    const marc_real_t w42 = p->V + p->V;
+    const marc_real_t w43 = p->k_p / w42;
+    const marc_real_t w50 = p->a_f * p->T;
+    const marc_real_t w51 = -w50;
+    const marc_real_t w52 = expm1(w51);
+    const marc_real_t w82 = 0.5 * p->theta_1m;
+    const marc_real_t w83 = ((p->pi_delta <= w82) || (isnan(w82) != 0)) ? p->pi_delta : w82;
+    const marc_real_t w98 = p->A_p * p->K_xd;
+    const marc_real_t w100 = 1.4142135623730951 * p->V;
+    const marc_real_t w101 = w98 / w100;
+    const marc_real_t w102 = p->beta * w101;
+    const marc_real_t w105 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w111 = p->d_M * p->d_M;
+    const marc_real_t w113 = w111 / p->eps12;
+    const marc_real_t w115 = 4.0 * p->theta_1m;
+    const marc_real_t w116 = w115 * w102;
+    const marc_real_t w119 = p->theta_1M * w102;
+    const marc_real_t w120 = w119 * p->T;
+    const marc_real_t w121 = p->kappa / w120;
+    const marc_real_t w143 = -p->x_sp_max;
+    const marc_real_t w176 = p->adapt * p->T;
+    const marc_real_t w188 = -p->m_1;
+    const marc_real_t w195 = p->theta_1m - w83;
+    const marc_real_t w197 = p->theta_1M + p->pi_delta;
+    const marc_real_t w242 = w176 * p->gamma_2;
+    p->d.d0 = w38;
+    p->d.d1 = w43;
+    p->d.d2 = w52;
+    p->d.d3 = w83;
+    p->d.d4 = w102;
+    p->d.d5 = w105;
+    p->d.d6 = w113;
+    p->d.d7 = w116;
+    p->d.d8 = w121;
+    p->d.d9 = w143;
+    p->d.d10 = w176;
+    p->d.d11 = w188;
+    p->d.d12 = w195;
+    p->d.d13 = w197;
+    p->d.d14 = w242;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -40,14 +216,16 @@ void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x)
         0.5, /* theta_hat0 */
         1.0, /* P1_0 */
         1.0, /* P2_0 */
-        3000.0 /* k_f_hat0 */
+        3000.0, /* k_f_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     marc_pf_reset(p, x);
 }
 
-void marc_pf_reset(const marc_pf_params_t *p, marc_pf_state_t *x)
+void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x)
 {
+    (void)marc_pf_prepare(p);
     x->started = 0.0;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
@@ -82,26 +260,18 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w29 = w21 + w28;
     const marc_real_t w30 = (0.5 < w29) ? 1.0 : 0.0;
     const marc_real_t w31 = (w30 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w35 = p->A_p * p->A_p;
-    const marc_real_t w36 = p->k_as * w35;
-    const marc_real_t w38 = w36 / p->V;
-    const marc_real_t w39 = w38 * u->v_rel;
+    const marc_real_t w39 = p->d.d0 * u->v_rel;
     const marc_real_t w40 = (w25 != 0.0) ? w39 : 0.0;
-    const marc_real_t w42 = p->V + p->V;
-    const marc_real_t w43 = p->k_p / w42;
-    const marc_real_t w44 = w43 * u->F;
+    const marc_real_t w44 = p->d.d1 * u->F;
     const marc_real_t w45 = (w10 != 0.0) ? w44 : 0.0;
     const marc_real_t w46 = w40 - w45;
     const marc_real_t w47 = p->beta * w46;
-    const marc_real_t w50 = p->a_f * p->T;
-    const marc_real_t w51 = -w50;
-    const marc_real_t w52 = expm1(w51);
     const marc_real_t w53 = (w4 != 0.0) ? u->F_d : 0.0;
     const marc_real_t w55 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w60s = (w55 != 0.0) ? x->x_f : w53;
     const marc_real_t w60 = w60s + 0.0;
     const marc_real_t w61 = w53 - w60;
-    const marc_real_t w62 = w52 * w61;
+    const marc_real_t w62 = p->d.d2 * w61;
     const marc_real_t w63 = w62 / p->T;
     const marc_real_t w65 = (w10 != 0.0) ? u->F : 0.0;
     const marc_real_t w66 = w65 - w60;
@@ -114,12 +284,10 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w76 = p->pi_delta * w75;
     const marc_real_t w77 = p->theta_1M + w76;
     const marc_real_t w81 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w82 = 0.5 * p->theta_1m;
-    const marc_real_t w83 = ((p->pi_delta <= w82) || (isnan(w82) != 0)) ? p->pi_delta : w82;
     const marc_real_t w84 = p->theta_1m - x->theta_hat;
-    const marc_real_t w85 = w84 / w83;
+    const marc_real_t w85 = w84 / p->d.d3;
     const marc_real_t w86 = tanh(w85);
-    const marc_real_t w87 = w83 * w86;
+    const marc_real_t w87 = p->d.d3 * w86;
     const marc_real_t w88 = p->theta_1m - w87;
     const marc_real_t w92s = (w81 != 0.0) ? w88 : x->theta_hat;
     const marc_real_t w92 = w92s + 0.0;
@@ -127,27 +295,15 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w94 = w94s + 0.0;
     const marc_real_t w95 = w68 / w94;
     const marc_real_t w96 = w47 + w95;
-    const marc_real_t w98 = p->A_p * p->K_xd;
-    const marc_real_t w100 = 1.4142135623730951 * p->V;
-    const marc_real_t w101 = w98 / w100;
-    const marc_real_t w102 = p->beta * w101;
-    const marc_real_t w103 = w96 / w102;
-    const marc_real_t w105 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w103 = w96 / p->d.d4;
     const marc_real_t w106 = w95 * w95;
-    const marc_real_t w107 = w105 * w106;
+    const marc_real_t w107 = p->d.d5 * w106;
     const marc_real_t w109 = w107 / p->eps11;
-    const marc_real_t w111 = p->d_M * p->d_M;
-    const marc_real_t w113 = w111 / p->eps12;
-    const marc_real_t w114 = w109 + w113;
-    const marc_real_t w115 = 4.0 * p->theta_1m;
-    const marc_real_t w116 = w115 * w102;
-    const marc_real_t w117 = w114 / w116;
-    const marc_real_t w119 = p->theta_1M * w102;
-    const marc_real_t w120 = w119 * p->T;
-    const marc_real_t w121 = p->kappa / w120;
-    const marc_real_t w122 = w94 * w102;
+    const marc_real_t w114 = w109 + p->d.d6;
+    const marc_real_t w117 = w114 / p->d.d7;
+    const marc_real_t w122 = w94 * p->d.d4;
     const marc_real_t w123 = p->c1 / w122;
-    const marc_real_t w124 = w121 - w123;
+    const marc_real_t w124 = p->d.d8 - w123;
     const marc_real_t w126 = ((w124 >= 0.0) || (isnan(0.0) != 0)) ? w124 : 0.0;
     const marc_real_t w127 = ((w117 <= w126) || (isnan(w126) != 0)) ? w117 : w126;
     const marc_real_t w128 = w66 * w127;
@@ -162,8 +318,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w139 = sqrt(w138);
     const marc_real_t w140 = w129 / w139;
     const marc_real_t w141 = -w140;
-    const marc_real_t w143 = -p->x_sp_max;
-    const marc_real_t w144 = ((w141 >= w143) || (isnan(w143) != 0)) ? w141 : w143;
+    const marc_real_t w144 = ((w141 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w141 : p->d.d9;
     const marc_real_t w145 = ((w144 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w144 : p->x_sp_max;
     const marc_real_t w146 = (w31 != 0.0) ? w145 : 0.0;
     const marc_real_t w148 = w145 / p->K_sv;
@@ -185,7 +340,6 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w171 = w60 - w62;
     const marc_real_t w173s = (w30 != 0.0) ? x->x_f : w171;
     const marc_real_t w173 = w173s + 0.0;
-    const marc_real_t w176 = p->adapt * p->T;
     const marc_real_t w179 = x->P1 + p->p_1;
     const marc_real_t w180 = p->gamma_1 * w179;
     const marc_real_t w182 = p->theta_1M - x->theta_hat;
@@ -193,20 +347,17 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w185s = (w81 != 0.0) ? w84 : w183;
     const marc_real_t w185 = w185s + 0.0;
     const marc_real_t w186 = x->Omega * w165;
-    const marc_real_t w188 = -p->m_1;
-    const marc_real_t w189 = ((w186 >= w188) || (isnan(w188) != 0)) ? w186 : w188;
+    const marc_real_t w189 = ((w186 >= p->d.d11) || (isnan(p->d.d11) != 0)) ? w186 : p->d.d11;
     const marc_real_t w190 = ((w189 <= p->m_1) || (isnan(p->m_1) != 0)) ? w189 : p->m_1;
     const marc_real_t w191 = w185 + w190;
     const marc_real_t w192 = w180 * w191;
-    const marc_real_t w193 = w176 * w192;
+    const marc_real_t w193 = p->d.d10 * w192;
     const marc_real_t w194 = x->theta_hat + w193;
-    const marc_real_t w195 = p->theta_1m - w83;
-    const marc_real_t w196 = ((w194 >= w195) || (isnan(w195) != 0)) ? w194 : w195;
-    const marc_real_t w197 = p->theta_1M + p->pi_delta;
-    const marc_real_t w198 = ((w196 <= w197) || (isnan(w197) != 0)) ? w196 : w197;
+    const marc_real_t w196 = ((w194 >= p->d.d12) || (isnan(p->d.d12) != 0)) ? w194 : p->d.d12;
+    const marc_real_t w198 = ((w196 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w196 : p->d.d13;
     const marc_real_t w200s = (w30 != 0.0) ? x->theta_hat : w198;
     const marc_real_t w200 = w200s + 0.0;
-    const marc_real_t w202 = w176 * x->P1;
+    const marc_real_t w202 = p->d.d10 * x->P1;
     const marc_real_t w203 = x->Omega * x->Omega;
     const marc_real_t w204 = w202 * w203;
     const marc_real_t w205 = fabs(w186);
@@ -225,7 +376,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w219 = ((w218 >= 0.0) || (isnan(0.0) != 0)) ? w218 : 0.0;
     const marc_real_t w220 = sqrt(w219);
     const marc_real_t w221 = w145 * w220;
-    const marc_real_t w222 = w102 * w221;
+    const marc_real_t w222 = p->d.d4 * w221;
     const marc_real_t w223 = w47 + w222;
     const marc_real_t w224 = w122 * w127;
     const marc_real_t w225 = p->c1 + w224;
@@ -242,16 +393,15 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w237 = w160 + w236;
     const marc_real_t w239s = (w30 != 0.0) ? x->Omega_0 : w237;
     const marc_real_t w239 = w239s + 0.0;
-    const marc_real_t w242 = w176 * p->gamma_2;
     const marc_real_t w245 = x->P2 + p->p_2;
-    const marc_real_t w246 = w242 * w245;
+    const marc_real_t w246 = p->d.d14 * w245;
     const marc_real_t w247 = w246 * u->v_rel;
     const marc_real_t w248 = w247 * w165;
     const marc_real_t w249 = (w25 != 0.0) ? w248 : 0.0;
     const marc_real_t w250 = x->k_f_hat + w249;
     const marc_real_t w252s = (w30 != 0.0) ? x->k_f_hat : w250;
     const marc_real_t w252 = w252s + 0.0;
-    const marc_real_t w254 = w176 * x->P2;
+    const marc_real_t w254 = p->d.d10 * x->P2;
     const marc_real_t w255 = (w25 != 0.0) ? u->v_rel : 0.0;
     const marc_real_t w256 = w255 * w255;
     const marc_real_t w257 = w254 * w256;
@@ -279,7 +429,14 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     xn.Omega_0 = w239;
     xn.k_f_hat = w252;
     xn.P2 = w261;
-    *x = xn;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 16.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void marc_pf_run(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y, size_t count)

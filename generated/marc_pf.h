@@ -12,7 +12,31 @@
 extern "C" {
 #endif
 
-/* Parameters: runtime values; marc_pf_init() loads the configured ones. */
+/* Derived parameters: terms of the step computed from the parameters alone, and
+ * the seal of the parameter check.  Written by marc_pf_prepare() only. */
+typedef struct {
+    marc_real_t d0;
+    marc_real_t d1;
+    marc_real_t d2;
+    marc_real_t d3;
+    marc_real_t d4;
+    marc_real_t d5;
+    marc_real_t d6;
+    marc_real_t d7;
+    marc_real_t d8;
+    marc_real_t d9;
+    marc_real_t d10;
+    marc_real_t d11;
+    marc_real_t d12;
+    marc_real_t d13;
+    marc_real_t d14;
+    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+                           * zeroed struct never prepared) is a parameter fault */
+} marc_pf_derived_t;
+
+/* Parameters: runtime values; marc_pf_init() loads the configured ones.
+ * Contract: after changing any field, call marc_pf_prepare(p) (marc_pf_init and
+ * marc_pf_reset do) before the next step; the step reads the derived terms in p->d. */
 typedef struct {
     marc_real_t F_max; /* [N] largest plausible |measurement|; beyond it, a fault */
     marc_real_t v_max; /* [m/s] largest plausible |measurement|; beyond it, a fault */
@@ -47,6 +71,7 @@ typedef struct {
     marc_real_t P1_0; /* [1/(N^2] P_1(t0) */
     marc_real_t P2_0; /* [s/m^2] P_2(t0) */
     marc_real_t k_f_hat0; /* [N/(m/s)] k_f_hat(t0) */
+    marc_pf_derived_t d; /* written by marc_pf_prepare() */
 } marc_pf_params_t;
 
 /* State: everything the controller remembers between steps. */
@@ -82,13 +107,27 @@ typedef struct {
     marc_real_t e1; /* [N] prediction error, Eq. (19) */
     marc_real_t k_f_hat; /* [N/(m/s)] friction estimate */
     marc_real_t P1; /* [1/(N^2 s)] covariance of theta_hat */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=F_m, 8=v_rel); state held, spool 0 */
+    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=F_m, 8=v_rel), 16=parameters (check_params, prepare); state held, spool 0 */
 } marc_pf_outputs_t;
 
-/* Load the configured parameters into p and reset x. */
+/* Bit mask of the parameter rules p violates (0: all in range):
+ * 1 = a parameter is NaN or infinite
+ * 2 = sample period T > 0
+ * 4 = spool limit x_sp_max > 0
+ * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
+ * 16 = bound order theta_1m < theta_1M
+ * 32 = projection width pi_delta > 0
+ * 64 = limit F_max > 0
+ * 128 = limit v_max > 0 */
+unsigned int marc_pf_check_params(const marc_pf_params_t *p);
+/* Fill p->d from the other fields of p and seal it; returns marc_pf_check_params(p).
+ * While the mask is not 0 (or p was never prepared), marc_pf_step outputs
+ * x_sp = 0.0, i_sv = 0.0, sets bit 16 of fault and holds the state. */
+unsigned int marc_pf_prepare(marc_pf_params_t *p);
+/* Load the configured parameters into p, prepare them and reset x. */
 void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x);
-/* Put x in its initial state for the parameters p. */
-void marc_pf_reset(const marc_pf_params_t *p, marc_pf_state_t *x);
+/* Prepare p and put x in its initial state for the parameters p. */
+void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x);
 /* One sample period: y from (x, u), then x advanced. */
 void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */

@@ -4,6 +4,76 @@
 #include <math.h>
 #include "plant.h"
 
+unsigned int plant_check_params(const plant_params_t *p)
+{
+    unsigned int bad = 0U;
+    if (isfinite(p->m_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->m_us) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_us) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->c_us) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->A_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->V) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_as) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_p) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->K_xd) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->P_s) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->tau) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->x_sp_max) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->beta) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->k_f) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->valve_lag) == 0) {
+        bad |= 1U;
+    }
+    if (isfinite(p->T) == 0) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    return bad;
+}
+
+unsigned int plant_prepare(plant_params_t *p)
+{
+    const unsigned int bad = plant_check_params(p);
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void plant_init(plant_params_t *p, plant_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -25,14 +95,16 @@ void plant_init(plant_params_t *p, plant_state_t *x)
         44000000.0, /* beta */
         10000.0, /* k_f */
         1.0, /* valve_lag */
-        0.0002 /* T */
+        0.0002, /* T */
+        { 0U } /* d: filled by prepare */
     };
     *p = configured;
     plant_reset(p, x);
 }
 
-void plant_reset(const plant_params_t *p, plant_state_t *x)
+void plant_reset(plant_params_t *p, plant_state_t *x)
 {
+    (void)plant_prepare(p);
     (void)p;
     x->tyre = 0.0;
     x->v_w = 0.0;

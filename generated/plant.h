@@ -12,7 +12,16 @@
 extern "C" {
 #endif
 
-/* Parameters: runtime values; plant_init() loads the configured ones. */
+/* Derived parameters: terms of the step computed from the parameters alone, and
+ * the seal of the parameter check.  Written by plant_prepare() only. */
+typedef struct {
+    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+                           * zeroed struct never prepared) is a parameter fault */
+} plant_derived_t;
+
+/* Parameters: runtime values; plant_init() loads the configured ones.
+ * Contract: after changing any field, call plant_prepare(p) (plant_init and
+ * plant_reset do) before the next step; the step reads the derived terms in p->d. */
 typedef struct {
     marc_real_t m_s; /* [kg]  */
     marc_real_t m_us; /* [kg]  */
@@ -32,6 +41,7 @@ typedef struct {
     marc_real_t k_f; /* [N/(m/s)] friction, F_m = F_a + k_f v_rel */
     marc_real_t valve_lag; /* [-] 1: spool lags by tau */
     marc_real_t T; /* [s] sample period */
+    plant_derived_t d; /* written by plant_prepare() */
 } plant_params_t;
 
 /* State: everything the controller remembers between steps. */
@@ -64,10 +74,16 @@ typedef struct {
     marc_real_t v_c; /* [m/s] x_c', body velocity (full state for the LQ main loop) */
 } plant_outputs_t;
 
-/* Load the configured parameters into p and reset x. */
+/* Bit mask of the parameter rules p violates (0: all in range):
+ * 1 = a parameter is NaN or infinite
+ * 2 = sample period T > 0 */
+unsigned int plant_check_params(const plant_params_t *p);
+/* Fill p->d from the other fields of p and seal it; returns plant_check_params(p). */
+unsigned int plant_prepare(plant_params_t *p);
+/* Load the configured parameters into p, prepare them and reset x. */
 void plant_init(plant_params_t *p, plant_state_t *x);
-/* Put x in its initial state for the parameters p. */
-void plant_reset(const plant_params_t *p, plant_state_t *x);
+/* Prepare p and put x in its initial state for the parameters p. */
+void plant_reset(plant_params_t *p, plant_state_t *x);
 /* One sample period: y from (x, u), then x advanced. */
 void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t *u, plant_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
