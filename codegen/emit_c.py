@@ -254,7 +254,46 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             names[k] = f"{derived}{j}"
     hoisted = [k in names for k in range(len(nodes))]
     in_step = [live[k] and not (hoist and slow[k]) for k in range(len(nodes))]
-    lines = statements(in_step, names, hoisted)
+    printed = [k for k in range(len(nodes)) if in_step[k] and not hoisted[k]
+               and nodes[k].op not in (ca.OP_INPUT, ca.OP_CONST)]
+    owner, branchy = _branches(nodes, printed, set(outs))
+
+    def put(k: int, pad: str, lines: list[str]) -> None:
+        n = nodes[k]
+        names[k] = f"{work}{k}"
+        if k in branchy:
+            # only the taken branch's own terms are computed (a projection tail's
+            # tanh, say); the add of if_else's halves (+0 maps -0 to +0) kept
+            arms = [(1, n.args[1]), (2, n.args[2] if n.op == _FUSED else None)]
+            lines.append(f"{pad}{real} {names[k]};")
+            lines.append(f"{pad}if ({ref(n.args[0], names)} != {zero}) {{")
+            for i, (branch, arg) in enumerate(arms):
+                region(k, branch, pad + "    ", lines)
+                if arg is None:
+                    value = zero
+                elif n.op == _FUSED and nodes[arg].op != ca.OP_CONST:
+                    value = f"{ref(arg, names)} + {zero}"
+                else:
+                    value = ref(arg, names)
+                lines.append(f"{pad}    {names[k]} = {value};")
+                lines.append(f"{pad}}} else {{" if i == 0 else f"{pad}}}")
+            return
+        if n.op == _FUSED and any(nodes[i].op != ca.OP_CONST for i in n.args[1:]):
+            # the taken half's add maps -0 to +0: one add after the select
+            # (a separate statement: MISRA 12.1 as cppcheck reads it)
+            lines.append(f"{pad}const {real} {names[k]}s = {rhs(n, names)};")
+            lines.append(f"{pad}const {real} {names[k]} = {names[k]}s + {zero};")
+            return
+        lines.append(f"{pad}const {real} {names[k]} = {rhs(n, names)};")
+
+    def region(sel: int | None, branch: int, pad: str, lines: list[str]) -> None:
+        want = None if sel is None else (sel, branch)
+        for k in printed:
+            if owner[k] == want:
+                put(k, pad, lines)
+
+    lines: list[str] = []
+    region(None, 0, "", lines)
     used = {n.index for k, n in enumerate(nodes) if n.op == ca.OP_INPUT and (
         k in outs or any(in_step[j] and k in nodes[j].args for j in range(len(nodes))))}
     if prep_roots:
@@ -262,6 +301,52 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     for i, k in enumerate(outs):
         lines.append(f"{outputs[i]} = {ref(k, names)};")
     return Emitted(lines=lines, n_work=0, used_inputs=used, prepare=prepare, derived=derived_names)
+
+
+def _branches(nodes: list[_Node], printed: list[int], outs: set[int]) -> tuple[dict, set[int]]:
+    """Where each printed node is computed: None (always) or (select node, branch 1|2)
+    when only that branch of a select (if_else, if_else_zero) needs it.  A select
+    gets branches only if one holds a library call or a division (else a branch
+    costs more than computing both halves)."""
+    costly = {ca.OP_DIV, ca.OP_SQRT, ca.OP_POW, ca.OP_CONSTPOW} | (set(_UNARY_FUN) - {ca.OP_FABS})
+    sel = {k for k in printed if nodes[k].op in (_FUSED, ca.OP_IF_ELSE_ZERO)}
+    while True:
+        owner: dict[int, tuple | None] = {}
+        users: dict[int, list[tuple[int, int]]] = {}
+        for j in printed:
+            for pos, a in enumerate(nodes[j].args):
+                users.setdefault(a, []).append((j, pos))
+
+        def chain(ctx):
+            path = []
+            while ctx is not None:
+                path.append(ctx)
+                ctx = owner[ctx[0]]
+            return path[::-1]
+
+        for k in reversed(printed):
+            if k in outs:
+                owner[k] = None
+                continue
+            ctxs = [(j, pos) if (j in sel and pos >= 1) else owner[j]
+                    for j, pos in users.get(k, ()) if j in owner]
+            common = None
+            if ctxs:
+                paths = [chain(c) for c in ctxs]
+                for level in zip(*paths):
+                    if all(c == level[0] for c in level):
+                        common = level[0]
+                    else:
+                        break
+                # a use at the top level (None) has an empty chain: zip stops at once
+                if any(c is None for c in ctxs):
+                    common = None
+            owner[k] = common
+        worth = {j for j in sel if any(owner[k] is not None and owner[k][0] == j
+                                       and nodes[k].op in costly for k in printed)}
+        if worth == sel:
+            return owner, sel
+        sel = worth
 
 
 def declarations(n_work: int, real: str = "real_t", work: str = "w", per_line: int = 1) -> list[str]:

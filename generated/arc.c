@@ -233,21 +233,29 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w60 = p->c1 * w59;
     const marc_real_t w61 = w56 + w60;
     const marc_real_t w64 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w66 = x->theta_hat - p->theta_1M;
-    const marc_real_t w67 = w66 / p->pi_delta;
-    const marc_real_t w68 = tanh(w67);
-    const marc_real_t w69 = p->pi_delta * w68;
-    const marc_real_t w70 = p->theta_1M + w69;
-    const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w77 = p->theta_1m - x->theta_hat;
-    const marc_real_t w78 = w77 / p->d.d3;
-    const marc_real_t w79 = tanh(w78);
-    const marc_real_t w80 = p->d.d3 * w79;
-    const marc_real_t w81 = p->theta_1m - w80;
-    const marc_real_t w85s = (w74 != 0.0) ? w81 : x->theta_hat;
-    const marc_real_t w85 = w85s + 0.0;
-    const marc_real_t w87s = (w64 != 0.0) ? w70 : w85;
-    const marc_real_t w87 = w87s + 0.0;
+    marc_real_t w87;
+    if (w64 != 0.0) {
+        const marc_real_t w66 = x->theta_hat - p->theta_1M;
+        const marc_real_t w67 = w66 / p->pi_delta;
+        const marc_real_t w68 = tanh(w67);
+        const marc_real_t w69 = p->pi_delta * w68;
+        const marc_real_t w70 = p->theta_1M + w69;
+        w87 = w70 + 0.0;
+    } else {
+        const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w85;
+        if (w74 != 0.0) {
+            const marc_real_t w77 = p->theta_1m - x->theta_hat;
+            const marc_real_t w78 = w77 / p->d.d3;
+            const marc_real_t w79 = tanh(w78);
+            const marc_real_t w80 = p->d.d3 * w79;
+            const marc_real_t w81 = p->theta_1m - w80;
+            w85 = w81 + 0.0;
+        } else {
+            w85 = x->theta_hat + 0.0;
+        }
+        w87 = w85 + 0.0;
+    }
     const marc_real_t w88 = w61 / w87;
     const marc_real_t w89 = w40 + w88;
     const marc_real_t w96 = w89 / p->d.d4;
@@ -276,8 +284,13 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_
     const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
     const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
     const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
-    const marc_real_t w141 = w138 / p->K_sv;
-    const marc_real_t w142 = (w24 != 0.0) ? w141 : 0.0;
+    marc_real_t w142;
+    if (w24 != 0.0) {
+        const marc_real_t w141 = w138 / p->K_sv;
+        w142 = w141;
+    } else {
+        w142 = 0.0;
+    }
     const marc_real_t w143 = -w56;
     const marc_real_t w146s = (w23 != 0.0) ? x->started : 1.0;
     const marc_real_t w146 = w146s + 0.0;

@@ -298,21 +298,29 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w103 = p->c1 * w102;
     const marc_real_t w104 = w99 - w103;
     const marc_real_t w107 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w109 = x->theta_hat - p->theta_1M;
-    const marc_real_t w110 = w109 / p->pi_delta;
-    const marc_real_t w111 = tanh(w110);
-    const marc_real_t w112 = p->pi_delta * w111;
-    const marc_real_t w113 = p->theta_1M + w112;
-    const marc_real_t w117 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w120 = p->theta_1m - x->theta_hat;
-    const marc_real_t w121 = w120 / p->d.d1;
-    const marc_real_t w122 = tanh(w121);
-    const marc_real_t w123 = p->d.d1 * w122;
-    const marc_real_t w124 = p->theta_1m - w123;
-    const marc_real_t w128s = (w117 != 0.0) ? w124 : x->theta_hat;
-    const marc_real_t w128 = w128s + 0.0;
-    const marc_real_t w130s = (w107 != 0.0) ? w113 : w128;
-    const marc_real_t w130 = w130s + 0.0;
+    marc_real_t w130;
+    if (w107 != 0.0) {
+        const marc_real_t w109 = x->theta_hat - p->theta_1M;
+        const marc_real_t w110 = w109 / p->pi_delta;
+        const marc_real_t w111 = tanh(w110);
+        const marc_real_t w112 = p->pi_delta * w111;
+        const marc_real_t w113 = p->theta_1M + w112;
+        w130 = w113 + 0.0;
+    } else {
+        const marc_real_t w117 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w128;
+        if (w117 != 0.0) {
+            const marc_real_t w120 = p->theta_1m - x->theta_hat;
+            const marc_real_t w121 = w120 / p->d.d1;
+            const marc_real_t w122 = tanh(w121);
+            const marc_real_t w123 = p->d.d1 * w122;
+            const marc_real_t w124 = p->theta_1m - w123;
+            w128 = w124 + 0.0;
+        } else {
+            w128 = x->theta_hat + 0.0;
+        }
+        w130 = w128 + 0.0;
+    }
     const marc_real_t w131 = w104 / w130;
     const marc_real_t w139 = p->d.d2 * u->v_rel;
     const marc_real_t w140 = (w34 != 0.0) ? w139 : 0.0;
@@ -345,8 +353,13 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w194 = ((w191 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w191 : p->d.d9;
     const marc_real_t w195 = ((w194 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w194 : p->x_sp_max;
     const marc_real_t w196 = (w68 != 0.0) ? w195 : 0.0;
-    const marc_real_t w198 = w195 / p->K_sv;
-    const marc_real_t w199 = (w68 != 0.0) ? w198 : 0.0;
+    marc_real_t w199;
+    if (w68 != 0.0) {
+        const marc_real_t w198 = w195 / p->K_sv;
+        w199 = w198;
+    } else {
+        w199 = 0.0;
+    }
     const marc_real_t w202s = (w67 != 0.0) ? x->started : 1.0;
     const marc_real_t w202 = w202s + 0.0;
     const marc_real_t w204 = w96 + w98;

@@ -339,21 +339,29 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w103 = p->c1 * w102;
     const marc_real_t w104 = w99 - w103;
     const marc_real_t w107 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w109 = x->theta_hat - p->theta_1M;
-    const marc_real_t w110 = w109 / p->pi_delta;
-    const marc_real_t w111 = tanh(w110);
-    const marc_real_t w112 = p->pi_delta * w111;
-    const marc_real_t w113 = p->theta_1M + w112;
     const marc_real_t w117 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
     const marc_real_t w120 = p->theta_1m - x->theta_hat;
-    const marc_real_t w121 = w120 / p->d.d1;
-    const marc_real_t w122 = tanh(w121);
-    const marc_real_t w123 = p->d.d1 * w122;
-    const marc_real_t w124 = p->theta_1m - w123;
-    const marc_real_t w128s = (w117 != 0.0) ? w124 : x->theta_hat;
-    const marc_real_t w128 = w128s + 0.0;
-    const marc_real_t w130s = (w107 != 0.0) ? w113 : w128;
-    const marc_real_t w130 = w130s + 0.0;
+    marc_real_t w130;
+    if (w107 != 0.0) {
+        const marc_real_t w109 = x->theta_hat - p->theta_1M;
+        const marc_real_t w110 = w109 / p->pi_delta;
+        const marc_real_t w111 = tanh(w110);
+        const marc_real_t w112 = p->pi_delta * w111;
+        const marc_real_t w113 = p->theta_1M + w112;
+        w130 = w113 + 0.0;
+    } else {
+        marc_real_t w128;
+        if (w117 != 0.0) {
+            const marc_real_t w121 = w120 / p->d.d1;
+            const marc_real_t w122 = tanh(w121);
+            const marc_real_t w123 = p->d.d1 * w122;
+            const marc_real_t w124 = p->theta_1m - w123;
+            w128 = w124 + 0.0;
+        } else {
+            w128 = x->theta_hat + 0.0;
+        }
+        w130 = w128 + 0.0;
+    }
     const marc_real_t w131 = w104 / w130;
     const marc_real_t w139 = p->d.d2 * u->v_rel;
     const marc_real_t w140 = (w34 != 0.0) ? w139 : 0.0;
@@ -386,8 +394,13 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w194 = ((w191 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w191 : p->d.d9;
     const marc_real_t w195 = ((w194 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w194 : p->x_sp_max;
     const marc_real_t w196 = (w68 != 0.0) ? w195 : 0.0;
-    const marc_real_t w198 = w195 / p->K_sv;
-    const marc_real_t w199 = (w68 != 0.0) ? w198 : 0.0;
+    marc_real_t w199;
+    if (w68 != 0.0) {
+        const marc_real_t w198 = w195 / p->K_sv;
+        w199 = w198;
+    } else {
+        w199 = 0.0;
+    }
     const marc_real_t w201 = x->Omega * x->theta_hat;
     const marc_real_t w202 = w102 - w201;
     const marc_real_t w205 = -w102;
@@ -423,17 +436,21 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w251 = ((w249 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w249 : p->d.d13;
     const marc_real_t w253s = (w67 != 0.0) ? x->theta_hat : w251;
     const marc_real_t w253 = w253s + 0.0;
-    const marc_real_t w255 = p->d.d10 * x->P1;
-    const marc_real_t w256 = x->Omega * x->Omega;
-    const marc_real_t w257 = w255 * w256;
-    const marc_real_t w258 = fabs(w239);
-    const marc_real_t w259 = ((w258 >= p->m_1) || (isnan(p->m_1) != 0)) ? w258 : p->m_1;
-    const marc_real_t w260 = p->m_1 / w259;
-    const marc_real_t w261 = w257 * w260;
-    const marc_real_t w262 = 1.0 + w261;
-    const marc_real_t w263 = x->P1 / w262;
-    const marc_real_t w265s = (w67 != 0.0) ? x->P1 : w263;
-    const marc_real_t w265 = w265s + 0.0;
+    marc_real_t w265;
+    if (w67 != 0.0) {
+        w265 = x->P1 + 0.0;
+    } else {
+        const marc_real_t w255 = p->d.d10 * x->P1;
+        const marc_real_t w256 = x->Omega * x->Omega;
+        const marc_real_t w257 = w255 * w256;
+        const marc_real_t w258 = fabs(w239);
+        const marc_real_t w259 = ((w258 >= p->m_1) || (isnan(p->m_1) != 0)) ? w258 : p->m_1;
+        const marc_real_t w260 = p->m_1 / w259;
+        const marc_real_t w261 = w257 * w260;
+        const marc_real_t w262 = 1.0 + w261;
+        const marc_real_t w263 = x->P1 / w262;
+        w265 = w263 + 0.0;
+    }
     const marc_real_t w267 = (w195 < 0.0) ? -1.0 : ((w195 > 0.0) ? 1.0 : w195);
     const marc_real_t w268 = w267 * u->F;
     const marc_real_t w269 = (w26 != 0.0) ? w268 : 0.0;
@@ -466,13 +483,17 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w302 = x->k_f_hat + w301;
     const marc_real_t w304s = (w67 != 0.0) ? x->k_f_hat : w302;
     const marc_real_t w304 = w304s + 0.0;
-    const marc_real_t w306 = p->d.d10 * x->P2;
-    const marc_real_t w307 = w216 * w216;
-    const marc_real_t w308 = w306 * w307;
-    const marc_real_t w309 = 1.0 + w308;
-    const marc_real_t w310 = x->P2 / w309;
-    const marc_real_t w312s = (w67 != 0.0) ? x->P2 : w310;
-    const marc_real_t w312 = w312s + 0.0;
+    marc_real_t w312;
+    if (w67 != 0.0) {
+        w312 = x->P2 + 0.0;
+    } else {
+        const marc_real_t w306 = p->d.d10 * x->P2;
+        const marc_real_t w307 = w216 * w216;
+        const marc_real_t w308 = w306 * w307;
+        const marc_real_t w309 = 1.0 + w308;
+        const marc_real_t w310 = x->P2 / w309;
+        w312 = w310 + 0.0;
+    }
     const marc_real_t w314 = p->T * w278;
     const marc_real_t w315 = w314 * w216;
     const marc_real_t w316 = w215 - w315;

@@ -193,8 +193,13 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w109 = ((w106 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w106 : p->d.d1;
     const marc_real_t w110 = ((w109 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w109 : p->x_sp_max;
     const marc_real_t w111 = (w68 != 0.0) ? w110 : 0.0;
-    const marc_real_t w113 = w110 / p->K_sv;
-    const marc_real_t w114 = (w68 != 0.0) ? w113 : 0.0;
+    marc_real_t w114;
+    if (w68 != 0.0) {
+        const marc_real_t w113 = w110 / p->K_sv;
+        w114 = w113;
+    } else {
+        w114 = 0.0;
+    }
     const marc_real_t w115 = -w87;
     const marc_real_t w118s = (w67 != 0.0) ? x->started : 1.0;
     const marc_real_t w118 = w118s + 0.0;

@@ -406,21 +406,29 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w75 = p->c1 * w74;
     const marc_real_t w76 = w71 - w75;
     const marc_real_t w79 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w81 = x->theta_hat - p->theta_1M;
-    const marc_real_t w82 = w81 / p->pi_delta;
-    const marc_real_t w83 = tanh(w82);
-    const marc_real_t w84 = p->pi_delta * w83;
-    const marc_real_t w85 = p->theta_1M + w84;
-    const marc_real_t w89 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-    const marc_real_t w92 = p->theta_1m - x->theta_hat;
-    const marc_real_t w93 = w92 / p->d.d1;
-    const marc_real_t w94 = tanh(w93);
-    const marc_real_t w95 = p->d.d1 * w94;
-    const marc_real_t w96 = p->theta_1m - w95;
-    const marc_real_t w100s = (w89 != 0.0) ? w96 : x->theta_hat;
-    const marc_real_t w100 = w100s + 0.0;
-    const marc_real_t w102s = (w79 != 0.0) ? w85 : w100;
-    const marc_real_t w102 = w102s + 0.0;
+    marc_real_t w102;
+    if (w79 != 0.0) {
+        const marc_real_t w81 = x->theta_hat - p->theta_1M;
+        const marc_real_t w82 = w81 / p->pi_delta;
+        const marc_real_t w83 = tanh(w82);
+        const marc_real_t w84 = p->pi_delta * w83;
+        const marc_real_t w85 = p->theta_1M + w84;
+        w102 = w85 + 0.0;
+    } else {
+        const marc_real_t w89 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w100;
+        if (w89 != 0.0) {
+            const marc_real_t w92 = p->theta_1m - x->theta_hat;
+            const marc_real_t w93 = w92 / p->d.d1;
+            const marc_real_t w94 = tanh(w93);
+            const marc_real_t w95 = p->d.d1 * w94;
+            const marc_real_t w96 = p->theta_1m - w95;
+            w100 = w96 + 0.0;
+        } else {
+            w100 = x->theta_hat + 0.0;
+        }
+        w102 = w100 + 0.0;
+    }
     const marc_real_t w103 = w76 / w102;
     const marc_real_t w111 = p->d.d2 * u->v_rel;
     const marc_real_t w112 = (w34 != 0.0) ? w111 : 0.0;
@@ -453,8 +461,13 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w166 = ((w163 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w163 : p->d.d9;
     const marc_real_t w167 = ((w166 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w166 : p->x_sp_max;
     const marc_real_t w168 = (w40 != 0.0) ? w167 : 0.0;
-    const marc_real_t w170 = w167 / p->K_sv;
-    const marc_real_t w171 = (w40 != 0.0) ? w170 : 0.0;
+    marc_real_t w171;
+    if (w40 != 0.0) {
+        const marc_real_t w170 = w167 / p->K_sv;
+        w171 = w170;
+    } else {
+        w171 = 0.0;
+    }
     const marc_real_t w174 = p->Phi11 * x->X_hat1;
     const marc_real_t w176 = p->Phi12 * x->X_hat2;
     const marc_real_t w177 = w174 + w176;

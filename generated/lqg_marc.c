@@ -447,21 +447,29 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w75 = p->c1 * w74;
     const marc_real_t w76 = w71 - w75;
     const marc_real_t w79 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w81 = x->theta_hat - p->theta_1M;
-    const marc_real_t w82 = w81 / p->pi_delta;
-    const marc_real_t w83 = tanh(w82);
-    const marc_real_t w84 = p->pi_delta * w83;
-    const marc_real_t w85 = p->theta_1M + w84;
     const marc_real_t w89 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
     const marc_real_t w92 = p->theta_1m - x->theta_hat;
-    const marc_real_t w93 = w92 / p->d.d1;
-    const marc_real_t w94 = tanh(w93);
-    const marc_real_t w95 = p->d.d1 * w94;
-    const marc_real_t w96 = p->theta_1m - w95;
-    const marc_real_t w100s = (w89 != 0.0) ? w96 : x->theta_hat;
-    const marc_real_t w100 = w100s + 0.0;
-    const marc_real_t w102s = (w79 != 0.0) ? w85 : w100;
-    const marc_real_t w102 = w102s + 0.0;
+    marc_real_t w102;
+    if (w79 != 0.0) {
+        const marc_real_t w81 = x->theta_hat - p->theta_1M;
+        const marc_real_t w82 = w81 / p->pi_delta;
+        const marc_real_t w83 = tanh(w82);
+        const marc_real_t w84 = p->pi_delta * w83;
+        const marc_real_t w85 = p->theta_1M + w84;
+        w102 = w85 + 0.0;
+    } else {
+        marc_real_t w100;
+        if (w89 != 0.0) {
+            const marc_real_t w93 = w92 / p->d.d1;
+            const marc_real_t w94 = tanh(w93);
+            const marc_real_t w95 = p->d.d1 * w94;
+            const marc_real_t w96 = p->theta_1m - w95;
+            w100 = w96 + 0.0;
+        } else {
+            w100 = x->theta_hat + 0.0;
+        }
+        w102 = w100 + 0.0;
+    }
     const marc_real_t w103 = w76 / w102;
     const marc_real_t w111 = p->d.d2 * u->v_rel;
     const marc_real_t w112 = (w34 != 0.0) ? w111 : 0.0;
@@ -494,8 +502,13 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w166 = ((w163 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w163 : p->d.d9;
     const marc_real_t w167 = ((w166 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w166 : p->x_sp_max;
     const marc_real_t w168 = (w40 != 0.0) ? w167 : 0.0;
-    const marc_real_t w170 = w167 / p->K_sv;
-    const marc_real_t w171 = (w40 != 0.0) ? w170 : 0.0;
+    marc_real_t w171;
+    if (w40 != 0.0) {
+        const marc_real_t w170 = w167 / p->K_sv;
+        w171 = w170;
+    } else {
+        w171 = 0.0;
+    }
     const marc_real_t w173 = x->Omega * x->theta_hat;
     const marc_real_t w174 = w74 - w173;
     const marc_real_t w177 = -w74;
@@ -615,17 +628,21 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w343 = ((w341 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w341 : p->d.d13;
     const marc_real_t w345s = (w39 != 0.0) ? x->theta_hat : w343;
     const marc_real_t w345 = w345s + 0.0;
-    const marc_real_t w347 = p->d.d10 * x->P1;
-    const marc_real_t w348 = x->Omega * x->Omega;
-    const marc_real_t w349 = w347 * w348;
-    const marc_real_t w350 = fabs(w331);
-    const marc_real_t w351 = ((w350 >= p->m_1) || (isnan(p->m_1) != 0)) ? w350 : p->m_1;
-    const marc_real_t w352 = p->m_1 / w351;
-    const marc_real_t w353 = w349 * w352;
-    const marc_real_t w354 = 1.0 + w353;
-    const marc_real_t w355 = x->P1 / w354;
-    const marc_real_t w357s = (w39 != 0.0) ? x->P1 : w355;
-    const marc_real_t w357 = w357s + 0.0;
+    marc_real_t w357;
+    if (w39 != 0.0) {
+        w357 = x->P1 + 0.0;
+    } else {
+        const marc_real_t w347 = p->d.d10 * x->P1;
+        const marc_real_t w348 = x->Omega * x->Omega;
+        const marc_real_t w349 = w347 * w348;
+        const marc_real_t w350 = fabs(w331);
+        const marc_real_t w351 = ((w350 >= p->m_1) || (isnan(p->m_1) != 0)) ? w350 : p->m_1;
+        const marc_real_t w352 = p->m_1 / w351;
+        const marc_real_t w353 = w349 * w352;
+        const marc_real_t w354 = 1.0 + w353;
+        const marc_real_t w355 = x->P1 / w354;
+        w357 = w355 + 0.0;
+    }
     const marc_real_t w359 = (w167 < 0.0) ? -1.0 : ((w167 > 0.0) ? 1.0 : w167);
     const marc_real_t w360 = w359 * u->F;
     const marc_real_t w361 = (w26 != 0.0) ? w360 : 0.0;
@@ -658,13 +675,17 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w394 = x->k_f_hat + w393;
     const marc_real_t w396s = (w39 != 0.0) ? x->k_f_hat : w394;
     const marc_real_t w396 = w396s + 0.0;
-    const marc_real_t w398 = p->d.d10 * x->P2;
-    const marc_real_t w399 = w188 * w188;
-    const marc_real_t w400 = w398 * w399;
-    const marc_real_t w401 = 1.0 + w400;
-    const marc_real_t w402 = x->P2 / w401;
-    const marc_real_t w404s = (w39 != 0.0) ? x->P2 : w402;
-    const marc_real_t w404 = w404s + 0.0;
+    marc_real_t w404;
+    if (w39 != 0.0) {
+        w404 = x->P2 + 0.0;
+    } else {
+        const marc_real_t w398 = p->d.d10 * x->P2;
+        const marc_real_t w399 = w188 * w188;
+        const marc_real_t w400 = w398 * w399;
+        const marc_real_t w401 = 1.0 + w400;
+        const marc_real_t w402 = x->P2 / w401;
+        w404 = w402 + 0.0;
+    }
     const marc_real_t w406 = p->T * w370;
     const marc_real_t w407 = w406 * w188;
     const marc_real_t w408 = w187 - w407;

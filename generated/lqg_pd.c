@@ -301,8 +301,13 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     const marc_real_t w81 = ((w78 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w78 : p->d.d1;
     const marc_real_t w82 = ((w81 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w81 : p->x_sp_max;
     const marc_real_t w83 = (w40 != 0.0) ? w82 : 0.0;
-    const marc_real_t w85 = w82 / p->K_sv;
-    const marc_real_t w86 = (w40 != 0.0) ? w85 : 0.0;
+    marc_real_t w86;
+    if (w40 != 0.0) {
+        const marc_real_t w85 = w82 / p->K_sv;
+        w86 = w85;
+    } else {
+        w86 = 0.0;
+    }
     const marc_real_t w87 = -w59;
     const marc_real_t w90 = p->Phi11 * x->X_hat1;
     const marc_real_t w92 = p->Phi12 * x->X_hat2;

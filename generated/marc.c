@@ -274,21 +274,29 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w60 = p->c1 * w59;
     const marc_real_t w61 = w56 + w60;
     const marc_real_t w64 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w66 = x->theta_hat - p->theta_1M;
-    const marc_real_t w67 = w66 / p->pi_delta;
-    const marc_real_t w68 = tanh(w67);
-    const marc_real_t w69 = p->pi_delta * w68;
-    const marc_real_t w70 = p->theta_1M + w69;
     const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
     const marc_real_t w77 = p->theta_1m - x->theta_hat;
-    const marc_real_t w78 = w77 / p->d.d3;
-    const marc_real_t w79 = tanh(w78);
-    const marc_real_t w80 = p->d.d3 * w79;
-    const marc_real_t w81 = p->theta_1m - w80;
-    const marc_real_t w85s = (w74 != 0.0) ? w81 : x->theta_hat;
-    const marc_real_t w85 = w85s + 0.0;
-    const marc_real_t w87s = (w64 != 0.0) ? w70 : w85;
-    const marc_real_t w87 = w87s + 0.0;
+    marc_real_t w87;
+    if (w64 != 0.0) {
+        const marc_real_t w66 = x->theta_hat - p->theta_1M;
+        const marc_real_t w67 = w66 / p->pi_delta;
+        const marc_real_t w68 = tanh(w67);
+        const marc_real_t w69 = p->pi_delta * w68;
+        const marc_real_t w70 = p->theta_1M + w69;
+        w87 = w70 + 0.0;
+    } else {
+        marc_real_t w85;
+        if (w74 != 0.0) {
+            const marc_real_t w78 = w77 / p->d.d3;
+            const marc_real_t w79 = tanh(w78);
+            const marc_real_t w80 = p->d.d3 * w79;
+            const marc_real_t w81 = p->theta_1m - w80;
+            w85 = w81 + 0.0;
+        } else {
+            w85 = x->theta_hat + 0.0;
+        }
+        w87 = w85 + 0.0;
+    }
     const marc_real_t w88 = w61 / w87;
     const marc_real_t w89 = w40 + w88;
     const marc_real_t w96 = w89 / p->d.d4;
@@ -317,8 +325,13 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
     const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
     const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
-    const marc_real_t w141 = w138 / p->K_sv;
-    const marc_real_t w142 = (w24 != 0.0) ? w141 : 0.0;
+    marc_real_t w142;
+    if (w24 != 0.0) {
+        const marc_real_t w141 = w138 / p->K_sv;
+        w142 = w141;
+    } else {
+        w142 = 0.0;
+    }
     const marc_real_t w143 = -w56;
     const marc_real_t w145 = x->Omega * x->theta_hat;
     const marc_real_t w146 = w59 - w145;
@@ -355,17 +368,21 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w195 = ((w193 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w193 : p->d.d13;
     const marc_real_t w197s = (w23 != 0.0) ? x->theta_hat : w195;
     const marc_real_t w197 = w197s + 0.0;
-    const marc_real_t w199 = p->d.d10 * x->P1;
-    const marc_real_t w200 = x->Omega * x->Omega;
-    const marc_real_t w201 = w199 * w200;
-    const marc_real_t w202 = fabs(w183);
-    const marc_real_t w203 = ((w202 >= p->m_1) || (isnan(p->m_1) != 0)) ? w202 : p->m_1;
-    const marc_real_t w204 = p->m_1 / w203;
-    const marc_real_t w205 = w201 * w204;
-    const marc_real_t w206 = 1.0 + w205;
-    const marc_real_t w207 = x->P1 / w206;
-    const marc_real_t w209s = (w23 != 0.0) ? x->P1 : w207;
-    const marc_real_t w209 = w209s + 0.0;
+    marc_real_t w209;
+    if (w23 != 0.0) {
+        w209 = x->P1 + 0.0;
+    } else {
+        const marc_real_t w199 = p->d.d10 * x->P1;
+        const marc_real_t w200 = x->Omega * x->Omega;
+        const marc_real_t w201 = w199 * w200;
+        const marc_real_t w202 = fabs(w183);
+        const marc_real_t w203 = ((w202 >= p->m_1) || (isnan(p->m_1) != 0)) ? w202 : p->m_1;
+        const marc_real_t w204 = p->m_1 / w203;
+        const marc_real_t w205 = w201 * w204;
+        const marc_real_t w206 = 1.0 + w205;
+        const marc_real_t w207 = x->P1 / w206;
+        w209 = w207 + 0.0;
+    }
     const marc_real_t w211 = (w138 < 0.0) ? -1.0 : ((w138 > 0.0) ? 1.0 : w138);
     const marc_real_t w212 = w211 * u->F;
     const marc_real_t w213 = (w10 != 0.0) ? w212 : 0.0;
@@ -398,13 +415,17 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, 
     const marc_real_t w246 = x->k_f_hat + w245;
     const marc_real_t w248s = (w23 != 0.0) ? x->k_f_hat : w246;
     const marc_real_t w248 = w248s + 0.0;
-    const marc_real_t w250 = p->d.d10 * x->P2;
-    const marc_real_t w251 = w160 * w160;
-    const marc_real_t w252 = w250 * w251;
-    const marc_real_t w253 = 1.0 + w252;
-    const marc_real_t w254 = x->P2 / w253;
-    const marc_real_t w256s = (w23 != 0.0) ? x->P2 : w254;
-    const marc_real_t w256 = w256s + 0.0;
+    marc_real_t w256;
+    if (w23 != 0.0) {
+        w256 = x->P2 + 0.0;
+    } else {
+        const marc_real_t w250 = p->d.d10 * x->P2;
+        const marc_real_t w251 = w160 * w160;
+        const marc_real_t w252 = w250 * w251;
+        const marc_real_t w253 = 1.0 + w252;
+        const marc_real_t w254 = x->P2 / w253;
+        w256 = w254 + 0.0;
+    }
     const marc_real_t w258 = p->T * w222;
     const marc_real_t w259 = w258 * w160;
     const marc_real_t w260 = w159 - w259;

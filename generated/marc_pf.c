@@ -278,21 +278,29 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w67 = p->c1 * w66;
     const marc_real_t w68 = w63 + w67;
     const marc_real_t w71 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    const marc_real_t w73 = x->theta_hat - p->theta_1M;
-    const marc_real_t w74 = w73 / p->pi_delta;
-    const marc_real_t w75 = tanh(w74);
-    const marc_real_t w76 = p->pi_delta * w75;
-    const marc_real_t w77 = p->theta_1M + w76;
     const marc_real_t w81 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
     const marc_real_t w84 = p->theta_1m - x->theta_hat;
-    const marc_real_t w85 = w84 / p->d.d3;
-    const marc_real_t w86 = tanh(w85);
-    const marc_real_t w87 = p->d.d3 * w86;
-    const marc_real_t w88 = p->theta_1m - w87;
-    const marc_real_t w92s = (w81 != 0.0) ? w88 : x->theta_hat;
-    const marc_real_t w92 = w92s + 0.0;
-    const marc_real_t w94s = (w71 != 0.0) ? w77 : w92;
-    const marc_real_t w94 = w94s + 0.0;
+    marc_real_t w94;
+    if (w71 != 0.0) {
+        const marc_real_t w73 = x->theta_hat - p->theta_1M;
+        const marc_real_t w74 = w73 / p->pi_delta;
+        const marc_real_t w75 = tanh(w74);
+        const marc_real_t w76 = p->pi_delta * w75;
+        const marc_real_t w77 = p->theta_1M + w76;
+        w94 = w77 + 0.0;
+    } else {
+        marc_real_t w92;
+        if (w81 != 0.0) {
+            const marc_real_t w85 = w84 / p->d.d3;
+            const marc_real_t w86 = tanh(w85);
+            const marc_real_t w87 = p->d.d3 * w86;
+            const marc_real_t w88 = p->theta_1m - w87;
+            w92 = w88 + 0.0;
+        } else {
+            w92 = x->theta_hat + 0.0;
+        }
+        w94 = w92 + 0.0;
+    }
     const marc_real_t w95 = w68 / w94;
     const marc_real_t w96 = w47 + w95;
     const marc_real_t w103 = w96 / p->d.d4;
@@ -321,8 +329,13 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w144 = ((w141 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w141 : p->d.d9;
     const marc_real_t w145 = ((w144 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w144 : p->x_sp_max;
     const marc_real_t w146 = (w31 != 0.0) ? w145 : 0.0;
-    const marc_real_t w148 = w145 / p->K_sv;
-    const marc_real_t w149 = (w31 != 0.0) ? w148 : 0.0;
+    marc_real_t w149;
+    if (w31 != 0.0) {
+        const marc_real_t w148 = w145 / p->K_sv;
+        w149 = w148;
+    } else {
+        w149 = 0.0;
+    }
     const marc_real_t w150 = -w63;
     const marc_real_t w151 = (w17 != 0.0) ? u->F_m : 0.0;
     const marc_real_t w152 = w151 - w60;
@@ -357,17 +370,21 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w198 = ((w196 <= p->d.d13) || (isnan(p->d.d13) != 0)) ? w196 : p->d.d13;
     const marc_real_t w200s = (w30 != 0.0) ? x->theta_hat : w198;
     const marc_real_t w200 = w200s + 0.0;
-    const marc_real_t w202 = p->d.d10 * x->P1;
-    const marc_real_t w203 = x->Omega * x->Omega;
-    const marc_real_t w204 = w202 * w203;
-    const marc_real_t w205 = fabs(w186);
-    const marc_real_t w206 = ((w205 >= p->m_1) || (isnan(p->m_1) != 0)) ? w205 : p->m_1;
-    const marc_real_t w207 = p->m_1 / w206;
-    const marc_real_t w208 = w204 * w207;
-    const marc_real_t w209 = 1.0 + w208;
-    const marc_real_t w210 = x->P1 / w209;
-    const marc_real_t w212s = (w30 != 0.0) ? x->P1 : w210;
-    const marc_real_t w212 = w212s + 0.0;
+    marc_real_t w212;
+    if (w30 != 0.0) {
+        w212 = x->P1 + 0.0;
+    } else {
+        const marc_real_t w202 = p->d.d10 * x->P1;
+        const marc_real_t w203 = x->Omega * x->Omega;
+        const marc_real_t w204 = w202 * w203;
+        const marc_real_t w205 = fabs(w186);
+        const marc_real_t w206 = ((w205 >= p->m_1) || (isnan(p->m_1) != 0)) ? w205 : p->m_1;
+        const marc_real_t w207 = p->m_1 / w206;
+        const marc_real_t w208 = w204 * w207;
+        const marc_real_t w209 = 1.0 + w208;
+        const marc_real_t w210 = x->P1 / w209;
+        w212 = w210 + 0.0;
+    }
     const marc_real_t w214 = (w145 < 0.0) ? -1.0 : ((w145 > 0.0) ? 1.0 : w145);
     const marc_real_t w215 = w214 * u->F;
     const marc_real_t w216 = (w10 != 0.0) ? w215 : 0.0;
@@ -401,14 +418,18 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w250 = x->k_f_hat + w249;
     const marc_real_t w252s = (w30 != 0.0) ? x->k_f_hat : w250;
     const marc_real_t w252 = w252s + 0.0;
-    const marc_real_t w254 = p->d.d10 * x->P2;
-    const marc_real_t w255 = (w25 != 0.0) ? u->v_rel : 0.0;
-    const marc_real_t w256 = w255 * w255;
-    const marc_real_t w257 = w254 * w256;
-    const marc_real_t w258 = 1.0 + w257;
-    const marc_real_t w259 = x->P2 / w258;
-    const marc_real_t w261s = (w30 != 0.0) ? x->P2 : w259;
-    const marc_real_t w261 = w261s + 0.0;
+    marc_real_t w261;
+    if (w30 != 0.0) {
+        w261 = x->P2 + 0.0;
+    } else {
+        const marc_real_t w254 = p->d.d10 * x->P2;
+        const marc_real_t w255 = (w25 != 0.0) ? u->v_rel : 0.0;
+        const marc_real_t w256 = w255 * w255;
+        const marc_real_t w257 = w254 * w256;
+        const marc_real_t w258 = 1.0 + w257;
+        const marc_real_t w259 = x->P2 / w258;
+        w261 = w259 + 0.0;
+    }
     y->x_sp = w146;
     y->i_sv = w149;
     y->u = w131;

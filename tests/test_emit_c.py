@@ -18,7 +18,12 @@ def _ops():
              ca.log1p(ca.fabs(y)), ca.fmin(x, y), ca.fmax(x, y), ca.atan2(x, y), ca.power(ca.fabs(x), y),
              ca.fabs(x) ** 2.5, ca.fmod(x, y), ca.hypot(x, y), ca.copysign(x, y), x < y, x <= y,
              x == y, x != y, ca.logic_not(x > 0), ca.logic_and(x > 0, y > 0), ca.logic_or(x > 0, y > 0),
-             ca.if_else(x > y, x * 3, y - 1), ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
+             ca.if_else(x > y, x * 3, y - 1),
+             # selects whose halves hold library calls: printed as if/else blocks
+             ca.if_else(x > y, ca.tanh(x) / y, ca.sqrt(ca.fabs(y))),
+             ca.if_else(x > 0, ca.if_else(y > 0, ca.exp(x) * y, ca.log1p(ca.fabs(y))), ca.sin(y)),
+             ca.if_else(x > 0, ca.exp(y), 0.0), ca.if_else(x > 0, 1.0, ca.cos(y) - x),
+             ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
     return ca.Function("ops", [x, y], exprs), len(exprs)
 
 
