@@ -11,7 +11,9 @@
  *   APP_CFLAGS="-I<gen> -I<dir of bench_inputs.h> -DCTRL=marc -fstack-usage"
  * bench_inputs.h (written by the benchmark) defines BENCH_ROWS and
  * bench_input_data[BENCH_ROWS * n_inputs] (marc_real_t, i.e. float), a
- * closed-loop record of the controller's inputs.
+ * closed-loop record of the controller's inputs.  The stress record also
+ * defines BENCH_THETA_HAT and bench_theta[BENCH_ROWS], the theta_hat set before
+ * each step (the projection's tails).
  */
 #include <stddef.h>
 #include "bench.h"
@@ -43,6 +45,9 @@ int main(void)
 
     CAT(CTRL, _init)(&p, &x);
     for (k = 0; k < BENCH_ROWS; ++k) {
+#ifdef BENCH_THETA_HAT
+        x.theta_hat = bench_theta[k];   /* stress record: the projection's tails */
+#endif
         bench_start();
         CAT(CTRL, _step)(&p, &x, &u[k], &y[k]);
         bench_stop();

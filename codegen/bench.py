@@ -336,8 +336,27 @@ def _m4_tools() -> str | None:
     return None
 
 
+def stress_record(block, U: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """The record U with the worst cases mixed in, by row k mod 8: theta_hat set into the
+    lower (0, 1) and upper (2, 3) tanh tail of the projection, in range (4), a NaN
+    input (5), an infinite input (6), nominal (7).  Returns (U, theta_hat per row or
+    None for a block without theta_hat); the harness sets x.theta_hat before each step."""
+    d = block.defaults()
+    U = np.array(U, dtype=float)
+    theta = None
+    if "theta_hat" in block.names("state"):
+        lo, hi, delta = d["theta_1m"], d["theta_1M"], d["pi_delta"]
+        in_range = 0.5 * (lo + hi)
+        tails = {0: lo - 0.5 * min(delta, 0.5 * lo), 1: lo - 0.25 * min(delta, 0.5 * lo),
+                 2: hi + 0.5 * delta, 3: hi + 0.25 * delta}
+        theta = np.array([tails.get(k % 8, in_range) for k in range(len(U))])
+    U[5::8, 0] = np.nan
+    U[6::8, -1] = np.inf
+    return U, theta
+
+
 def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
-             work: Path) -> dict:
+             work: Path, theta: np.ndarray | None = None, tag: str = "") -> dict:
     sys.path.insert(0, str(TARGET_DIR))
     try:
         from run_count import count_instructions
@@ -347,21 +366,32 @@ def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
     gen.mkdir(parents=True, exist_ok=True)
     for f, text in files_f.items():
         (gen / f).write_text(text, encoding="utf-8")
-    inc = work / f"m4_{name}"
+    inc = work / f"m4_{name}{tag}"
     inc.mkdir(parents=True, exist_ok=True)
     rows = U.shape[0]
-    vals = ",\n".join(", ".join(repr(float(np.float32(v))) + "f" for v in row) for row in U)
+
+    def c_float(v: float) -> str:
+        v = float(np.float32(v))
+        return ("(0.0f/0.0f)" if np.isnan(v) else "(1.0f/0.0f)" if v == np.inf else
+                "(-1.0f/0.0f)" if v == -np.inf else repr(v) + "f")
+    vals = ",\n".join(", ".join(c_float(v) for v in row) for row in U)
+    extra = ""
+    if theta is not None:   # the stress record: theta_hat set before each step
+        extra = ("#define BENCH_THETA_HAT 1\n"
+                 f"static const marc_real_t bench_theta[{rows}] = {{\n"
+                 + ", ".join(c_float(v) for v in theta) + "\n};\n")
     (inc / "bench_inputs.h").write_text(
         "/* written by codegen/bench.py: closed-loop record of the controller inputs */\n"
         f"#define BENCH_ROWS {rows}\n"
-        f"static const marc_real_t bench_input_data[{rows} * {U.shape[1]}] = {{\n{vals}\n}};\n")
-    app = f"m4_{name}_{os.getpid()}"
+        f"static const marc_real_t bench_input_data[{rows} * {U.shape[1]}] = {{\n{vals}\n}};\n"
+        + extra)
+    app = f"m4_{name}{tag}_{os.getpid()}"
     build = work / "m4_build"
     mk = ["make", "-s", "-C", str(TARGET_DIR), f"BUILD_DIR={build}"]
     _run(mk + ["plugin"])
     _run(mk + [f"APP_NAME={app}", f"APP_SRCS={gen / (name + '.c')} {BENCH_DIR / 'm4_step.c'}",
                f"APP_CFLAGS=-I{gen} -I{inc} -DCTRL={name} -fstack-usage", f"{app}.elf"])
-    elf = work / f"m4_{name}.elf"
+    elf = work / f"m4_{name}{tag}.elf"
     shutil.move(str(TARGET_DIR / f"{app}.elf"), elf)
     obj = build / app / f"{name}.o"
     # .text of the controller object, and which helper calls it makes
@@ -478,6 +508,11 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
                 r["callgrind"] = _section(callgrind_count, exe, name, cg_in, sz["cg_rows"], work)
             r["cortex_m4f"] = (_skip(m4_missing) if m4_missing else
                                _section(m4_count, model, files_f, name, U[:sz["m4_rows"]], T, work))
+            # the worst cases: projection tails and fault samples (stress_record)
+            Us, theta = stress_record(block, U[:sz["m4_rows"]])
+            r["cortex_m4f_stress"] = (_skip(m4_missing) if m4_missing else
+                                      _section(m4_count, model, files_f, name, Us, T, work,
+                                               theta=theta, tag="_stress"))
             result["controllers"][name] = r
     result["elapsed_s"] = time.perf_counter() - t_start
     result["section_s"] = dict(SECTION_TIMES)
@@ -562,6 +597,8 @@ def markdown(res: dict) -> str:
                        ("casadi_jit_call", "CasADi JIT, call per step"),
                        ("casadi_call", "CasADi, call per step")):
         row(label, timed(key))
+    row("`Controller.step` / raw `lib.<ctrl>_step` (wrapper overhead)",
+        lambda r: f"{_fmt(r['cffi_step']['ns_per_step'] / r['cffi_raw_step']['ns_per_step'])}")
     L.append("| numpy/Python implementation | " + " | ".join(
         "none in the project" for _ in names) + " |")
     L += ["", "### Closed loop (plant + controller), steps per second", "",
@@ -594,6 +631,13 @@ def markdown(res: dict) -> str:
     row("Cortex-M4F, mean (float)", m4("insns_per_step_mean"))
     row("Cortex-M4F, min / max", lambda r: _status(r["cortex_m4f"]) or
         f"{_fmt(r['cortex_m4f']['insns_per_step_min'])} / {_fmt(r['cortex_m4f']['insns_per_step_max'])}")
+    def stress(field):
+        def get(r):
+            d = r.get("cortex_m4f_stress", {"skipped": "not run"})
+            return _status(d) or _fmt(d[field], 5)
+        return get
+    row("Cortex-M4F, stress record (tails, faults), mean", stress("insns_per_step_mean"))
+    row("Cortex-M4F, stress record (tails, faults), worst step", stress("insns_per_step_max"))
     row("Cortex-M4F, controller .text [bytes]", m4("text_bytes"))
     def stack(r):
         d = r["cortex_m4f"]

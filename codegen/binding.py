@@ -172,12 +172,11 @@ class Controller:
         # stale p->d cannot be reached through this API.
         self.params = _FieldView(self._p, self.block.names("params"), self._prepare)
         # step(): preallocated C structs and numpy views of them (no per-call allocation)
-        nu, ny = len(self.block.inputs), len(self.block.outputs)
+        nu = len(self.block.inputs)
         self._u1 = ffi.new(f"{name}_inputs_t *")
-        self._y1 = ffi.new(f"{name}_outputs_t *")
         self._u1v = self._s.array(self._u1, nu)[0]
-        self._y1v = self._s.array(self._y1, ny)[0]
         self._nu = nu
+        self._k = self._BLOCK          # no block of output rows yet
         if params:
             for k, v in params.items():
                 self.params[k] = v
@@ -204,12 +203,22 @@ class Controller:
     def reset(self) -> None:
         self._reset(self._p, self._x)
 
+    _BLOCK = 1024     # step(): output rows allocated together
+
     def step(self, u) -> np.ndarray:
-        """One step; u has len(input_names) values.  Returns a new array of outputs."""
-        uv = self._u1v
-        uv[:] = u if len(u) == self._nu else np.reshape(u, self._nu)
-        self._step(self._p, self._x, self._u1, self._y1)
-        return self._y1v.copy()
+        """One step; u has len(input_names) values.  Returns the outputs, an array of
+        its own (a row of a block of rows allocated together: one allocation per
+        _BLOCK steps instead of one per step)."""
+        k = self._k
+        if k == self._BLOCK:
+            self._rows = np.empty((self._BLOCK, len(self.block.outputs)), dtype=self.ext.dtype)
+            self._rows_c = self.ext.ffi.cast(f"{self.block.name}_outputs_t *",
+                                             self.ext.ffi.from_buffer(self._rows, require_writable=True))
+            k = 0
+        self._u1v[...] = u if len(u) == self._nu else np.reshape(u, self._nu)
+        self._step(self._p, self._x, self._u1, self._rows_c + k)
+        self._k = k + 1
+        return self._rows[k]
 
     def run(self, U) -> np.ndarray:
         """Run len(U) steps inside C; U has one row per step, columns input_names."""

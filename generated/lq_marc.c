@@ -7,121 +7,47 @@
 unsigned int lq_marc_check_params(const lq_marc_params_t *p)
 {
     unsigned int bad = 0U;
-    if (isfinite(p->F_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->v_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->a_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K3) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K4) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->A_p) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->V) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->beta) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_as) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_p) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K_xd) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->P_s) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K_sv) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_sp_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->dp_min) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->c1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->eps11) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->eps12) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->d_M) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->theta_1m) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->theta_1M) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->a_f) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->gamma_1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->pi_delta) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->kappa) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->T) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->adapt) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Pi_1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->gamma_2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->p_1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->p_2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->m_1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->theta_hat0) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->P1_0) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->P2_0) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_f_hat0) == 0) {
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->F_max * 0.0);
+    z = z + (p->v_max * 0.0);
+    z = z + (p->x_max * 0.0);
+    z = z + (p->a_max * 0.0);
+    z = z + (p->K1 * 0.0);
+    z = z + (p->K2 * 0.0);
+    z = z + (p->K3 * 0.0);
+    z = z + (p->K4 * 0.0);
+    z = z + (p->A_p * 0.0);
+    z = z + (p->V * 0.0);
+    z = z + (p->beta * 0.0);
+    z = z + (p->k_as * 0.0);
+    z = z + (p->k_p * 0.0);
+    z = z + (p->K_xd * 0.0);
+    z = z + (p->P_s * 0.0);
+    z = z + (p->K_sv * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->dp_min * 0.0);
+    z = z + (p->c1 * 0.0);
+    z = z + (p->eps11 * 0.0);
+    z = z + (p->eps12 * 0.0);
+    z = z + (p->d_M * 0.0);
+    z = z + (p->theta_1m * 0.0);
+    z = z + (p->theta_1M * 0.0);
+    z = z + (p->a_f * 0.0);
+    z = z + (p->gamma_1 * 0.0);
+    z = z + (p->pi_delta * 0.0);
+    z = z + (p->kappa * 0.0);
+    z = z + (p->T * 0.0);
+    z = z + (p->adapt * 0.0);
+    z = z + (p->Pi_1 * 0.0);
+    z = z + (p->gamma_2 * 0.0);
+    z = z + (p->p_1 * 0.0);
+    z = z + (p->p_2 * 0.0);
+    z = z + (p->m_1 * 0.0);
+    z = z + (p->theta_hat0 * 0.0);
+    z = z + (p->P1_0 * 0.0);
+    z = z + (p->P2_0 * 0.0);
+    z = z + (p->k_f_hat0 * 0.0);
+    if (!(z == 0.0)) {
         bad |= 1U;
     }
     if (!(p->T > 0.0)) {

@@ -7,46 +7,22 @@
 unsigned int lq_pd_check_params(const lq_pd_params_t *p)
 {
     unsigned int bad = 0U;
-    if (isfinite(p->F_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->v_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->a_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K3) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K4) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->kp) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->kd) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->tau_d) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_sp_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K_sv) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->T) == 0) {
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->F_max * 0.0);
+    z = z + (p->v_max * 0.0);
+    z = z + (p->x_max * 0.0);
+    z = z + (p->a_max * 0.0);
+    z = z + (p->K1 * 0.0);
+    z = z + (p->K2 * 0.0);
+    z = z + (p->K3 * 0.0);
+    z = z + (p->K4 * 0.0);
+    z = z + (p->kp * 0.0);
+    z = z + (p->kd * 0.0);
+    z = z + (p->tau_d * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->K_sv * 0.0);
+    z = z + (p->T * 0.0);
+    if (!(z == 0.0)) {
         bad |= 1U;
     }
     if (!(p->T > 0.0)) {

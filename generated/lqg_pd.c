@@ -7,142 +7,54 @@
 unsigned int lqg_pd_check_params(const lqg_pd_params_t *p)
 {
     unsigned int bad = 0U;
-    if (isfinite(p->F_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->v_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->a_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K3) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K4) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi11) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi12) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi13) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi14) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi21) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi22) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi23) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi24) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi31) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi32) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi33) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi34) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi41) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi42) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi43) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Phi44) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->GF1) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->GF2) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->GF3) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->GF4) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld11) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld12) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld13) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld21) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld22) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld23) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld31) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld32) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld33) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld41) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld42) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->Ld43) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->kp) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->kd) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->tau_d) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_sp_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K_sv) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->T) == 0) {
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->F_max * 0.0);
+    z = z + (p->v_max * 0.0);
+    z = z + (p->x_max * 0.0);
+    z = z + (p->a_max * 0.0);
+    z = z + (p->K1 * 0.0);
+    z = z + (p->K2 * 0.0);
+    z = z + (p->K3 * 0.0);
+    z = z + (p->K4 * 0.0);
+    z = z + (p->Phi11 * 0.0);
+    z = z + (p->Phi12 * 0.0);
+    z = z + (p->Phi13 * 0.0);
+    z = z + (p->Phi14 * 0.0);
+    z = z + (p->Phi21 * 0.0);
+    z = z + (p->Phi22 * 0.0);
+    z = z + (p->Phi23 * 0.0);
+    z = z + (p->Phi24 * 0.0);
+    z = z + (p->Phi31 * 0.0);
+    z = z + (p->Phi32 * 0.0);
+    z = z + (p->Phi33 * 0.0);
+    z = z + (p->Phi34 * 0.0);
+    z = z + (p->Phi41 * 0.0);
+    z = z + (p->Phi42 * 0.0);
+    z = z + (p->Phi43 * 0.0);
+    z = z + (p->Phi44 * 0.0);
+    z = z + (p->GF1 * 0.0);
+    z = z + (p->GF2 * 0.0);
+    z = z + (p->GF3 * 0.0);
+    z = z + (p->GF4 * 0.0);
+    z = z + (p->Ld11 * 0.0);
+    z = z + (p->Ld12 * 0.0);
+    z = z + (p->Ld13 * 0.0);
+    z = z + (p->Ld21 * 0.0);
+    z = z + (p->Ld22 * 0.0);
+    z = z + (p->Ld23 * 0.0);
+    z = z + (p->Ld31 * 0.0);
+    z = z + (p->Ld32 * 0.0);
+    z = z + (p->Ld33 * 0.0);
+    z = z + (p->Ld41 * 0.0);
+    z = z + (p->Ld42 * 0.0);
+    z = z + (p->Ld43 * 0.0);
+    z = z + (p->kp * 0.0);
+    z = z + (p->kd * 0.0);
+    z = z + (p->tau_d * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->K_sv * 0.0);
+    z = z + (p->T * 0.0);
+    if (!(z == 0.0)) {
         bad |= 1U;
     }
     if (!(p->T > 0.0)) {

@@ -7,58 +7,26 @@
 unsigned int plant_check_params(const plant_params_t *p)
 {
     unsigned int bad = 0U;
-    if (isfinite(p->m_s) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->m_us) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_s) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->c_s) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_us) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->c_us) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->A_p) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->V) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_as) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_p) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->K_xd) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->P_s) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->tau) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->x_sp_max) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->beta) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->k_f) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->valve_lag) == 0) {
-        bad |= 1U;
-    }
-    if (isfinite(p->T) == 0) {
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->m_s * 0.0);
+    z = z + (p->m_us * 0.0);
+    z = z + (p->k_s * 0.0);
+    z = z + (p->c_s * 0.0);
+    z = z + (p->k_us * 0.0);
+    z = z + (p->c_us * 0.0);
+    z = z + (p->A_p * 0.0);
+    z = z + (p->V * 0.0);
+    z = z + (p->k_as * 0.0);
+    z = z + (p->k_p * 0.0);
+    z = z + (p->K_xd * 0.0);
+    z = z + (p->P_s * 0.0);
+    z = z + (p->tau * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->beta * 0.0);
+    z = z + (p->k_f * 0.0);
+    z = z + (p->valve_lag * 0.0);
+    z = z + (p->T * 0.0);
+    if (!(z == 0.0)) {
         bad |= 1U;
     }
     if (!(p->T > 0.0)) {

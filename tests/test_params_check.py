@@ -112,3 +112,17 @@ def test_unprepared_parameters_are_a_fault(ext, model):
         getattr(ext.lib, f"{name}_prepare")(raw)
         c._step(raw, c._x, u, y)
         assert y.fault == 0.0 and y.x_sp != 0.0
+
+
+def test_step_outputs_are_not_overwritten_by_later_steps(ext):
+    """step() writes into preallocated rows: each returned array stays what it was,
+    across the block boundary, and the sequence equals run() over the same inputs."""
+    c = binding.Controller(ext, "marc")
+    rng = np.random.default_rng(3)
+    U = np.column_stack([rng.normal(0, 800, 2100), rng.normal(0, 800, 2100), rng.normal(0, 0.1, 2100)])
+    ys = [c.step(u) for u in U]
+    kept = [y.copy() for y in ys]
+    c.reset()
+    Y = c.run(U)
+    assert all(np.array_equal(a, b) for a, b in zip(ys, kept))
+    assert np.array_equal(np.array(ys), Y)
