@@ -64,8 +64,10 @@ JIT_OPTS = {"jit": True, "compiler": "shell",
 SIZES = {
     # rows of the input record, host passes, Python per-call steps,
     # closed-loop steps, callgrind rows, Cortex-M4F rows
-    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100),
-    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000),
+    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
+               cl_long=20000),
+    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
+                cl_long=300000),
 }
 
 
@@ -299,6 +301,27 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
     return res
 
 
+def closed_loop_long(ext, name: str, n: int) -> dict:
+    """A long closed-loop run: a fresh log per run (its pages first touched in the C
+    loop) against ClosedLoop.run(E, out=log) reusing one log; median of 3 each."""
+    sim = binding.ClosedLoop(ext, name)
+    T = sim.loop.controller.defaults()["T"]
+    E = scenario(sim.loop, T, n * T)[:n]
+    log = np.empty((n, len(sim.log_names)), dtype=ext.dtype)
+
+    def fresh():
+        sim.reset()
+        sim.run(E)
+
+    def reused():
+        sim.reset()
+        sim.run(E, out=log)
+    reused()
+    t_fresh, t_reused = _median_time(fresh, 3), _median_time(reused, 3)
+    return {"steps": n, "fresh_log_steps_per_s": n / t_fresh, "reused_log_steps_per_s": n / t_reused,
+            "what": "sim_<ctrl>_run through ClosedLoop.run, a fresh log per run vs out= reused"}
+
+
 def closed_loop(ext, name: str, n: int) -> dict:
     sim = binding.ClosedLoop(ext, name)
     loop = sim.loop
@@ -500,6 +523,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
             r["ratios_to_c"] = {k: v["ns_per_step"] / base for k, v in r.items()
                                        if isinstance(v, dict) and "ns_per_step" in v and base}
             r["closed_loop"] = _section(closed_loop, ext, name, sz["cl_steps"])
+            r["closed_loop_long"] = _section(closed_loop_long, ext, name, sz["cl_long"])
             if exe is None:
                 r["callgrind"] = _skip("host harness not built (gcc not found or failed)")
             else:
@@ -612,6 +636,14 @@ def markdown(res: dict) -> str:
     row("generated C simulator (cffi batch)", cl("c_steps_per_s"))
     row("CasADi mapaccum of the loop", cl("casadi_steps_per_s"))
     row("C / CasADi", cl("speedup"))
+
+    def cl_long(field):
+        def get(r):
+            d = r.get("closed_loop_long", {"skipped": "not run"})
+            return _status(d) or _fmt(d[field])
+        return get
+    row("generated C simulator, long run, fresh log per run", cl_long("fresh_log_steps_per_s"))
+    row("generated C simulator, long run, log reused (`run(E, out=)`)", cl_long("reused_log_steps_per_s"))
     L += ["", "### Deterministic instruction counts per step", "",
           "| | " + " | ".join(names) + " |", "| --- | " + " | ".join("---" for _ in names) + " |"]
 
