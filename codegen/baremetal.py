@@ -50,13 +50,16 @@ def plugin(build: Path) -> Path:
 
 
 IN_FILE, OUT_FILE = "m4_in.bin", "m4_out.bin"   # the harness's semihosting files
+THETA_FILE = "m4_theta.bin"   # the bench's stress record: theta_hat set before each step
 
 
 def controller_elf(files: dict[str, str], controller: str, work: Path, max_steps: int,
-                   cflags: tuple[str, ...] = ()) -> Path:
+                   cflags: tuple[str, ...] = (), theta_record: bool = False) -> Path:
     """The one Cortex-M4F harness (templates/m4_main.c.jinja) for `controller`, with
     the generated float sources written to work/gen: work/build/<controller>_m4.elf.
-    Run it with work/ as QEMU's working directory after writing work/m4_in.bin."""
+    Run it with work/ as QEMU's working directory after writing work/m4_in.bin (and,
+    with theta_record, work/m4_theta.bin: one float32 theta_hat per row, set into the
+    state before each step, so the projection's tails are driven)."""
     from .render import render
     gen = Path(work) / "gen"
     gen.mkdir(parents=True, exist_ok=True)
@@ -64,7 +67,8 @@ def controller_elf(files: dict[str, str], controller: str, work: Path, max_steps
         if name.endswith((".c", ".h")):
             (gen / name).write_text(text, encoding="utf-8")
     main = gen / "m4_main.c"
-    main.write_text(render("m4_main.c.jinja", n=controller, max_steps=max_steps), encoding="utf-8")
+    main.write_text(render("m4_main.c.jinja", n=controller, max_steps=max_steps,
+                           theta_record=theta_record), encoding="utf-8")
     return elf(f"{controller}_m4", [gen / f"{controller}.c", main], [f"-I{gen}", *cflags],
                Path(work) / "build")
 

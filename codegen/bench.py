@@ -66,8 +66,10 @@ JIT_OPTS = {"jit": True, "compiler": "shell",
 SIZES = {
     # rows of the input record, host passes, Python per-call steps,
     # closed-loop steps, callgrind rows, Cortex-M4F rows
-    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100),
-    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000),
+    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
+               cl_long=20000),
+    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
+                cl_long=300000),
 }
 
 
@@ -301,6 +303,27 @@ def python_timings(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> 
     return res
 
 
+def closed_loop_long(ext, name: str, n: int) -> dict:
+    """A long closed-loop run: a fresh log per run (its pages first touched in the C
+    loop) against ClosedLoop.run(E, out=log) reusing one log; median of 3 each."""
+    sim = binding.ClosedLoop(ext, name)
+    T = sim.loop.controller.defaults()["T"]
+    E = scenario(sim.loop, T, n * T)[:n]
+    log = np.empty((n, len(sim.log_names)), dtype=ext.dtype)
+
+    def fresh():
+        sim.reset()
+        sim.run(E)
+
+    def reused():
+        sim.reset()
+        sim.run(E, out=log)
+    reused()
+    t_fresh, t_reused = _median_time(fresh, 3), _median_time(reused, 3)
+    return {"steps": n, "fresh_log_steps_per_s": n / t_fresh, "reused_log_steps_per_s": n / t_reused,
+            "what": "sim_<ctrl>_run through ClosedLoop.run, a fresh log per run vs out= reused"}
+
+
 def closed_loop(ext, name: str, n: int) -> dict:
     sim = binding.ClosedLoop(ext, name)
     loop = sim.loop
@@ -332,13 +355,37 @@ def _m4_tools() -> str | None:
     return baremetal.missing()
 
 
+def stress_record(block, U: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """The record U with the worst cases mixed in, by row k mod 8: theta_hat set into the
+    lower (0, 1) and upper (2, 3) tanh tail of the projection, in range (4), a NaN
+    input (5), an infinite input (6), nominal (7).  Returns (U, theta_hat per row or
+    None for a block without theta_hat); the harness sets x.theta_hat before each step."""
+    d = block.defaults()
+    U = np.array(U, dtype=float)
+    theta = None
+    if "theta_hat" in block.names("state"):
+        lo, hi, delta = d["theta_1m"], d["theta_1M"], d["pi_delta"]
+        in_range = 0.5 * (lo + hi)
+        tails = {0: lo - 0.5 * min(delta, 0.5 * lo), 1: lo - 0.25 * min(delta, 0.5 * lo),
+                 2: hi + 0.5 * delta, 3: hi + 0.25 * delta}
+        theta = np.array([tails.get(k % 8, in_range) for k in range(len(U))])
+    U[5::8, 0] = np.nan
+    U[6::8, -1] = np.inf
+    return U, theta
+
+
 def m4_count(model, files_f: dict[str, str], name: str, U: np.ndarray, T: float,
-             work: Path) -> dict:
+             work: Path, theta: np.ndarray | None = None, tag: str = "") -> dict:
+    """Instruction counts of the float step on the Cortex-M4F; `theta` (the stress
+    record) is the theta_hat the harness sets into the state before each step."""
     from .harness.target.run_count import count_instructions
     rows = U.shape[0]
-    m4 = work / f"m4_{name}"
-    elf = baremetal.controller_elf(files_f, name, m4, rows, ("-fstack-usage",))
+    m4 = work / f"m4_{name}{tag}"
+    elf = baremetal.controller_elf(files_f, name, m4, rows, ("-fstack-usage",),
+                                   theta_record=theta is not None)
     (m4 / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
+    if theta is not None:
+        (m4 / baremetal.THETA_FILE).write_bytes(np.ascontiguousarray(theta, dtype="<f4").tobytes())
     obj = baremetal.object_of(m4, name)
     # .text of the controller object, and which helper calls it makes
     size_out = _run(["arm-none-eabi-size", "-A", str(obj)]).stdout
@@ -447,6 +494,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
             r["ratios_to_c"] = {k: v["ns_per_step"] / base for k, v in r.items()
                                        if isinstance(v, dict) and "ns_per_step" in v and base}
             r["closed_loop"] = _section(closed_loop, ext, name, sz["cl_steps"])
+            r["closed_loop_long"] = _section(closed_loop_long, ext, name, sz["cl_long"])
             if exe is None:
                 r["callgrind"] = _skip("host harness not built (gcc not found or failed)")
             else:
@@ -455,6 +503,11 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
                 r["callgrind"] = _section(callgrind_count, exe, name, cg_in, sz["cg_rows"], work)
             r["cortex_m4f"] = (_skip(m4_missing) if m4_missing else
                                _section(m4_count, model, files_f, name, U[:sz["m4_rows"]], T, work))
+            # the worst cases: projection tails and fault samples (stress_record)
+            Us, theta = stress_record(block, U[:sz["m4_rows"]])
+            r["cortex_m4f_stress"] = (_skip(m4_missing) if m4_missing else
+                                      _section(m4_count, model, files_f, name, Us, T, work,
+                                               theta=theta, tag="_stress"))
             result["controllers"][name] = r
     result["elapsed_s"] = time.perf_counter() - t_start
     result["section_s"] = dict(SECTION_TIMES)
@@ -539,6 +592,8 @@ def markdown(res: dict) -> str:
                        ("casadi_jit_call", "CasADi JIT, call per step"),
                        ("casadi_call", "CasADi, call per step")):
         row(label, timed(key))
+    row("`Controller.step` / raw `lib.<ctrl>_step` (wrapper overhead)",
+        lambda r: f"{_fmt(r['cffi_step']['ns_per_step'] / r['cffi_raw_step']['ns_per_step'])}")
     L.append("| numpy/Python implementation | " + " | ".join(
         "none in the project" for _ in names) + " |")
     L += ["", "### Closed loop (plant + controller), steps per second", "",
@@ -552,6 +607,14 @@ def markdown(res: dict) -> str:
     row("generated C simulator (cffi batch)", cl("c_steps_per_s"))
     row("CasADi mapaccum of the loop", cl("casadi_steps_per_s"))
     row("C / CasADi", cl("speedup"))
+
+    def cl_long(field):
+        def get(r):
+            d = r.get("closed_loop_long", {"skipped": "not run"})
+            return _status(d) or _fmt(d[field])
+        return get
+    row("generated C simulator, long run, fresh log per run", cl_long("fresh_log_steps_per_s"))
+    row("generated C simulator, long run, log reused (`run(E, out=)`)", cl_long("reused_log_steps_per_s"))
     L += ["", "### Deterministic instruction counts per step", "",
           "| | " + " | ".join(names) + " |", "| --- | " + " | ".join("---" for _ in names) + " |"]
 
@@ -571,6 +634,13 @@ def markdown(res: dict) -> str:
     row("Cortex-M4F, mean (float)", m4("insns_per_step_mean"))
     row("Cortex-M4F, min / max", lambda r: _status(r["cortex_m4f"]) or
         f"{_fmt(r['cortex_m4f']['insns_per_step_min'])} / {_fmt(r['cortex_m4f']['insns_per_step_max'])}")
+    def stress(field):
+        def get(r):
+            d = r.get("cortex_m4f_stress", {"skipped": "not run"})
+            return _status(d) or _fmt(d[field], 5)
+        return get
+    row("Cortex-M4F, stress record (tails, faults), mean", stress("insns_per_step_mean"))
+    row("Cortex-M4F, stress record (tails, faults), worst step", stress("insns_per_step_max"))
     row("Cortex-M4F, controller .text [bytes]", m4("text_bytes"))
     def stack(r):
         d = r["cortex_m4f"]

@@ -4,6 +4,106 @@
 #include <math.h>
 #include "arc.h"
 
+unsigned int arc_check_params(const arc_params_t *p)
+{
+    unsigned int bad = 0U;
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->F_max * 0.0);
+    z = z + (p->v_max * 0.0);
+    z = z + (p->A_p * 0.0);
+    z = z + (p->V * 0.0);
+    z = z + (p->beta * 0.0);
+    z = z + (p->k_as * 0.0);
+    z = z + (p->k_p * 0.0);
+    z = z + (p->K_xd * 0.0);
+    z = z + (p->P_s * 0.0);
+    z = z + (p->K_sv * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->dp_min * 0.0);
+    z = z + (p->c1 * 0.0);
+    z = z + (p->eps11 * 0.0);
+    z = z + (p->eps12 * 0.0);
+    z = z + (p->d_M * 0.0);
+    z = z + (p->theta_1m * 0.0);
+    z = z + (p->theta_1M * 0.0);
+    z = z + (p->a_f * 0.0);
+    z = z + (p->gamma_1 * 0.0);
+    z = z + (p->pi_delta * 0.0);
+    z = z + (p->kappa * 0.0);
+    z = z + (p->T * 0.0);
+    z = z + (p->adapt * 0.0);
+    z = z + (p->Pi_1 * 0.0);
+    z = z + (p->theta_hat0 * 0.0);
+    if (!(z == 0.0)) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->theta_1m < p->theta_1M)) {
+        bad |= 16U;
+    }
+    if (!(p->pi_delta > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int arc_prepare(arc_params_t *p)
+{
+    const unsigned int bad = arc_check_params(p);
+    const marc_real_t w28 = p->A_p * p->A_p;
+    const marc_real_t w29 = p->k_as * w28;
+    const marc_real_t w31 = w29 / p->V;
+    const marc_real_t w35 = p->V + p->V;
+    const marc_real_t w36 = p->k_p / w35;
+    const marc_real_t w43 = p->a_f * p->T;
+    const marc_real_t w44 = -w43;
+    const marc_real_t w45 = expm1(w44);
+    const marc_real_t w75 = 0.5 * p->theta_1m;
+    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
+    const marc_real_t w91 = p->A_p * p->K_xd;
+    const marc_real_t w93 = 1.4142135623730951 * p->V;
+    const marc_real_t w94 = w91 / w93;
+    const marc_real_t w95 = p->beta * w94;
+    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w104 = p->d_M * p->d_M;
+    const marc_real_t w106 = w104 / p->eps12;
+    const marc_real_t w108 = 4.0 * p->theta_1m;
+    const marc_real_t w109 = w108 * w95;
+    const marc_real_t w112 = p->theta_1M * w95;
+    const marc_real_t w113 = w112 * p->T;
+    const marc_real_t w114 = p->kappa / w113;
+    const marc_real_t w136 = -p->x_sp_max;
+    const marc_real_t w153 = p->adapt * p->T;
+    const marc_real_t w155 = w153 * p->gamma_1;
+    p->d.d0 = w31;
+    p->d.d1 = w36;
+    p->d.d2 = w45;
+    p->d.d3 = w76;
+    p->d.d4 = w95;
+    p->d.d5 = w98;
+    p->d.d6 = w106;
+    p->d.d7 = w109;
+    p->d.d8 = w114;
+    p->d.d9 = w136;
+    p->d.d10 = w155;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void arc_init(arc_params_t *p, arc_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -33,334 +133,149 @@ void arc_init(arc_params_t *p, arc_state_t *x)
         0.0002, /* T */
         0.0, /* adapt */
         0.20000000000000007, /* Pi_1 */
-        1.1 /* theta_hat0 */
+        1.1, /* theta_hat0 */
+        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     arc_reset(p, x);
 }
 
-void arc_reset(const arc_params_t *p, arc_state_t *x)
+void arc_reset(arc_params_t *p, arc_state_t *x)
 {
-    marc_real_t w0;
-    w0 = 0.0;
-    x->started = w0;
-    x->x_f = w0;
-    w0 = p->theta_hat0;
-    x->theta_hat = w0;
+    (void)arc_prepare(p);
+    x->started = 0.0;
+    x->x_f = 0.0;
+    x->theta_hat = p->theta_hat0;
 }
 
 void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y)
 {
     arc_state_t xn;
-    marc_real_t w0;
-    marc_real_t w1;
-    marc_real_t w2;
-    marc_real_t w3;
-    marc_real_t w4;
-    marc_real_t w5;
-    marc_real_t w6;
-    marc_real_t w7;
-    marc_real_t w8;
-    marc_real_t w9;
-    marc_real_t w10;
-    marc_real_t w11;
-    marc_real_t w12;
-    marc_real_t w13;
-    marc_real_t w14;
-    marc_real_t w15;
-    marc_real_t w16;
-    marc_real_t w17;
-    marc_real_t w18;
-    marc_real_t w19;
-    marc_real_t w20;
-    marc_real_t w21;
-    marc_real_t w22;
-    marc_real_t w23;
-    marc_real_t w24;
-    marc_real_t w25;
-    marc_real_t w26;
-    marc_real_t w27;
-    marc_real_t w28;
-    marc_real_t w29;
-    marc_real_t w30;
-    marc_real_t w31;
-    marc_real_t w32;
-    marc_real_t w33;
-    marc_real_t w34;
-    marc_real_t w35;
-    marc_real_t w36;
-    marc_real_t w37;
-    marc_real_t w38;
-    marc_real_t w39;
-    w0 = 0.5;
-    w1 = u->F_d;
-    w2 = fabs(w1);
-    w3 = p->F_max;
-    w2 = (w2 <= w3) ? 1.0 : 0.0;
-    w4 = (w2 == 0.0) ? 1.0 : 0.0;
-    w5 = 1.0;
-    w4 = (w4 != 0.0) ? w5 : 0.0;
-    w6 = u->F;
-    w7 = fabs(w6);
-    w7 = (w7 <= w3) ? 1.0 : 0.0;
-    w3 = (w7 == 0.0) ? 1.0 : 0.0;
-    w8 = 2.0;
-    w3 = (w3 != 0.0) ? w8 : 0.0;
-    w4 = w4 + w3;
-    w3 = u->v_rel;
-    w8 = fabs(w3);
-    w9 = p->v_max;
-    w8 = (w8 <= w9) ? 1.0 : 0.0;
-    w9 = (w8 == 0.0) ? 1.0 : 0.0;
-    w10 = 4.0;
-    w9 = (w9 != 0.0) ? w10 : 0.0;
-    w4 = w4 + w9;
-    w9 = (w0 < w4) ? 1.0 : 0.0;
-    w11 = (w9 == 0.0) ? 1.0 : 0.0;
-    w12 = p->beta;
-    w13 = p->k_as;
-    w14 = p->A_p;
-    w15 = w14 * w14;
-    w13 = w13 * w15;
-    w15 = p->V;
-    w13 = w13 / w15;
-    w16 = w13 * w3;
-    w16 = (w8 != 0.0) ? w16 : 0.0;
-    w17 = p->k_p;
-    w18 = w15 + w15;
-    w17 = w17 / w18;
-    w18 = w17 * w6;
-    w18 = (w7 != 0.0) ? w18 : 0.0;
-    w16 = w16 - w18;
-    w16 = w12 * w16;
-    w18 = p->a_f;
-    w19 = p->T;
-    w20 = w18 * w19;
-    w20 = -w20;
-    w20 = expm1(w20);
-    w2 = (w2 != 0.0) ? w1 : 0.0;
-    w1 = x->started;
-    w21 = (w0 < w1) ? 1.0 : 0.0;
-    w22 = x->x_f;
-    w23 = (w21 != 0.0) ? w22 : 0.0;
-    w21 = (w21 == 0.0) ? 1.0 : 0.0;
-    w24 = (w21 != 0.0) ? w2 : 0.0;
-    w24 = w23 + w24;
-    w25 = w2 - w24;
-    w25 = w20 * w25;
-    w25 = w25 / w19;
-    w26 = p->c1;
-    w27 = (w7 != 0.0) ? w6 : 0.0;
-    w24 = w27 - w24;
-    w28 = w26 * w24;
-    w25 = w25 + w28;
-    w28 = p->theta_1M;
-    w29 = x->theta_hat;
-    w30 = (w28 < w29) ? 1.0 : 0.0;
-    w31 = p->pi_delta;
-    w32 = w29 - w28;
-    w32 = w32 / w31;
-    w32 = tanh(w32);
-    w32 = w31 * w32;
-    w32 = w28 + w32;
-    w32 = (w30 != 0.0) ? w32 : 0.0;
-    w30 = (w30 == 0.0) ? 1.0 : 0.0;
-    w33 = p->theta_1m;
-    w34 = (w29 < w33) ? 1.0 : 0.0;
-    w0 = w0 * w33;
-    w31 = fmin(w31, w0);
-    w0 = w33 - w29;
-    w0 = w0 / w31;
-    w0 = tanh(w0);
-    w31 = w31 * w0;
-    w31 = w33 - w31;
-    w31 = (w34 != 0.0) ? w31 : 0.0;
-    w34 = (w34 == 0.0) ? 1.0 : 0.0;
-    w34 = (w34 != 0.0) ? w29 : 0.0;
-    w31 = w31 + w34;
-    w30 = (w30 != 0.0) ? w31 : 0.0;
-    w32 = w32 + w30;
-    w25 = w25 / w32;
-    w16 = w16 + w25;
-    w30 = p->K_xd;
-    w30 = w14 * w30;
-    w31 = 1.4142135623730951;
-    w31 = w31 * w15;
-    w30 = w30 / w31;
-    w30 = w12 * w30;
-    w16 = w16 / w30;
-    w31 = p->Pi_1;
-    w31 = w31 * w31;
-    w25 = w25 * w25;
-    w25 = w31 * w25;
-    w15 = p->eps11;
-    w25 = w25 / w15;
-    w34 = p->d_M;
-    w34 = w34 * w34;
-    w0 = p->eps12;
-    w34 = w34 / w0;
-    w25 = w25 + w34;
-    w10 = w10 * w33;
-    w10 = w10 * w30;
-    w25 = w25 / w10;
-    w0 = p->kappa;
-    w35 = w28 * w30;
-    w35 = w35 * w19;
-    w0 = w0 / w35;
-    w35 = w32 * w30;
-    w35 = w26 / w35;
-    w0 = w0 - w35;
-    w35 = 0.0;
-    w0 = fmax(w0, w35);
-    w25 = fmin(w25, w0);
-    w24 = w24 * w25;
-    w16 = w16 + w24;
-    w24 = p->P_s;
-    w25 = -w16;
-    w25 = (w25 < 0.0) ? -1.0 : ((w25 > 0.0) ? 1.0 : w25);
-    w25 = w25 * w6;
-    w25 = (w7 != 0.0) ? w25 : 0.0;
-    w25 = w25 / w14;
-    w25 = w24 - w25;
-    w35 = p->dp_min;
-    w25 = fmax(w25, w35);
-    w25 = sqrt(w25);
-    w16 = w16 / w25;
-    w16 = -w16;
-    w25 = p->x_sp_max;
-    w36 = -w25;
-    w16 = fmax(w16, w36);
-    w16 = fmin(w16, w25);
-    w11 = (w11 != 0.0) ? w16 : 0.0;
-    y->x_sp = w11;
-    w11 = (w9 == 0.0) ? 1.0 : 0.0;
-    w16 = w13 * w3;
-    w16 = (w8 != 0.0) ? w16 : 0.0;
-    w37 = w17 * w6;
-    w37 = (w7 != 0.0) ? w37 : 0.0;
-    w16 = w16 - w37;
-    w16 = w12 * w16;
-    w37 = (w21 != 0.0) ? w2 : 0.0;
-    w37 = w23 + w37;
-    w38 = w2 - w37;
-    w38 = w20 * w38;
-    w38 = w38 / w19;
-    w37 = w27 - w37;
-    w39 = w26 * w37;
-    w38 = w38 + w39;
-    w38 = w38 / w32;
-    w16 = w16 + w38;
-    w16 = w16 / w30;
-    w38 = w38 * w38;
-    w38 = w31 * w38;
-    w38 = w38 / w15;
-    w38 = w38 + w34;
-    w38 = w38 / w10;
-    w38 = fmin(w38, w0);
-    w37 = w37 * w38;
-    w16 = w16 + w37;
-    w37 = -w16;
-    w37 = (w37 < 0.0) ? -1.0 : ((w37 > 0.0) ? 1.0 : w37);
-    w37 = w37 * w6;
-    w37 = (w7 != 0.0) ? w37 : 0.0;
-    w37 = w37 / w14;
-    w24 = w24 - w37;
-    w24 = fmax(w24, w35);
-    w24 = sqrt(w24);
-    w16 = w16 / w24;
-    w16 = -w16;
-    w16 = fmax(w16, w36);
-    w16 = fmin(w16, w25);
-    w25 = p->K_sv;
-    w16 = w16 / w25;
-    w11 = (w11 != 0.0) ? w16 : 0.0;
-    y->i_sv = w11;
-    w13 = w13 * w3;
-    w8 = (w8 != 0.0) ? w13 : 0.0;
-    w17 = w17 * w6;
-    w7 = (w7 != 0.0) ? w17 : 0.0;
-    w8 = w8 - w7;
-    w12 = w12 * w8;
-    w8 = (w21 != 0.0) ? w2 : 0.0;
-    w8 = w23 + w8;
-    w7 = w2 - w8;
-    w7 = w20 * w7;
-    w7 = w7 / w19;
-    w8 = w27 - w8;
-    w17 = w26 * w8;
-    w7 = w7 + w17;
-    w7 = w7 / w32;
-    w12 = w12 + w7;
-    w12 = w12 / w30;
-    w7 = w7 * w7;
-    w31 = w31 * w7;
-    w31 = w31 / w15;
-    w31 = w31 + w34;
-    w31 = w31 / w10;
-    w31 = fmin(w31, w0);
-    w8 = w8 * w31;
-    w12 = w12 + w8;
-    w12 = -w12;
-    y->u = w12;
-    w12 = (w21 != 0.0) ? w2 : 0.0;
-    w12 = w23 + w12;
-    y->F_df = w12;
-    w12 = (w21 != 0.0) ? w2 : 0.0;
-    w12 = w23 + w12;
-    w12 = w2 - w12;
-    w12 = w20 * w12;
-    w12 = w12 / w19;
-    w12 = -w12;
-    y->dF_df = w12;
-    w12 = (w21 != 0.0) ? w2 : 0.0;
-    w12 = w23 + w12;
-    w12 = w27 - w12;
-    y->z1 = w12;
-    y->theta_hat = w29;
-    y->theta_hat_pi = w32;
-    y->fault = w4;
-    w1 = (w9 != 0.0) ? w1 : 0.0;
-    w4 = (w9 == 0.0) ? 1.0 : 0.0;
-    w4 = (w4 != 0.0) ? w5 : 0.0;
-    w1 = w1 + w4;
-    xn.started = w1;
-    w22 = (w9 != 0.0) ? w22 : 0.0;
-    w1 = (w9 == 0.0) ? 1.0 : 0.0;
-    w4 = (w21 != 0.0) ? w2 : 0.0;
-    w4 = w23 + w4;
-    w18 = w18 * w19;
-    w18 = -w18;
-    w18 = expm1(w18);
-    w5 = w2 - w4;
-    w18 = w18 * w5;
-    w4 = w4 - w18;
-    w1 = (w1 != 0.0) ? w4 : 0.0;
-    w22 = w22 + w1;
-    xn.x_f = w22;
-    w22 = (w9 != 0.0) ? w29 : 0.0;
-    w9 = (w9 == 0.0) ? 1.0 : 0.0;
-    w1 = p->adapt;
-    w1 = w1 * w19;
-    w4 = p->gamma_1;
-    w1 = w1 * w4;
-    w21 = (w21 != 0.0) ? w2 : 0.0;
-    w23 = w23 + w21;
-    w27 = w27 - w23;
-    w1 = w1 * w27;
-    w2 = w2 - w23;
-    w20 = w20 * w2;
-    w20 = w20 / w19;
-    w26 = w26 * w27;
-    w20 = w20 + w26;
-    w20 = w20 / w32;
-    w1 = w1 * w20;
-    w29 = w29 - w1;
-    w29 = fmax(w29, w33);
-    w29 = fmin(w29, w28);
-    w9 = (w9 != 0.0) ? w29 : 0.0;
-    w22 = w22 + w9;
-    xn.theta_hat = w22;
-    *x = xn;
+    const marc_real_t w2 = fabs(u->F_d);
+    const marc_real_t w4 = (w2 <= p->F_max) ? 1.0 : 0.0;
+    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
+    const marc_real_t w9 = fabs(u->F);
+    const marc_real_t w10 = (w9 <= p->F_max) ? 1.0 : 0.0;
+    const marc_real_t w11 = (w10 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w13 = (w11 != 0.0) ? 2.0 : 0.0;
+    const marc_real_t w14 = w7 + w13;
+    const marc_real_t w16 = fabs(u->v_rel);
+    const marc_real_t w18 = (w16 <= p->v_max) ? 1.0 : 0.0;
+    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
+    const marc_real_t w22 = w14 + w21;
+    const marc_real_t w23 = (0.5 < w22) ? 1.0 : 0.0;
+    const marc_real_t w24 = (w23 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w32 = p->d.d0 * u->v_rel;
+    const marc_real_t w33 = (w18 != 0.0) ? w32 : 0.0;
+    const marc_real_t w37 = p->d.d1 * u->F;
+    const marc_real_t w38 = (w10 != 0.0) ? w37 : 0.0;
+    const marc_real_t w39 = w33 - w38;
+    const marc_real_t w40 = p->beta * w39;
+    const marc_real_t w46 = (w4 != 0.0) ? u->F_d : 0.0;
+    const marc_real_t w48 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w53s = (w48 != 0.0) ? x->x_f : w46;
+    const marc_real_t w53 = w53s + 0.0;
+    const marc_real_t w54 = w46 - w53;
+    const marc_real_t w55 = p->d.d2 * w54;
+    const marc_real_t w56 = w55 / p->T;
+    const marc_real_t w58 = (w10 != 0.0) ? u->F : 0.0;
+    const marc_real_t w59 = w58 - w53;
+    const marc_real_t w60 = p->c1 * w59;
+    const marc_real_t w61 = w56 + w60;
+    const marc_real_t w64 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
+    marc_real_t w87;
+    if (w64 != 0.0) {
+        const marc_real_t w66 = x->theta_hat - p->theta_1M;
+        const marc_real_t w67 = w66 / p->pi_delta;
+        const marc_real_t w68 = tanh(w67);
+        const marc_real_t w69 = p->pi_delta * w68;
+        const marc_real_t w70 = p->theta_1M + w69;
+        w87 = w70 + 0.0;
+    } else {
+        const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w85;
+        if (w74 != 0.0) {
+            const marc_real_t w77 = p->theta_1m - x->theta_hat;
+            const marc_real_t w78 = w77 / p->d.d3;
+            const marc_real_t w79 = tanh(w78);
+            const marc_real_t w80 = p->d.d3 * w79;
+            const marc_real_t w81 = p->theta_1m - w80;
+            w85 = w81 + 0.0;
+        } else {
+            w85 = x->theta_hat + 0.0;
+        }
+        w87 = w85 + 0.0;
+    }
+    const marc_real_t w88 = w61 / w87;
+    const marc_real_t w89 = w40 + w88;
+    const marc_real_t w96 = w89 / p->d.d4;
+    const marc_real_t w99 = w88 * w88;
+    const marc_real_t w100 = p->d.d5 * w99;
+    const marc_real_t w102 = w100 / p->eps11;
+    const marc_real_t w107 = w102 + p->d.d6;
+    const marc_real_t w110 = w107 / p->d.d7;
+    const marc_real_t w115 = w87 * p->d.d4;
+    const marc_real_t w116 = p->c1 / w115;
+    const marc_real_t w117 = p->d.d8 - w116;
+    const marc_real_t w119 = ((w117 >= 0.0) || (isnan(0.0) != 0)) ? w117 : 0.0;
+    const marc_real_t w120 = ((w110 <= w119) || (isnan(w119) != 0)) ? w110 : w119;
+    const marc_real_t w121 = w59 * w120;
+    const marc_real_t w122 = w96 + w121;
+    const marc_real_t w124 = -w122;
+    const marc_real_t w125 = (w124 < 0.0) ? -1.0 : ((w124 > 0.0) ? 1.0 : w124);
+    const marc_real_t w126 = w125 * u->F;
+    const marc_real_t w127 = (w10 != 0.0) ? w126 : 0.0;
+    const marc_real_t w128 = w127 / p->A_p;
+    const marc_real_t w129 = p->P_s - w128;
+    const marc_real_t w131 = ((w129 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w129 : p->dp_min;
+    const marc_real_t w132 = sqrt(w131);
+    const marc_real_t w133 = w122 / w132;
+    const marc_real_t w134 = -w133;
+    const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
+    const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
+    const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
+    marc_real_t w142;
+    if (w24 != 0.0) {
+        const marc_real_t w141 = w138 / p->K_sv;
+        w142 = w141;
+    } else {
+        w142 = 0.0;
+    }
+    const marc_real_t w143 = -w56;
+    const marc_real_t w146s = (w23 != 0.0) ? x->started : 1.0;
+    const marc_real_t w146 = w146s + 0.0;
+    const marc_real_t w148 = w53 - w55;
+    const marc_real_t w150s = (w23 != 0.0) ? x->x_f : w148;
+    const marc_real_t w150 = w150s + 0.0;
+    const marc_real_t w156 = p->d.d10 * w59;
+    const marc_real_t w157 = w156 * w88;
+    const marc_real_t w158 = x->theta_hat - w157;
+    const marc_real_t w159 = ((w158 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w158 : p->theta_1m;
+    const marc_real_t w160 = ((w159 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w159 : p->theta_1M;
+    const marc_real_t w162s = (w23 != 0.0) ? x->theta_hat : w160;
+    const marc_real_t w162 = w162s + 0.0;
+    y->x_sp = w139;
+    y->i_sv = w142;
+    y->u = w124;
+    y->F_df = w53;
+    y->dF_df = w143;
+    y->z1 = w59;
+    y->theta_hat = x->theta_hat;
+    y->theta_hat_pi = w87;
+    y->fault = w22;
+    xn.started = w146;
+    xn.x_f = w150;
+    xn.theta_hat = w162;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 8.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y, size_t count)

@@ -4,6 +4,62 @@
 #include <math.h>
 #include "lq_pd.h"
 
+unsigned int lq_pd_check_params(const lq_pd_params_t *p)
+{
+    unsigned int bad = 0U;
+    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
+    z = z + (p->F_max * 0.0);
+    z = z + (p->v_max * 0.0);
+    z = z + (p->x_max * 0.0);
+    z = z + (p->a_max * 0.0);
+    z = z + (p->K1 * 0.0);
+    z = z + (p->K2 * 0.0);
+    z = z + (p->K3 * 0.0);
+    z = z + (p->K4 * 0.0);
+    z = z + (p->kp * 0.0);
+    z = z + (p->kd * 0.0);
+    z = z + (p->tau_d * 0.0);
+    z = z + (p->x_sp_max * 0.0);
+    z = z + (p->K_sv * 0.0);
+    z = z + (p->T * 0.0);
+    if (!(z == 0.0)) {
+        bad |= 1U;
+    }
+    if (!(p->T > 0.0)) {
+        bad |= 2U;
+    }
+    if (!(p->x_sp_max > 0.0)) {
+        bad |= 4U;
+    }
+    if (!(p->K_sv != 0.0)) {
+        bad |= 8U;
+    }
+    if (!(p->F_max > 0.0)) {
+        bad |= 16U;
+    }
+    if (!(p->v_max > 0.0)) {
+        bad |= 32U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 64U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 128U;
+    }
+    return bad;
+}
+
+unsigned int lq_pd_prepare(lq_pd_params_t *p)
+{
+    const unsigned int bad = lq_pd_check_params(p);
+    const marc_real_t w101 = p->tau_d + p->T;
+    const marc_real_t w108 = -p->x_sp_max;
+    p->d.d0 = w101;
+    p->d.d1 = w108;
+    p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
+    return bad;
+}
+
 void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x)
 {
     /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
@@ -21,291 +77,129 @@ void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x)
         0.0, /* tau_d */
         0.001, /* x_sp_max */
         0.0157, /* K_sv */
-        0.0002 /* T */
+        0.0002, /* T */
+        { 0.0, 0.0, 0U } /* d: filled by prepare */
     };
     *p = configured;
     lq_pd_reset(p, x);
 }
 
-void lq_pd_reset(const lq_pd_params_t *p, lq_pd_state_t *x)
+void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x)
 {
+    (void)lq_pd_prepare(p);
     (void)p;
-    marc_real_t w0;
-    w0 = 0.0;
-    x->started = w0;
-    x->e_prev = w0;
-    x->D = w0;
+    x->started = 0.0;
+    x->e_prev = 0.0;
+    x->D = 0.0;
 }
 
 void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y)
 {
     lq_pd_state_t xn;
-    marc_real_t w0;
-    marc_real_t w1;
-    marc_real_t w2;
-    marc_real_t w3;
-    marc_real_t w4;
-    marc_real_t w5;
-    marc_real_t w6;
-    marc_real_t w7;
-    marc_real_t w8;
-    marc_real_t w9;
-    marc_real_t w10;
-    marc_real_t w11;
-    marc_real_t w12;
-    marc_real_t w13;
-    marc_real_t w14;
-    marc_real_t w15;
-    marc_real_t w16;
-    marc_real_t w17;
-    marc_real_t w18;
-    marc_real_t w19;
-    marc_real_t w20;
-    marc_real_t w21;
-    marc_real_t w22;
-    marc_real_t w23;
-    marc_real_t w24;
-    marc_real_t w25;
-    marc_real_t w26;
-    marc_real_t w27;
-    marc_real_t w28;
-    marc_real_t w29;
-    marc_real_t w30;
-    w0 = 0.5;
-    w1 = u->stroke;
-    w1 = fabs(w1);
-    w2 = p->x_max;
-    w1 = (w1 <= w2) ? 1.0 : 0.0;
-    w1 = (w1 == 0.0) ? 1.0 : 0.0;
-    w3 = 1.0;
-    w1 = (w1 != 0.0) ? w3 : 0.0;
-    w4 = u->acc_w;
-    w4 = fabs(w4);
-    w5 = p->a_max;
-    w4 = (w4 <= w5) ? 1.0 : 0.0;
-    w4 = (w4 == 0.0) ? 1.0 : 0.0;
-    w6 = 2.0;
-    w4 = (w4 != 0.0) ? w6 : 0.0;
-    w1 = w1 + w4;
-    w4 = u->acc_c;
-    w4 = fabs(w4);
-    w4 = (w4 <= w5) ? 1.0 : 0.0;
-    w4 = (w4 == 0.0) ? 1.0 : 0.0;
-    w5 = 4.0;
-    w4 = (w4 != 0.0) ? w5 : 0.0;
-    w1 = w1 + w4;
-    w4 = u->F;
-    w5 = fabs(w4);
-    w6 = p->F_max;
-    w5 = (w5 <= w6) ? 1.0 : 0.0;
-    w6 = (w5 == 0.0) ? 1.0 : 0.0;
-    w7 = 8.0;
-    w6 = (w6 != 0.0) ? w7 : 0.0;
-    w1 = w1 + w6;
-    w6 = u->v_rel;
-    w6 = fabs(w6);
-    w7 = p->v_max;
-    w6 = (w6 <= w7) ? 1.0 : 0.0;
-    w6 = (w6 == 0.0) ? 1.0 : 0.0;
-    w8 = 16.0;
-    w6 = (w6 != 0.0) ? w8 : 0.0;
-    w1 = w1 + w6;
-    w6 = u->X1;
-    w8 = fabs(w6);
-    w8 = (w8 <= w2) ? 1.0 : 0.0;
-    w9 = (w8 == 0.0) ? 1.0 : 0.0;
-    w10 = 32.0;
-    w9 = (w9 != 0.0) ? w10 : 0.0;
-    w1 = w1 + w9;
-    w9 = u->X2;
-    w10 = fabs(w9);
-    w10 = (w10 <= w7) ? 1.0 : 0.0;
-    w11 = (w10 == 0.0) ? 1.0 : 0.0;
-    w12 = 64.0;
-    w11 = (w11 != 0.0) ? w12 : 0.0;
-    w1 = w1 + w11;
-    w11 = u->X3;
-    w12 = fabs(w11);
-    w12 = (w12 <= w2) ? 1.0 : 0.0;
-    w2 = (w12 == 0.0) ? 1.0 : 0.0;
-    w13 = 128.0;
-    w2 = (w2 != 0.0) ? w13 : 0.0;
-    w1 = w1 + w2;
-    w2 = u->X4;
-    w13 = fabs(w2);
-    w13 = (w13 <= w7) ? 1.0 : 0.0;
-    w7 = (w13 == 0.0) ? 1.0 : 0.0;
-    w14 = 256.0;
-    w7 = (w7 != 0.0) ? w14 : 0.0;
-    w1 = w1 + w7;
-    w7 = (w0 < w1) ? 1.0 : 0.0;
-    w14 = (w7 == 0.0) ? 1.0 : 0.0;
-    w15 = p->kd;
-    w16 = p->tau_d;
-    w17 = x->D;
-    w18 = w16 * w17;
-    w19 = p->K1;
-    w20 = w19 * w6;
-    w20 = (w8 != 0.0) ? w20 : 0.0;
-    w21 = p->K2;
-    w22 = w21 * w9;
-    w22 = (w10 != 0.0) ? w22 : 0.0;
-    w20 = w20 + w22;
-    w22 = p->K3;
-    w23 = w22 * w11;
-    w23 = (w12 != 0.0) ? w23 : 0.0;
-    w20 = w20 + w23;
-    w23 = p->K4;
-    w24 = w23 * w2;
-    w24 = (w13 != 0.0) ? w24 : 0.0;
-    w20 = w20 + w24;
-    w5 = (w5 != 0.0) ? w4 : 0.0;
-    w20 = w20 + w5;
-    w4 = w18 - w20;
-    w24 = x->started;
-    w0 = (w0 < w24) ? 1.0 : 0.0;
-    w25 = x->e_prev;
-    w26 = (w0 != 0.0) ? w25 : 0.0;
-    w0 = (w0 == 0.0) ? 1.0 : 0.0;
-    w27 = -w20;
-    w27 = (w0 != 0.0) ? w27 : 0.0;
-    w27 = w26 + w27;
-    w4 = w4 - w27;
-    w27 = p->T;
-    w16 = w16 + w27;
-    w4 = w4 / w16;
-    w4 = w15 * w4;
-    w27 = p->kp;
-    w20 = w27 * w20;
-    w4 = w4 - w20;
-    w20 = p->x_sp_max;
-    w28 = -w20;
-    w4 = fmax(w4, w28);
-    w4 = fmin(w4, w20);
-    w14 = (w14 != 0.0) ? w4 : 0.0;
-    y->x_sp = w14;
-    w14 = (w7 == 0.0) ? 1.0 : 0.0;
-    w4 = w19 * w6;
-    w4 = (w8 != 0.0) ? w4 : 0.0;
-    w29 = w21 * w9;
-    w29 = (w10 != 0.0) ? w29 : 0.0;
-    w4 = w4 + w29;
-    w29 = w22 * w11;
-    w29 = (w12 != 0.0) ? w29 : 0.0;
-    w4 = w4 + w29;
-    w29 = w23 * w2;
-    w29 = (w13 != 0.0) ? w29 : 0.0;
-    w4 = w4 + w29;
-    w4 = w4 + w5;
-    w29 = w18 - w4;
-    w30 = -w4;
-    w30 = (w0 != 0.0) ? w30 : 0.0;
-    w30 = w26 + w30;
-    w29 = w29 - w30;
-    w29 = w29 / w16;
-    w15 = w15 * w29;
-    w27 = w27 * w4;
-    w15 = w15 - w27;
-    w15 = fmax(w15, w28);
-    w15 = fmin(w15, w20);
-    w20 = p->K_sv;
-    w15 = w15 / w20;
-    w14 = (w14 != 0.0) ? w15 : 0.0;
-    y->i_sv = w14;
-    w14 = w19 * w6;
-    w14 = (w8 != 0.0) ? w14 : 0.0;
-    w15 = w21 * w9;
-    w15 = (w10 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w15 = w22 * w11;
-    w15 = (w12 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w15 = w23 * w2;
-    w15 = (w13 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w14 = w14 + w5;
-    w14 = -w14;
-    y->e = w14;
-    w14 = w19 * w6;
-    w14 = (w8 != 0.0) ? w14 : 0.0;
-    w15 = w21 * w9;
-    w15 = (w10 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w15 = w22 * w11;
-    w15 = (w12 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w15 = w23 * w2;
-    w15 = (w13 != 0.0) ? w15 : 0.0;
-    w14 = w14 + w15;
-    w14 = w14 + w5;
-    w15 = w18 - w14;
-    w14 = -w14;
-    w14 = (w0 != 0.0) ? w14 : 0.0;
-    w14 = w26 + w14;
-    w15 = w15 - w14;
-    w15 = w15 / w16;
-    y->de = w15;
-    w15 = w19 * w6;
-    w15 = (w8 != 0.0) ? w15 : 0.0;
-    w14 = w21 * w9;
-    w14 = (w10 != 0.0) ? w14 : 0.0;
-    w15 = w15 + w14;
-    w14 = w22 * w11;
-    w14 = (w12 != 0.0) ? w14 : 0.0;
-    w15 = w15 + w14;
-    w14 = w23 * w2;
-    w14 = (w13 != 0.0) ? w14 : 0.0;
-    w15 = w15 + w14;
-    w15 = -w15;
-    y->F_d = w15;
-    y->fault = w1;
-    w24 = (w7 != 0.0) ? w24 : 0.0;
-    w1 = (w7 == 0.0) ? 1.0 : 0.0;
-    w1 = (w1 != 0.0) ? w3 : 0.0;
-    w24 = w24 + w1;
-    xn.started = w24;
-    w25 = (w7 != 0.0) ? w25 : 0.0;
-    w24 = (w7 == 0.0) ? 1.0 : 0.0;
-    w1 = w19 * w6;
-    w1 = (w8 != 0.0) ? w1 : 0.0;
-    w3 = w21 * w9;
-    w3 = (w10 != 0.0) ? w3 : 0.0;
-    w1 = w1 + w3;
-    w3 = w22 * w11;
-    w3 = (w12 != 0.0) ? w3 : 0.0;
-    w1 = w1 + w3;
-    w3 = w23 * w2;
-    w3 = (w13 != 0.0) ? w3 : 0.0;
-    w1 = w1 + w3;
-    w1 = w1 + w5;
-    w1 = -w1;
-    w24 = (w24 != 0.0) ? w1 : 0.0;
-    w25 = w25 + w24;
-    xn.e_prev = w25;
-    w17 = (w7 != 0.0) ? w17 : 0.0;
-    w7 = (w7 == 0.0) ? 1.0 : 0.0;
-    w19 = w19 * w6;
-    w8 = (w8 != 0.0) ? w19 : 0.0;
-    w21 = w21 * w9;
-    w10 = (w10 != 0.0) ? w21 : 0.0;
-    w8 = w8 + w10;
-    w22 = w22 * w11;
-    w12 = (w12 != 0.0) ? w22 : 0.0;
-    w8 = w8 + w12;
-    w23 = w23 * w2;
-    w13 = (w13 != 0.0) ? w23 : 0.0;
-    w8 = w8 + w13;
-    w8 = w8 + w5;
-    w18 = w18 - w8;
-    w8 = -w8;
-    w0 = (w0 != 0.0) ? w8 : 0.0;
-    w26 = w26 + w0;
-    w18 = w18 - w26;
-    w18 = w18 / w16;
-    w7 = (w7 != 0.0) ? w18 : 0.0;
-    w17 = w17 + w7;
-    xn.D = w17;
-    *x = xn;
+    const marc_real_t w2 = fabs(u->stroke);
+    const marc_real_t w4 = (w2 <= p->x_max) ? 1.0 : 0.0;
+    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
+    const marc_real_t w9 = fabs(u->acc_w);
+    const marc_real_t w11 = (w9 <= p->a_max) ? 1.0 : 0.0;
+    const marc_real_t w12 = (w11 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w14 = (w12 != 0.0) ? 2.0 : 0.0;
+    const marc_real_t w15 = w7 + w14;
+    const marc_real_t w17 = fabs(u->acc_c);
+    const marc_real_t w18 = (w17 <= p->a_max) ? 1.0 : 0.0;
+    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
+    const marc_real_t w22 = w15 + w21;
+    const marc_real_t w24 = fabs(u->F);
+    const marc_real_t w26 = (w24 <= p->F_max) ? 1.0 : 0.0;
+    const marc_real_t w27 = (w26 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w29 = (w27 != 0.0) ? 8.0 : 0.0;
+    const marc_real_t w30 = w22 + w29;
+    const marc_real_t w32 = fabs(u->v_rel);
+    const marc_real_t w34 = (w32 <= p->v_max) ? 1.0 : 0.0;
+    const marc_real_t w35 = (w34 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w37 = (w35 != 0.0) ? 16.0 : 0.0;
+    const marc_real_t w38 = w30 + w37;
+    const marc_real_t w40 = fabs(u->X1);
+    const marc_real_t w41 = (w40 <= p->x_max) ? 1.0 : 0.0;
+    const marc_real_t w42 = (w41 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w44 = (w42 != 0.0) ? 32.0 : 0.0;
+    const marc_real_t w45 = w38 + w44;
+    const marc_real_t w47 = fabs(u->X2);
+    const marc_real_t w48 = (w47 <= p->v_max) ? 1.0 : 0.0;
+    const marc_real_t w49 = (w48 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w51 = (w49 != 0.0) ? 64.0 : 0.0;
+    const marc_real_t w52 = w45 + w51;
+    const marc_real_t w54 = fabs(u->X3);
+    const marc_real_t w55 = (w54 <= p->x_max) ? 1.0 : 0.0;
+    const marc_real_t w56 = (w55 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w58 = (w56 != 0.0) ? 128.0 : 0.0;
+    const marc_real_t w59 = w52 + w58;
+    const marc_real_t w61 = fabs(u->X4);
+    const marc_real_t w62 = (w61 <= p->v_max) ? 1.0 : 0.0;
+    const marc_real_t w63 = (w62 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w65 = (w63 != 0.0) ? 256.0 : 0.0;
+    const marc_real_t w66 = w59 + w65;
+    const marc_real_t w67 = (0.5 < w66) ? 1.0 : 0.0;
+    const marc_real_t w68 = (w67 == 0.0) ? 1.0 : 0.0;
+    const marc_real_t w72 = p->tau_d * x->D;
+    const marc_real_t w74 = p->K1 * u->X1;
+    const marc_real_t w75 = (w41 != 0.0) ? w74 : 0.0;
+    const marc_real_t w77 = p->K2 * u->X2;
+    const marc_real_t w78 = (w48 != 0.0) ? w77 : 0.0;
+    const marc_real_t w79 = w75 + w78;
+    const marc_real_t w81 = p->K3 * u->X3;
+    const marc_real_t w82 = (w55 != 0.0) ? w81 : 0.0;
+    const marc_real_t w83 = w79 + w82;
+    const marc_real_t w85 = p->K4 * u->X4;
+    const marc_real_t w86 = (w62 != 0.0) ? w85 : 0.0;
+    const marc_real_t w87 = w83 + w86;
+    const marc_real_t w88 = (w26 != 0.0) ? u->F : 0.0;
+    const marc_real_t w89 = w87 + w88;
+    const marc_real_t w90 = w72 - w89;
+    const marc_real_t w92 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w96 = -w89;
+    const marc_real_t w98s = (w92 != 0.0) ? x->e_prev : w96;
+    const marc_real_t w98 = w98s + 0.0;
+    const marc_real_t w99 = w90 - w98;
+    const marc_real_t w102 = w99 / p->d.d0;
+    const marc_real_t w103 = p->kd * w102;
+    const marc_real_t w105 = p->kp * w89;
+    const marc_real_t w106 = w103 - w105;
+    const marc_real_t w109 = ((w106 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w106 : p->d.d1;
+    const marc_real_t w110 = ((w109 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w109 : p->x_sp_max;
+    const marc_real_t w111 = (w68 != 0.0) ? w110 : 0.0;
+    marc_real_t w114;
+    if (w68 != 0.0) {
+        const marc_real_t w113 = w110 / p->K_sv;
+        w114 = w113;
+    } else {
+        w114 = 0.0;
+    }
+    const marc_real_t w115 = -w87;
+    const marc_real_t w118s = (w67 != 0.0) ? x->started : 1.0;
+    const marc_real_t w118 = w118s + 0.0;
+    const marc_real_t w121s = (w67 != 0.0) ? x->e_prev : w96;
+    const marc_real_t w121 = w121s + 0.0;
+    const marc_real_t w124s = (w67 != 0.0) ? x->D : w102;
+    const marc_real_t w124 = w124s + 0.0;
+    y->x_sp = w111;
+    y->i_sv = w114;
+    y->e = w96;
+    y->de = w102;
+    y->F_d = w115;
+    y->fault = w66;
+    xn.started = w118;
+    xn.e_prev = w121;
+    xn.D = w124;
+    if (p->d.sealed != 0x4D415243U) {
+        /* parameters out of range or not prepared: the fault values, state held */
+        y->x_sp = 0.0;
+        y->i_sv = 0.0;
+        y->fault = y->fault + 512.0;
+    } else {
+        *x = xn;
+    }
 }
 
 void lq_pd_run(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y, size_t count)

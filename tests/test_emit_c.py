@@ -18,14 +18,19 @@ def _ops():
              ca.log1p(ca.fabs(y)), ca.fmin(x, y), ca.fmax(x, y), ca.atan2(x, y), ca.power(ca.fabs(x), y),
              ca.fabs(x) ** 2.5, ca.fmod(x, y), ca.hypot(x, y), ca.copysign(x, y), x < y, x <= y,
              x == y, x != y, ca.logic_not(x > 0), ca.logic_and(x > 0, y > 0), ca.logic_or(x > 0, y > 0),
-             ca.if_else(x > y, x * 3, y - 1), ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
+             ca.if_else(x > y, x * 3, y - 1),
+             # selects whose halves hold library calls: printed as if/else blocks
+             ca.if_else(x > y, ca.tanh(x) / y, ca.sqrt(ca.fabs(y))),
+             ca.if_else(x > 0, ca.if_else(y > 0, ca.exp(x) * y, ca.log1p(ca.fabs(y))), ca.sin(y)),
+             ca.if_else(x > 0, ca.exp(y), 0.0), ca.if_else(x > 0, 1.0, ca.cos(y) - x),
+             ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
     return ca.Function("ops", [x, y], exprs), len(exprs)
 
 
 @pytest.fixture(scope="module")
 def compiled(tmp_path_factory):
     f, n = _ops()
-    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)])
+    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)], real="double")
     body = "\n    ".join(emit_c.declarations(e.n_work, real="double") + e.lines)
     src = ("#include <math.h>\n"
            f"void ops(const double *in, double *out)\n{{\n    {body}\n}}\n")
@@ -43,6 +48,10 @@ def test_every_operation_evaluates_as_casadi_does(compiled):
     f, n, lib = compiled
     rng = np.random.default_rng(5)
     points = [(0.3, -1.7), (-2.5, 0.4), (1.0, 1.0), (0.0, 2.0), (-0.0, -3.0)]
+    # signed zeros, NaN and infinities: fmin/fmax's NaN rule, the sign of a zero that
+    # an if_else passes on, the tie of two zeros
+    special = [0.0, -0.0, float("nan"), float("inf"), -float("inf"), 1.5, -1.5]
+    points += [(a, b) for a in special for b in special]
     points += [tuple(v) for v in rng.normal(0, 2, (200, 2))]
     for x, y in points:
         ref = np.array([float(v) for v in f(x, y)])
@@ -50,7 +59,8 @@ def test_every_operation_evaluates_as_casadi_does(compiled):
         out = (ctypes.c_double * n)()
         lib.ops(inp, out)
         got = np.array(out[:])
-        same = (got == ref) | (np.isnan(got) & np.isnan(ref))
+        # bit for bit (so +0 and -0 differ); any NaN matches any NaN
+        same = (got.view(np.int64) == ref.view(np.int64)) | (np.isnan(got) & np.isnan(ref))
         assert same.all(), [(i, got[i], ref[i]) for i in np.flatnonzero(~same)]
 
 
