@@ -69,6 +69,12 @@ def _import(name: str, path: Path):
     return module
 
 
+def import_module(name: str, path: Path):
+    """Import a cached extension by its digest name and path (no model, no compiler):
+    what a study's workers do with the extension the client built."""
+    return _import(name, Path(path))
+
+
 def build(files: dict[str, str], decls: str, *, cflags: tuple[str, ...] = CFLAGS,
           verbose: bool = False) -> tuple[str, Path]:
     """Compile the files into a cached extension; returns (module name, path)."""

@@ -113,6 +113,11 @@ def cmd_experiments(args) -> int:
     return 0
 
 
+def cmd_study(args) -> int:
+    from .study import command   # Dask, pyarrow and tqdm only when asked for
+    return command.main(args)
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -158,6 +163,19 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--quick", action="store_true", help="fewer frequencies and short runs (< 30 s)")
     x.add_argument("--readme", metavar="FILE", help="also replace the marked experiments section of FILE")
     x.set_defaults(func=cmd_experiments)
+    st = sub.add_parser("study", help="many closed-loop cases (Monte Carlo, grids) on Dask; "
+                                      "`study replay --case I` reruns one")
+    st.add_argument("action", nargs="?", choices=("run", "replay"), default="run")
+    st.add_argument("--config", metavar="FILE", help="study file (default: the packaged rig-robustness study)")
+    st.add_argument("--n", type=int, metavar="N", help="number of cases (default: the study's n)")
+    st.add_argument("--scheduler", default="serial", metavar="S",
+                    help="serial, processes:K, local:K (Dask LocalCluster) or tcp://HOST:PORT")
+    st.add_argument("--out", default="study-results", metavar="DIR",
+                    help="Parquet dataset, summary and plots (default: study-results)")
+    st.add_argument("--resume", action="store_true", help="skip the cases already written in --out")
+    st.add_argument("--no-plots", action="store_true", help="summary only, no figures")
+    st.add_argument("--case", type=int, metavar="I", help="replay: the case to rerun")
+    st.set_defaults(func=cmd_study)
     return ap
 
 

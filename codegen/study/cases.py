@@ -1,0 +1,244 @@
+"""Case i of a study: its sampled values, and the block parameters they make.
+
+values(study, i) is a pure function of (study, i): numpy's SeedSequence(seed,
+spawn_key=(i,)) gives the case three independent streams (parameters, road,
+noise), so a case does not depend on how many cases, workers or batches there are.
+
+Parameters: a varied key is probed once (Effects.probe) by building the rig and
+controller blocks with it changed.  If only the parameter of the same name moves,
+to the key's value, the key is *direct*: a case sets that parameter.  If others
+move too (T and the LQG's sampled observer, the masses and a computed Kalman
+gain, theta bounds and Pi_1), the key is *derived*: a case rebuilds the block's
+parameters from the case's configuration with the code that generates them
+(codegen.systems, codegen.mainloop), so they never go stale.  A key that changes
+the generated C itself (rig.substeps) is refused: that needs another extension.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import config, sample_check, systems
+from ..config import ConfigError
+from .spec import Study
+
+STREAMS = ("params", "road", "noise")
+
+
+def streams(study: Study, i: int) -> dict[str, np.random.SeedSequence]:
+    ss = np.random.SeedSequence(study.seed, spawn_key=(i,))
+    return dict(zip(STREAMS, ss.spawn(len(STREAMS))))
+
+
+def values(study: Study, i: int) -> dict[str, float]:
+    """The sampled parameters of case i, {"section.key": value}, grid axes first."""
+    out: dict[str, float] = {}
+    if study.grid:
+        point = i // study.replicates
+        for axis in reversed(study.grid):        # last axis varies fastest
+            point, j = divmod(point, len(axis.values))
+            out[axis.key] = axis.values[j]
+        out = {a.key: out[a.key] for a in study.grid}
+    rng = np.random.default_rng(streams(study, i)["params"])
+    for v in study.vary:                         # one draw each, in file order
+        u = rng.random() if v.dist != "normal" else rng.standard_normal()
+        if v.dist == "uniform":
+            x = v.a + (v.b - v.a) * u
+        elif v.dist == "loguniform":
+            x = math.exp(math.log(v.a) + (math.log(v.b) - math.log(v.a)) * u)
+        elif v.dist == "normal":
+            x = v.a + v.b * u
+        else:
+            x = base_value(study.base, v.key) * (v.a + (v.b - v.a) * u)
+        if v.clip:
+            x = min(max(x, v.clip[0]), v.clip[1])
+        out[v.key] = float(x)
+    return out
+
+
+def base_value(cfg: config.Config, key: str) -> float:
+    return cfg.get(key)
+
+
+def with_values(cfg: config.Config, vals: dict[str, float]) -> config.Config:
+    """cfg with the given keys set, checked by the configuration's rules."""
+    over: dict[str, dict] = {}
+    for k, v in vals.items():
+        s, n = k.split(".")
+        d = cfg.values[s][n]
+        over.setdefault(s, {})[n] = int(round(v)) if isinstance(d, int) and not isinstance(d, bool) else v
+    merged = config.merge(cfg.values, over)
+    config._check_rules(merged)
+    return config.Config(values=merged, units=cfg.units, source=cfg.source)
+
+
+def controller_block(cfg: config.Config, name: str):
+    return systems.full_system_block(cfg, name)
+
+
+def _signature(block) -> tuple:
+    """What the generated C of a block depends on besides parameter values."""
+    return (tuple(block.names(g) for g in ("params", "state", "inputs", "outputs")),
+            block.step.serialize(), block.reset.serialize())
+
+
+@dataclass(frozen=True)
+class Effect:
+    """How one varied key reaches one block: ("direct", (param, ...)), ("derived",) or None."""
+    kind: str
+    names: tuple[str, ...] = ()
+
+
+def _effect(base: dict[str, float], probes: list[tuple[float, dict[str, float]]], key: str) -> Effect | None:
+    name = key.split(".")[1]
+    changed = set()
+    direct = True
+    for v, p in probes:
+        moved = {k for k in p if p[k] != base[k]}
+        changed |= moved
+        if moved and (moved != {name} or p[name] != float(v)):
+            direct = False
+    if not changed:
+        return None
+    return Effect("direct", (name,)) if direct else Effect("derived")
+
+
+def _probe_values(study: Study, key: str) -> list[float]:
+    x = next(x for x in study.grid + study.vary if x.key == key)
+    base = base_value(study.base, key)
+    if hasattr(x, "values"):
+        cands = list(x.values)
+    elif x.dist == "relative":
+        cands = [base * x.a, base * x.b, base * 0.5 * (x.a + x.b)]
+    elif x.dist == "normal":
+        cands = [x.a - x.b, x.a + x.b, x.a]
+        if x.clip:
+            cands = [min(max(c, x.clip[0]), x.clip[1]) for c in cands]
+    else:
+        cands = [x.a, x.b, 0.5 * (x.a + x.b)]
+    out = []
+    for c in cands:
+        if c != base and c not in out:
+            out.append(float(c))
+    return out[:2]
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Plain data for the workers: base parameters and how each key reaches each block."""
+    study: Study
+    base_plant: dict
+    base_ctrl: dict                              # controller -> params
+    plant_effect: dict                           # key -> Effect | None
+    ctrl_effect: dict                            # controller -> key -> Effect | None
+
+
+_PLANS: dict = {}            # per process: what probe() found for a study
+
+
+def probe(study: Study) -> Plan:
+    """Classify every varied key (direct / derived), refusing keys that change the C
+    or reach nothing.  Costs a few block builds per key, once per study and process."""
+    key = (study.digest, study.controllers, study.grid, study.vary)
+    if key not in _PLANS:
+        _PLANS[key] = _probe(study)
+    return dataclasses.replace(_PLANS[key], study=study)
+
+
+def _probe(study: Study) -> Plan:
+    cfg = study.base
+    plant0 = systems.plant_block(cfg)
+    ctrl0 = {c: controller_block(cfg, c) for c in study.controllers}
+    sig_p = _signature(plant0)
+    sig_c = {c: _signature(b) for c, b in ctrl0.items()}
+    plant_eff, ctrl_eff = {}, {c: {} for c in study.controllers}
+    for key in study.keys:
+        scope = study.scope(key)
+        where = ("grid." if any(a.key == key for a in study.grid) else "vary.") + key
+        vals = _probe_values(study, key)
+        if not vals:
+            raise ConfigError(f"{where}: every value equals the configured {base_value(cfg, key)!r}; "
+                              "nothing to vary")
+        probes_p, probes_c = [], {c: [] for c in study.controllers}
+        for v in vals:
+            try:
+                pc = with_values(cfg, {key: v})
+            except ConfigError as exc:
+                raise ConfigError(f"{where}: the value {v!r} breaks a rule: {exc}") from None
+            pb = systems.plant_block(pc)
+            if _signature(pb) != sig_p:
+                raise ConfigError(f"{where}: changes the generated C of the rig (a compile-time value); "
+                                  "it cannot be varied within one study")
+            probes_p.append((v, pb.defaults()))
+            if scope == "all":
+                for c in study.controllers:
+                    cb = controller_block(pc, c)
+                    if _signature(cb) != sig_c[c]:
+                        raise ConfigError(f"{where}: changes the generated C of {c} (a compile-time "
+                                          "value); it cannot be varied within one study")
+                    probes_c[c].append((v, cb.defaults()))
+        plant_eff[key] = _effect(plant0.defaults(), probes_p, key)
+        for c in study.controllers:
+            ctrl_eff[c][key] = _effect(ctrl0[c].defaults(), probes_c[c], key) if scope == "all" else None
+        if scope == "rig" and plant_eff[key] is None:
+            raise ConfigError(f"{where}.scope: 'rig', but the rig does not read {key}")
+        if plant_eff[key] is None and not any(ctrl_eff[c][key] for c in study.controllers):
+            raise ConfigError(f"{where}: has no effect on the rig or on {', '.join(study.controllers)}")
+    return Plan(study, plant0.defaults(), {c: b.defaults() for c, b in ctrl0.items()}, plant_eff, ctrl_eff)
+
+
+def check_cases(study: Study, cases) -> None:
+    """Every case's configuration must pass the configuration's rules and the
+    sample-period check's errors; checked for all cases before any runs."""
+    laws = tuple(sorted({c.split("_", 1)[1] for c in study.controllers} & set(systems.LAWS)))
+    for i in cases:
+        vals = values(study, i)
+        label = ", ".join(f"{k} = {v:.6g}" for k, v in vals.items())
+        try:
+            cfg = with_values(study.base, vals)
+        except ConfigError as exc:
+            raise ConfigError(f"{next(iter(vals), 'study')}: case {i} ({label}) breaks a rule: {exc}"[:300]) from None
+        errors = [f.message for f in sample_check.findings(cfg, laws) if f.severity == "error"]
+        if errors:
+            raise ConfigError(f"{next(iter(vals), 'study')}: case {i} ({label}) fails the sample-period "
+                              f"check: {errors[0]}"[:300])
+
+
+_REBUILT: dict = {}          # per process: (study digest, block, derived values) -> params
+_REBUILT_MAX = 256
+
+
+def _rebuilt(plan: Plan, block: str, vals: dict[str, float]) -> dict:
+    key = (plan.study.digest, block, tuple(sorted(vals.items())))
+    hit = _REBUILT.get(key)
+    if hit is None:
+        cfg = with_values(plan.study.base, vals)
+        b = systems.plant_block(cfg) if block == "plant" else controller_block(cfg, block)
+        hit = b.defaults()
+        if len(_REBUILT) >= _REBUILT_MAX:
+            _REBUILT.clear()
+        _REBUILT[key] = hit
+    return hit
+
+
+def _params(plan: Plan, block: str, base: dict, effects: dict, vals: dict[str, float]) -> dict:
+    derived = {k: v for k, v in vals.items() if effects.get(k) and effects[k].kind == "derived"}
+    p = dict(_rebuilt(plan, block, derived) if derived else base)
+    for k, v in vals.items():
+        e = effects.get(k)
+        if e and e.kind == "direct":
+            for name in e.names:
+                p[name] = float(v)
+    return p
+
+
+def params(plan: Plan, controller: str, vals: dict[str, float]) -> tuple[dict, dict]:
+    """(rig parameters, controller parameters) of a case: the rig sees every varied
+    key, the controller only those of scope 'all' (it stays designed for the rest)."""
+    study = plan.study
+    ctrl_vals = {k: v for k, v in vals.items() if study.scope(k) == "all"}
+    return (_params(plan, "plant", plan.base_plant, plan.plant_effect, vals),
+            _params(plan, controller, plan.base_ctrl[controller], plan.ctrl_effect[controller], ctrl_vals))

@@ -1,0 +1,150 @@
+"""Running a study on any concurrent.futures.Executor.
+
+The client probes the varied keys, checks every case, compiles the extension once
+and submits batches of case indices; workers get plain data only (a Job) and
+return plain rows.  Which executor ran a batch, in what order the batches finish
+and how big they are change nothing in a row.
+"""
+from __future__ import annotations
+
+import concurrent.futures as cf
+import contextlib
+import math
+import sys
+from pathlib import Path
+
+from .. import binding, generate
+from ..config import ConfigError
+from . import cases, kernel, results
+from .spec import Study
+
+BATCH_MIN, BATCH_MAX = 25, 300        # Dask costs ~3 ms per task: batch cases
+
+
+def prepare(study: Study, plan: cases.Plan | None = None) -> tuple[kernel.Job, str]:
+    """Client side, once: classify keys, build (or take from the cache) the extension."""
+    plan = plan or cases.probe(study)
+    ext = binding.load(generate.build_model(study.base))
+    return kernel.Job(plan, {c: kernel.loop_spec(ext, c) for c in study.controllers}), ext.path.stem.split(".")[0]
+
+
+def batches(todo: list[int], size: int) -> list[list[int]]:
+    return [todo[k:k + size] for k in range(0, len(todo), size)]
+
+
+def batch_size(study: Study, n_todo: int) -> int:
+    if study.batch:
+        return study.batch
+    return min(BATCH_MAX, max(BATCH_MIN, math.ceil(n_todo / 64)))
+
+
+def run(study: Study, n: int | None = None, executor: cf.Executor | None = None, *,
+        out: str | Path | None = None, resume: bool = False, progress: bool = False) -> list[dict]:
+    """Run cases 0..n-1 (default study.n); returns the rows sorted by case.
+    With out: each finished batch is written there as a Parquet part first."""
+    n = study.n if n is None else n
+    if n < 1:
+        raise ConfigError(f"--n: must be >= 1, got {n}")
+    if study.grid and n > study.n_grid * study.replicates:
+        raise ConfigError(f"--n: the grid has {study.n_grid * study.replicates} cases, got {n}")
+    plan = cases.probe(study)            # refuses keys that are compile-time or reach nothing
+    cases.check_cases(study, range(n))
+    done: set[int] = set()
+    if out is not None:
+        out = Path(out)
+        if results.parts(out):
+            if not resume:
+                raise ConfigError(f"--out: {out} already holds results; pass --resume or another folder")
+            done = results.done(out, study)
+        results._pa()
+    job, digest = prepare(study, plan)
+    todo = [i for i in range(n) if i not in done]
+    sch = None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        sch = results.schema(study, results.metadata(study, digest))
+    rows: list[dict] = []
+    bar = _bar(len(todo), progress)
+
+    def finished(batch_rows):
+        if out is not None and batch_rows:
+            results.write_part(out, batch_rows, sch)
+        rows.extend(batch_rows)
+        bar.update(len(batch_rows) // len(study.controllers))
+
+    try:
+        parts = batches(todo, batch_size(study, len(todo)))
+        if executor is None:
+            for b in parts:
+                finished(kernel.run_batch(job, b))
+        else:
+            futures = [executor.submit(kernel.run_batch, job, b) for b in parts]
+            try:
+                for f in cf.as_completed(futures):
+                    finished(f.result())
+            except BaseException:
+                for f in futures:
+                    f.cancel()
+                raise
+    finally:
+        bar.close()
+    order = {c: k for k, c in enumerate(study.controllers)}
+    return sorted(rows, key=lambda r: (r["case"], order[r["controller"]]))
+
+
+class _NoBar:
+    def update(self, k):
+        pass
+
+    def close(self):
+        pass
+
+
+def _bar(total: int, on: bool):
+    if not on:
+        return _NoBar()
+    try:
+        from tqdm import tqdm
+    except ModuleNotFoundError:
+        return _NoBar()
+    return tqdm(total=total, unit="case", file=sys.stderr, dynamic_ncols=True)
+
+
+SCHEDULERS = "serial, processes:K, local:K or tcp://HOST:PORT"
+
+
+def _workers(spec: str, prefix: str) -> int:
+    try:
+        k = int(spec[len(prefix):])
+    except ValueError:
+        k = 0
+    if k < 1:
+        raise ConfigError(f"--scheduler: {prefix}K needs a worker count K >= 1, got {spec!r}")
+    return k
+
+
+@contextlib.contextmanager
+def executor_for(spec: str, say=lambda s: print(s, file=sys.stderr)):
+    """The executor a --scheduler names (None: serial, in this process)."""
+    if spec == "serial":
+        yield None
+    elif spec.startswith("processes:"):
+        with cf.ProcessPoolExecutor(_workers(spec, "processes:")) as ex:
+            yield ex
+    elif spec.startswith("local:") or spec.startswith("tcp://"):
+        try:
+            from distributed import Client, LocalCluster
+        except ModuleNotFoundError:
+            raise ConfigError("--scheduler: Dask is not installed (pip install 'marc-codegen[study]')") from None
+        if spec.startswith("local:"):
+            k = _workers(spec, "local:")
+            with LocalCluster(n_workers=k, threads_per_worker=1, processes=True,
+                              dashboard_address=":0") as cluster, Client(cluster) as client:
+                say(f"dask: LocalCluster with {k} workers, dashboard {client.dashboard_link}")
+                yield client.get_executor()
+        else:
+            with Client(spec) as client:
+                say(f"dask: scheduler {spec}, dashboard {client.dashboard_link}")
+                yield client.get_executor()
+    else:
+        raise ConfigError(f"--scheduler: must be {SCHEDULERS}, got {spec!r}")

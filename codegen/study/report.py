@@ -1,0 +1,142 @@
+"""A study's summary (Markdown) and plots (matplotlib, when installed)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import results
+from .spec import Study
+
+LABEL = {"rms_acc_c": "RMS body acceleration (m/s^2)", "rms_tyre": "RMS tyre deflection (m)",
+         "rms_force_err": "RMS force error F_m - F_d (N)", "sat_frac": "spool saturation fraction",
+         "est_err": "|theta_hat - theta_1| at the end", "est_kf_err": "|k_f_hat - k_f| at the end (N s/m)",
+         "faults": "fault count", "stable": "stable"}
+
+
+def _num_metrics(study: Study) -> list[str]:
+    return [m for m in study.metrics if m not in ("stable",)]
+
+
+def summary(study: Study, table, digest: str) -> str:
+    cols = table.to_pydict()
+    ctrl = np.array(cols["controller"])
+    n_cases = len(set(cols["case"]))
+    lines = [f"# Study {study.source}", "",
+             f"{n_cases} cases x {len(study.controllers)} controllers, {study.duration:g} s each "
+             f"(first {study.skip:g} s left out), seed {study.seed}, extension {digest}.", "",
+             "Varied: " + (", ".join(study.keys) or "nothing (road and noise only)") + ".", "",
+             "| controller | metric | mean | median | p95 | max | worst case |", "|---|---|---|---|---|---|---|"]
+    for c in study.controllers:
+        sel = ctrl == c
+        case = np.array(cols["case"])[sel]
+        for m in _num_metrics(study):
+            x = np.array(cols[m], dtype=float)[sel]
+            if not np.isfinite(x).any():
+                continue
+            k = int(np.nanargmax(x))
+            lines.append(f"| {c} | {m} | {np.nanmean(x):.4g} | {np.nanmedian(x):.4g} | "
+                         f"{np.nanpercentile(x, 95):.4g} | {x[k]:.4g} | {case[k]} |")
+        if "stable" in cols:
+            s = np.array(cols["stable"])[sel]
+            lines.append(f"| {c} | stable | {s.mean():.3f} of cases | | | | |")
+    return "\n".join(lines) + "\n"
+
+
+def plots(out: Path, study: Study, table) -> list[Path]:
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ModuleNotFoundError:
+        return []
+    cols = table.to_pydict()
+    ctrl = np.array(cols["controller"])
+    written = []
+    for m in _num_metrics(study):
+        x = np.array(cols[m], dtype=float)
+        if not np.isfinite(x).any():
+            continue
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        for c in study.controllers:
+            v = x[(ctrl == c) & np.isfinite(x)]
+            if len(v):
+                ax.hist(v, bins=30, alpha=0.6, label=c)
+        ax.set_xlabel(LABEL.get(m, m))
+        ax.set_ylabel("cases")
+        ax.legend()
+        fig.tight_layout()
+        p = out / f"hist_{m}.png"
+        fig.savefig(p, dpi=100)
+        plt.close(fig)
+        written.append(p)
+        if study.keys:
+            fig, axes = plt.subplots(1, len(study.keys), figsize=(3.2 * len(study.keys), 3), squeeze=False)
+            for ax, k in zip(axes[0], study.keys):
+                for c in study.controllers:
+                    sel = ctrl == c
+                    ax.plot(np.array(cols[k])[sel], x[sel], ".", ms=3, label=c)
+                ax.set_xlabel(k)
+            axes[0][0].set_ylabel(LABEL.get(m, m))
+            axes[0][0].legend(fontsize=7)
+            fig.tight_layout()
+            p = out / f"vs_{m}.png"
+            fig.savefig(p, dpi=100)
+            plt.close(fig)
+            written.append(p)
+    return written
+
+
+def worst_figure(out: Path, study: Study, table) -> Path | None:
+    """The case with the largest RMS body acceleration, replayed, as a figure."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ModuleNotFoundError:
+        return None
+    cols = table.to_pydict()
+    if "rms_acc_c" not in cols:
+        return None
+    x = np.array(cols["rms_acc_c"], dtype=float)
+    if not np.isfinite(x).any():
+        return None
+    k = int(np.nanargmax(x))
+    case = int(cols["case"][k])
+    from .command import replay
+    logs = replay(study, case)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
+    for c, (row, log, names) in logs.items():
+        T = study.duration / len(log)
+        t = np.arange(len(log)) * T
+        col = {n: j for j, n in enumerate(names)}
+        axes[0].plot(t, log[:, col["plant.acc_c"]], lw=0.6, label=c)
+        axes[1].plot(t, 1e3 * log[:, col["ctrl.x_sp"]], lw=0.6, label=c)
+        axes[2].plot(t, log[:, col["plant.F_m"]] - log[:, col["ctrl.F_d"]], lw=0.6, label=c)
+    axes[0].set_ylabel("x_c'' (m/s^2)")
+    axes[1].set_ylabel("x_sp (mm)")
+    axes[2].set_ylabel("F_m - F_d (N)")
+    axes[2].set_xlabel("t (s)")
+    axes[0].legend(fontsize=7)
+    axes[0].set_title(f"worst case {case} ({cols['controller'][k]}): "
+                      + ", ".join(f"{key} = {cols[key][k]:.4g}" for key in study.keys), fontsize=8)
+    fig.tight_layout()
+    p = out / "worst_case.png"
+    fig.savefig(p, dpi=100)
+    plt.close(fig)
+    return p
+
+
+def write(out: Path, study: Study, figures: bool = True) -> str:
+    out = Path(out)
+    table = results.read(out)
+    digest = results.read_meta(results.parts(out)[0]).get("model_digest", "?")
+    text = summary(study, table, digest)
+    if figures:
+        figs = plots(out, study, table)
+        w = worst_figure(out, study, table)
+        figs += [w] if w else []
+        if figs:
+            text += "\nFigures: " + ", ".join(p.name for p in figs) + "\n"
+    (out / "summary.md").write_text(text, encoding="utf-8")
+    return text

@@ -1,0 +1,332 @@
+"""The study file: an ordinary configuration plus [study], [vary.*] and [grid.*].
+
+    [study]   controllers, duration, skip, seed, n, batch, metrics, [study.road]
+    [vary.SECTION.KEY]  dist = "uniform" | "loguniform" | "normal" | "relative"
+    [grid.SECTION.KEY]  values = [...] | linspace = [lo, hi, k] | logspace = [lo, hi, k]
+    [grid] replicates = R
+
+Everything is checked here, before anything runs; a broken rule raises
+config.ConfigError naming the key (the CLI prints it and exits 2).
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+try:
+    import tomllib
+except ModuleNotFoundError:      # Python 3.10
+    import tomli as tomllib
+
+from .. import config, systems
+from ..config import ConfigError
+
+STUDY_SECTIONS = ("study", "vary", "grid")
+DISTS = {"uniform": ("low", "high"), "loguniform": ("low", "high"),
+         "normal": ("mean", "std"), "relative": ()}
+SCOPES = ("all", "rig")
+METRICS = ("rms_acc_c", "rms_tyre", "rms_force_err", "sat_frac", "est_err", "est_kf_err",
+           "faults", "stable")
+ROAD_KINDS = ("iso8608", "none")
+ROAD_CLASSES = tuple("ABCDEFGH")
+STUDY_KEYS = {"controllers", "duration", "skip", "seed", "n", "batch", "metrics", "road", "noise",
+              "disturbance"}
+ROAD_KEYS = {"kind", "class", "speed"}
+
+
+@dataclass(frozen=True)
+class Vary:
+    key: str                 # "section.name"
+    dist: str
+    a: float                 # low / mean / factor low
+    b: float                 # high / std / factor high
+    scope: str               # "all": the whole case configuration; "rig": the plant only
+    clip: tuple[float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Axis:
+    key: str
+    values: tuple[float, ...]
+    scope: str
+
+
+@dataclass(frozen=True)
+class Study:
+    """Plain data (pickles): what every case of the study is made of."""
+    text: str                               # the file as given (in the results' metadata)
+    source: str
+    base: config.Config                     # the ordinary configuration
+    controllers: tuple[str, ...]
+    duration: float
+    skip: float
+    seed: int
+    n: int
+    batch: int                              # 0: automatic
+    metrics: tuple[str, ...]
+    road: dict = field(default_factory=dict)
+    noise: bool = True
+    disturbance: bool = True
+    vary: tuple[Vary, ...] = ()
+    grid: tuple[Axis, ...] = ()
+    replicates: int = 1
+
+    @property
+    def keys(self) -> list[str]:
+        """The sampled parameters (result columns), grid axes first."""
+        return [a.key for a in self.grid] + [v.key for v in self.vary]
+
+    @property
+    def n_grid(self) -> int:
+        return math.prod(len(a.values) for a in self.grid) if self.grid else 0
+
+    @property
+    def digest(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()[:16]
+
+    def scope(self, key: str) -> str:
+        return next(x.scope for x in self.grid + self.vary if x.key == key)
+
+
+def _num(key: str, v: Any, *, positive=False, nonneg=False) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ConfigError(f"{key}: must be a finite number, got {v!r}")
+    if positive and not v > 0:
+        raise ConfigError(f"{key}: must be > 0, got {v!r}")
+    if nonneg and not v >= 0:
+        raise ConfigError(f"{key}: must be >= 0, got {v!r}")
+    return float(v)
+
+
+def _int(key: str, v: Any, lo: int) -> int:
+    if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+        raise ConfigError(f"{key}: must be an integer >= {lo}, got {v!r}")
+    return v
+
+
+def _param_key(where: str, dotted: str, base: config.Config) -> str:
+    section, _, name = dotted.partition(".")
+    if section not in base.values or not name or "." in name:
+        raise ConfigError(f"{where}.{dotted}: not a configuration key (SECTION.KEY, sections: "
+                          f"{', '.join(base.values)})")
+    if name not in base.values[section]:
+        raise ConfigError(f"{where}.{dotted}: unknown key (known in [{section}]: "
+                          f"{', '.join(base.values[section])})")
+    v = base.values[section][name]
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise ConfigError(f"{where}.{dotted}: only number keys can be varied, it is {type(v).__name__}")
+    return dotted
+
+
+def _flatten(where: str, table: Any) -> dict[str, dict]:
+    """[vary.rig.k_f] and [vary."rig.k_f"] both give {"rig.k_f": {...}}."""
+    if not isinstance(table, dict):
+        raise ConfigError(f"{where}: must be a table, got {table!r}")
+    out = {}
+    for k, v in table.items():
+        if not isinstance(v, dict):
+            raise ConfigError(f"{where}.{k}: must be a table, got {v!r}")
+        if "." in k:
+            out[k] = v
+            continue
+        for name, sub in v.items():
+            if not isinstance(sub, dict):
+                raise ConfigError(f"{where}.{k}.{name}: must be a table, got {sub!r}")
+            out[f"{k}.{name}"] = sub
+    return out
+
+
+def _scope(where: str, t: dict) -> str:
+    s = t.get("scope", "all")
+    if s not in SCOPES:
+        raise ConfigError(f"{where}.scope: must be one of {', '.join(map(repr, SCOPES))}, got {s!r}")
+    if s == "rig" and where.endswith("sample.T"):
+        raise ConfigError(f"{where}.scope: must be 'all': the rig and the controller share the "
+                          "sample period")
+    return s
+
+
+def _vary(key: str, t: dict, base: config.Config) -> Vary:
+    where = f"vary.{key}"
+    dist = t.get("dist")
+    if dist not in DISTS:
+        raise ConfigError(f"{where}.dist: must be one of {', '.join(map(repr, DISTS))}, got {dist!r}")
+    allowed = {"dist", "scope", "clip"} | set(DISTS[dist]) | ({"spread", "factor"} if dist == "relative" else set())
+    for k in t:
+        if k not in allowed:
+            raise ConfigError(f"{where}.{k}: unknown key for dist = {dist!r} (known: {', '.join(sorted(allowed))})")
+    scope = _scope(where, t)
+    clip = None
+    if "clip" in t:
+        c = t["clip"]
+        if not isinstance(c, list) or len(c) != 2:
+            raise ConfigError(f"{where}.clip: must be [low, high], got {c!r}")
+        clip = (_num(f"{where}.clip", c[0]), _num(f"{where}.clip", c[1]))
+        if not clip[0] < clip[1]:
+            raise ConfigError(f"{where}.clip: low must be < high, got {c!r}")
+    if dist == "relative":
+        if ("spread" in t) == ("factor" in t):
+            raise ConfigError(f"{where}: relative needs exactly one of spread = s (factor 1 +- s) "
+                              "or factor = [low, high]")
+        if "spread" in t:
+            s = _num(f"{where}.spread", t["spread"], nonneg=True)
+            a, b = 1.0 - s, 1.0 + s
+        else:
+            f = t["factor"]
+            if not isinstance(f, list) or len(f) != 2:
+                raise ConfigError(f"{where}.factor: must be [low, high], got {f!r}")
+            a, b = _num(f"{where}.factor", f[0]), _num(f"{where}.factor", f[1])
+        if not a < b:
+            raise ConfigError(f"{where}: the factor range must not be empty, got [{a!r}, {b!r}]")
+        return Vary(key, dist, a, b, scope, clip)
+    for k in DISTS[dist]:
+        if k not in t:
+            raise ConfigError(f"{where}.{k}: missing (dist = {dist!r} needs {', '.join(DISTS[dist])})")
+    a, b = (_num(f"{where}.{k}", t[k]) for k in DISTS[dist])
+    if dist == "normal":
+        _num(f"{where}.std", b, positive=True)
+    else:
+        if not a < b:
+            raise ConfigError(f"{where}.high: must be > low ({b!r} <= {a!r})")
+        if dist == "loguniform" and not a > 0:
+            raise ConfigError(f"{where}.low: must be > 0 for loguniform, got {a!r}")
+    return Vary(key, dist, a, b, scope, clip)
+
+
+def _axis(key: str, t: dict) -> Axis:
+    where = f"grid.{key}"
+    forms = [k for k in ("values", "linspace", "logspace") if k in t]
+    extra = [k for k in t if k not in ("values", "linspace", "logspace", "scope")]
+    if extra:
+        raise ConfigError(f"{where}.{extra[0]}: unknown key (known: values, linspace, logspace, scope)")
+    if len(forms) != 1:
+        raise ConfigError(f"{where}: needs exactly one of values = [...], linspace = [lo, hi, k], "
+                          "logspace = [lo, hi, k]")
+    f = forms[0]
+    v = t[f]
+    if not isinstance(v, list) or not v:
+        raise ConfigError(f"{where}.{f}: must be a non-empty array, got {v!r}")
+    if f == "values":
+        vals = tuple(_num(f"{where}.values", x) for x in v)
+    else:
+        if len(v) != 3:
+            raise ConfigError(f"{where}.{f}: must be [lo, hi, k], got {v!r}")
+        lo, hi = _num(f"{where}.{f}", v[0]), _num(f"{where}.{f}", v[1])
+        k = _int(f"{where}.{f}[2]", v[2], 1)
+        if f == "logspace" and not (lo > 0 and hi > 0):
+            raise ConfigError(f"{where}.logspace: lo and hi must be > 0, got {v!r}")
+        import numpy as np
+        vals = tuple(float(x) for x in (np.geomspace(lo, hi, k) if f == "logspace" else np.linspace(lo, hi, k)))
+    return Axis(key, vals, _scope(where, t))
+
+
+def parse(text: str, source: str = "<study>") -> Study:
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{source}: not valid TOML: {exc}") from None
+    ordinary = {k: v for k, v in raw.items() if k not in STUDY_SECTIONS}
+    # the configuration part goes through config's own checks (keys, types, rules)
+    defaults = config.tomllib.loads(config._defaults_text())
+    inherit = ordinary.get("inherit", True)
+    if not isinstance(inherit, bool):
+        raise ConfigError(f"inherit: must be a boolean (true/false), got {inherit!r}")
+    values = config.merge(defaults, ordinary, inherit=inherit)
+    config._check_rules(values)
+    # the source names the extension's banner: an unchanged rig shares the default build
+    base = config.Config(values=values, units=config._units(config._defaults_text()),
+                         source="defaults" if values == defaults else source)
+
+    st = raw.get("study")
+    if not isinstance(st, dict):
+        raise ConfigError("study: missing table [study] (controllers, duration, seed, n)")
+    for k in st:
+        if k not in STUDY_KEYS:
+            raise ConfigError(f"study.{k}: unknown key (known: {', '.join(sorted(STUDY_KEYS))})")
+    ctrls = st.get("controllers", ["lqg_marc"])
+    if isinstance(ctrls, str):
+        ctrls = [ctrls]
+    if not isinstance(ctrls, list) or not ctrls or len(set(ctrls)) != len(ctrls):
+        raise ConfigError(f"study.controllers: must be a non-empty array of distinct names, got {ctrls!r}")
+    for c in ctrls:
+        if c not in systems.FULL_SYSTEMS:
+            raise ConfigError(f"study.controllers: {c!r} is not a full system on a road (known: "
+                              f"{', '.join(systems.FULL_SYSTEMS)})")
+    duration = _num("study.duration", st.get("duration", 10.0), positive=True)
+    skip = _num("study.skip", st.get("skip", min(2.0, 0.2 * duration)), nonneg=True)
+    if not skip < duration:
+        raise ConfigError(f"study.skip: must be < study.duration ({skip!r} >= {duration!r})")
+    seed = _int("study.seed", st.get("seed", 0), 0)
+    batch = _int("study.batch", st.get("batch", 0), 0)
+    metrics = st.get("metrics", list(METRICS))
+    if not isinstance(metrics, list) or not metrics:
+        raise ConfigError(f"study.metrics: must be a non-empty array, got {metrics!r}")
+    for m in metrics:
+        if m not in METRICS:
+            raise ConfigError(f"study.metrics: unknown metric {m!r} (known: {', '.join(METRICS)})")
+    road = st.get("road", {})
+    if not isinstance(road, dict):
+        raise ConfigError(f"study.road: must be a table, got {road!r}")
+    for k in road:
+        if k not in ROAD_KEYS:
+            raise ConfigError(f"study.road.{k}: unknown key (known: {', '.join(sorted(ROAD_KEYS))})")
+    road = {"kind": road.get("kind", "iso8608"), "class": road.get("class", "C"),
+            "speed": road.get("speed", 20.0)}
+    if road["kind"] not in ROAD_KINDS:
+        raise ConfigError(f"study.road.kind: must be one of {', '.join(map(repr, ROAD_KINDS))}, got {road['kind']!r}")
+    if road["class"] not in ROAD_CLASSES:
+        raise ConfigError(f"study.road.class: must be one of A..H, got {road['class']!r}")
+    road["speed"] = _num("study.road.speed", road["speed"], positive=True)
+    flags = {}
+    for k in ("noise", "disturbance"):
+        flags[k] = st.get(k, True)
+        if not isinstance(flags[k], bool):
+            raise ConfigError(f"study.{k}: must be a boolean (true/false), got {flags[k]!r}")
+
+    vary = tuple(_vary(_param_key("vary", k, base), t, base) for k, t in _flatten("vary", raw.get("vary", {})).items())
+    g = dict(raw.get("grid", {}))
+    if not isinstance(g, dict):
+        raise ConfigError(f"grid: must be a table, got {g!r}")
+    replicates = _int("grid.replicates", g.pop("replicates", 1), 1)
+    grid = tuple(_axis(_param_key("grid", k, base), t) for k, t in _flatten("grid", g).items())
+    seen = set()
+    for x in grid + vary:
+        if x.key in seen:
+            raise ConfigError(f"vary.{x.key}: varied twice (in [grid] and [vary])")
+        seen.add(x.key)
+    n_grid = math.prod(len(a.values) for a in grid) if grid else 0
+    if grid:
+        n = _int("study.n", st.get("n", n_grid * replicates), 1)
+        if n > n_grid * replicates:
+            raise ConfigError(f"study.n: the grid has {n_grid} points x {replicates} replicates = "
+                              f"{n_grid * replicates} cases, got {n}")
+    else:
+        if "replicates" in raw.get("grid", {}) and replicates != 1:
+            raise ConfigError("grid.replicates: needs at least one grid axis")
+        n = _int("study.n", st.get("n", 100), 1)
+    return Study(text=text, source=source, base=base, controllers=tuple(ctrls), duration=duration,
+                 skip=skip, seed=seed, n=n, batch=batch, metrics=tuple(metrics), road=road,
+                 noise=flags["noise"], disturbance=flags["disturbance"], vary=vary, grid=grid,
+                 replicates=replicates)
+
+
+def load(path: str | Path | None = None) -> Study:
+    """A study file, or the packaged example (rig robustness) when path is None."""
+    if path is None:
+        from importlib import resources
+        res = resources.files("codegen").joinpath("studies/rig_robustness.toml")
+        return parse(res.read_text(encoding="utf-8"), "rig_robustness.toml (packaged)")
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such study file") from None
+    return parse(text, str(path))
+
+
+def describe(s: Study) -> str:
+    return json.dumps({"controllers": s.controllers, "n": s.n, "keys": s.keys}, separators=(",", ":"))

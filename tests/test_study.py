@@ -1,0 +1,227 @@
+"""Studies: Dask equals serial bit for bit, resume, bad study files, replay, derived parameters."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pyarrow")
+
+from codegen import cli, config, systems  # noqa: E402
+from codegen.study import cases, command, engine, kernel, results, spec  # noqa: E402
+
+SMALL = """
+[study]
+controllers = ["lqg_marc", "lqg_arc"]
+duration = 0.5
+skip = 0.1
+seed = 11
+n = 20
+batch = 3
+
+[vary.rig.k_f]
+dist = "uniform"
+low = 0.0
+high = 20000.0
+
+[vary.rig.beta]
+dist = "relative"
+factor = [0.5, 1.5]
+
+[vary.suspension.m_s]
+dist = "relative"
+spread = 0.1
+scope = "rig"
+"""
+
+
+@pytest.fixture(scope="module")
+def small():
+    return spec.parse(SMALL, "small.toml")
+
+
+@pytest.fixture(scope="module")
+def serial_rows(small):
+    return engine.run(small)
+
+
+def bits(rows):
+    """Rows as comparable bytes: floats by their bit patterns (NaN included)."""
+    return [tuple(np.float64(v).tobytes() if isinstance(v, float) else v for v in r.values()) for r in rows]
+
+
+def test_local_cluster_of_two_workers_equals_serial_bit_for_bit(small, serial_rows, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    assert len(serial_rows) == 2 * 20
+    with distributed.LocalCluster(processes=True, n_workers=2, threads_per_worker=1,
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
+        rows = engine.run(small, executor=client.get_executor(), out=tmp_path)
+        # both worker processes ran batches: the work really left this process
+        pids = client.run(lambda: __import__("os").getpid())
+    assert len(pids) == 2
+    assert bits(rows) == bits(serial_rows)
+    on_disk = results.read(tmp_path).to_pylist()
+    assert bits(on_disk) == bits(serial_rows)
+    meta = results.read_meta(results.parts(tmp_path)[0])
+    assert meta["study_digest"] == small.digest and meta["model_digest"].startswith("_marc_")
+    assert "[vary.rig.k_f]" in meta["study"]
+
+
+def test_rows_vary_with_the_case_and_metrics_are_plausible(serial_rows):
+    kf = [r["rig.k_f"] for r in serial_rows if r["controller"] == "lqg_arc"]
+    assert len(set(kf)) == 20 and all(0 <= k <= 20000 for k in kf)
+    for r in serial_rows:
+        assert r["stable"] and r["faults"] == 0 and 0 <= r["sat_frac"] <= 1
+        assert 0.05 < r["rms_acc_c"] < 50
+        assert np.isnan(r["est_err"]) == (r["controller"] == "lqg_arc")
+
+
+def test_process_pool_and_other_batching_change_nothing(small, serial_rows):
+    import concurrent.futures as cf
+    import dataclasses
+    other = dataclasses.replace(small, batch=7)
+    with cf.ProcessPoolExecutor(2) as ex:
+        rows = engine.run(other, executor=ex)
+    assert bits(rows) == bits(serial_rows)
+
+
+def test_resume_runs_only_what_is_missing(small, serial_rows, tmp_path, monkeypatch):
+    engine.run(small, 8, out=tmp_path)
+    parts = results.parts(tmp_path)
+    assert len(parts) == 3                       # batches of 3: 0-2, 3-5, 6-7
+    parts[1].unlink()                            # a crash lost the batch 3-5
+    ran = []
+    real = kernel.run_batch
+
+    def counting(job, batch):
+        ran.extend(batch)
+        return real(job, batch)
+    monkeypatch.setattr(kernel, "run_batch", counting)
+    engine.run(small, out=tmp_path, resume=True)
+    assert sorted(ran) == [3, 4, 5] + list(range(8, 20))
+    assert bits(results.read(tmp_path).to_pylist()) == bits(serial_rows)
+    # without --resume a folder with results is refused
+    with pytest.raises(config.ConfigError, match="--resume"):
+        engine.run(small, out=tmp_path)
+
+
+def test_cli_refuses_results_without_resume_and_another_studys_folder(tmp_path, capsys):
+    f = tmp_path / "s.toml"
+    f.write_text(SMALL.replace("n = 20", "n = 3"))
+    out = tmp_path / "out"
+    assert cli.main(["study", "--config", str(f), "--out", str(out), "--no-plots"]) == 0
+    assert (out / "summary.md").exists()
+    capsys.readouterr()
+    assert cli.main(["study", "--config", str(f), "--out", str(out)]) == 2
+    assert capsys.readouterr().err.startswith("marc-codegen: error: --out:")
+    g = tmp_path / "t.toml"
+    g.write_text(SMALL.replace("n = 20", "n = 3").replace("seed = 11", "seed = 12"))
+    assert cli.main(["study", "--config", str(g), "--out", str(out), "--resume"]) == 2
+    assert "another study" in capsys.readouterr().err
+
+
+BAD = [
+    ("[study]\nn = 0\n", "study.n", "must be an integer >= 1"),
+    ("[study]\nfoo = 1\n", "study.foo", "unknown key"),
+    ("[study]\ncontrollers = ['marc']\n", "study.controllers", "not a full system"),
+    ("[study]\nmetrics = ['rms_speed']\n", "study.metrics", "unknown metric"),
+    ("[study]\n[vary.rig.k_f]\ndist = 'gauss'\n", "vary.rig.k_f.dist", "must be one of"),
+    ("[study]\n[vary.rig.k_f]\ndist = 'uniform'\nlow = 5.0\nhigh = 1.0\n", "vary.rig.k_f.high", "must be > low"),
+    ("[study]\n[vary.rig.k_f]\ndist = 'uniform'\nlow = 0.0\n", "vary.rig.k_f.high", "missing"),
+    ("[study]\n[vary.rig.kf]\ndist = 'uniform'\nlow = 0.0\nhigh = 1.0\n", "vary.rig.kf", "unknown key"),
+    ("[study]\n[vary.mainloop.gain]\ndist = 'uniform'\nlow = 0.0\nhigh = 1.0\n", "vary.mainloop.gain",
+     "only number keys"),
+    ("[study]\n[vary.rig.k_f]\ndist = 'uniform'\nlow = -10.0\nhigh = 1.0\n", "vary.rig.k_f", "breaks a rule"),
+    ("[study]\n[vary.rig.substeps]\ndist = 'uniform'\nlow = 2\nhigh = 8\n", "vary.rig.substeps",
+     "changes the generated C"),
+    ("[study]\n[vary.sample.T]\ndist = 'uniform'\nlow = 1e-4\nhigh = 3e-4\nscope = 'rig'\n",
+     "vary.sample.T.scope", "share the sample period"),
+    ("[study]\ncontrollers = ['lqg_marc']\n[vary.arc.c1]\ndist = 'uniform'\nlow = 50.0\nhigh = 150.0\n",
+     "vary.arc.c1", "has no effect"),
+    ("[study]\n[vary.marc.c1]\ndist = 'uniform'\nlow = 50.0\nhigh = 150.0\nscope = 'rig'\n",
+     "vary.marc.c1.scope", "the rig does not read"),
+    ("[study]\n[vary.sample.T]\ndist = 'uniform'\nlow = 1e-4\nhigh = 1e-3\n", "sample.T",
+     "fails the sample-period check"),
+    ("[study]\nn = 9\n[grid.mainloop.kp]\nvalues = [1e-7, 5e-7]\n[grid]\nreplicates = 2\n", "study.n",
+     "the grid has 2 points"),
+    ("[study]\n[grid.mainloop.kp]\nlogspace = [1e-7, 5e-7]\n", "grid.mainloop.kp.logspace", "must be [lo, hi, k]"),
+    ("[rig]\nk_f = 'high'\n[study]\n", "rig.k_f", "must be a number"),
+    ("[study\n", "s.toml", "not valid TOML"),
+]
+
+
+@pytest.mark.parametrize("text, key, rule", BAD, ids=[b[1] + ":" + b[2] for b in BAD])
+def test_malformed_study_is_refused_naming_the_key(tmp_path, capsys, text, key, rule):
+    f = tmp_path / "s.toml"
+    f.write_text(text)
+    out = tmp_path / "out"
+    assert cli.main(["study", "--config", str(f), "--out", str(out), "--n", "4"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"marc-codegen: error: {key if key != 's.toml' else str(f)}:"), err
+    assert rule in err and "\n" not in err and len(err) <= 320
+    assert not out.exists()
+
+
+def test_replay_reproduces_the_row_bit_for_bit_and_the_log_gives_it(tmp_path, capsys, small):
+    f = tmp_path / "s.toml"
+    f.write_text(SMALL.replace("n = 20", "n = 6"))
+    out = tmp_path / "out"
+    assert cli.main(["study", "--config", str(f), "--out", str(out), "--scheduler", "processes:2",
+                     "--no-plots"]) == 0
+    capsys.readouterr()
+    assert cli.main(["study", "replay", "--config", str(f), "--out", str(out), "--case", "4"]) == 0
+    text = capsys.readouterr().out
+    assert text.count("equals the stored row bit for bit") == 2
+    # the metrics, recomputed from the replayed full log with plain numpy
+    row = next(r for r in results.read(out).to_pylist() if r["case"] == 4 and r["controller"] == "lqg_marc")
+    import pyarrow.parquet as pq
+    log = pq.read_table(out / "replay" / "case-000000004-lqg_marc.parquet").to_pydict()
+    skip = int(round(0.1 / 2e-4))
+    acc = np.array(log["plant.acc_c"])[skip:]
+    ferr = (np.array(log["plant.F_m"]) - np.array(log["ctrl.F_d"]))[skip:]
+    assert len(log["plant.acc_c"]) == 2500
+    assert row["rms_acc_c"] == pytest.approx(np.sqrt(np.mean(acc ** 2)), rel=1e-12)
+    assert row["rms_force_err"] == pytest.approx(np.sqrt(np.mean(ferr ** 2)), rel=1e-12)
+    assert row["sat_frac"] == pytest.approx(np.mean(np.abs(np.array(log["ctrl.x_sp"])[skip:]) >= 0.999e-3))
+    # a row edited on disk is reported as different (the comparison can fail)
+    assert not command.same(row["rms_acc_c"], np.nextafter(row["rms_acc_c"], 1.0))
+
+
+T_STUDY = """
+[study]
+controllers = ["lqg_marc", "lq_arc"]
+duration = 0.3
+seed = 3
+[grid.sample.T]
+values = [1.0e-4, 4.0e-4]
+"""
+
+
+def test_changing_T_recomputes_the_lqg_observer(tmp_path):
+    s = spec.parse(T_STUDY)
+    plan = cases.probe(s)
+    assert plan.ctrl_effect["lqg_marc"]["sample.T"].kind == "derived"
+    base = plan.base_ctrl["lqg_marc"]
+    for i, T in enumerate((1.0e-4, 4.0e-4)):
+        assert cases.values(s, i) == {"sample.T": T}
+        plant, ctrl = cases.params(plan, "lqg_marc", {"sample.T": T})
+        fresh = systems.full_system_block(config.load_dict({"sample": {"T": T}}), "lqg_marc").defaults()
+        assert ctrl == fresh and plant["T"] == T and ctrl["T"] == T
+        observer = [k for k in base if k.startswith(("Phi", "GF", "Ld"))]
+        assert len(observer) == 32 and all(ctrl[k] != base[k] for k in ("Phi11", "Ld11", "GF1"))
+    rows = engine.run(s)
+    assert [r["sample.T"] for r in rows] == [1e-4, 1e-4, 4e-4, 4e-4]
+    assert all(r["stable"] for r in rows)
+
+
+def test_packaged_example_study_parses():
+    s = spec.load()
+    assert s.controllers == ("lqg_marc", "lqg_arc") and s.n == 200
+    assert set(s.keys) == {"suspension.m_s", "suspension.m_us", "rig.beta", "rig.k_f", "actuator.tau"}
+
+
+def test_case_values_are_a_pure_function_of_seed_and_index(small):
+    import dataclasses
+    again = dataclasses.replace(small, n=5000, batch=300)
+    assert cases.values(small, 17) == cases.values(again, 17)
+    assert cases.values(small, 17) != cases.values(small, 18)
+    assert cases.values(dataclasses.replace(small, seed=12), 17) != cases.values(small, 17)
