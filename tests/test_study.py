@@ -12,7 +12,7 @@ from codegen.study import cases, command, engine, kernel, results, spec  # noqa:
 SMALL = """
 [study]
 controllers = ["lqg_marc", "lqg_arc"]
-duration = 0.5
+duration = 2.5     # > 10^4 samples measured: where OpenBLAS would split a dot product over threads
 skip = 0.1
 seed = 11
 n = 20
@@ -178,7 +178,7 @@ def test_replay_reproduces_the_row_bit_for_bit_and_the_log_gives_it(tmp_path, ca
     skip = int(round(0.1 / 2e-4))
     acc = np.array(log["plant.acc_c"])[skip:]
     ferr = (np.array(log["plant.F_m"]) - np.array(log["ctrl.F_d"]))[skip:]
-    assert len(log["plant.acc_c"]) == 2500
+    assert len(log["plant.acc_c"]) == 12500
     assert row["rms_acc_c"] == pytest.approx(np.sqrt(np.mean(acc ** 2)), rel=1e-12)
     assert row["rms_force_err"] == pytest.approx(np.sqrt(np.mean(ferr ** 2)), rel=1e-12)
     assert row["sat_frac"] == pytest.approx(np.mean(np.abs(np.array(log["ctrl.x_sp"])[skip:]) >= 0.999e-3))

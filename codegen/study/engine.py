@@ -24,8 +24,15 @@ BATCH_MIN, BATCH_MAX = 25, 300        # Dask costs ~3 ms per task: batch cases
 def prepare(study: Study, plan: cases.Plan | None = None) -> tuple[kernel.Job, str]:
     """Client side, once: classify keys, build (or take from the cache) the extension."""
     plan = plan or cases.probe(study)
-    ext = binding.load(generate.build_model(study.base))
-    return kernel.Job(plan, {c: kernel.loop_spec(ext, c) for c in study.controllers}), ext.path.stem.split(".")[0]
+    key = (study.digest, study.controllers)
+    if key not in _LOOPS:
+        ext = binding.load(generate.build_model(study.base))
+        _LOOPS[key] = ({c: kernel.loop_spec(ext, c) for c in study.controllers}, ext.path.stem.split(".")[0])
+    loops, digest = _LOOPS[key]
+    return kernel.Job(plan, loops), digest
+
+
+_LOOPS: dict = {}     # per process: the loops of a study's extension (built once)
 
 
 def batches(todo: list[int], size: int) -> list[list[int]]:

@@ -90,8 +90,11 @@ class Loop:
         getattr(self.lib, f"{self.spec.controller}_reset")(self.cp, self.cx)
 
     def run(self, E: np.ndarray) -> np.ndarray:
+        """The log of len(E) samples (a buffer reused by the next call: copy to keep it)."""
         E = np.ascontiguousarray(E, dtype=np.float64)
-        log = np.zeros((E.shape[0], len(self.spec.log)))
+        if getattr(self, "_buf", None) is None or self._buf.shape[0] < E.shape[0]:
+            self._buf = np.empty((E.shape[0], len(self.spec.log)))
+        log = self._buf[:E.shape[0]]                   # C writes every field of every row
         f, n = self.ffi, self.spec.loop
         self._run(self.pp, self.px, self.cp, self.cx, f.cast(f"{n}_exo_t *", f.from_buffer(E)),
                   f.cast(f"{n}_log_t *", f.from_buffer(log, require_writable=True)), E.shape[0])
@@ -143,6 +146,12 @@ class _Acc:
         self.finite = True
 
 
+def _sumsq(x: np.ndarray) -> float:
+    """Sum of squares in a fixed order.  Not np.dot: BLAS picks its kernel by the
+    array's alignment, so the last bit would depend on where the buffer lies."""
+    return float(np.cumsum(x * x)[-1])
+
+
 def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
     """One case under one controller: (row, full log or None)."""
     plan = job.plan
@@ -160,8 +169,10 @@ def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
         if name in exo:
             E[:, j] = exo[name]
     col = {nm: j for j, nm in enumerate(spec.log)}
-    ia, it, ifm, ifd = col["plant.acc_c"], col["plant.tyre"], col["plant.F_m"], col["ctrl.F_d"]
-    isp, ifl = col["ctrl.x_sp"], col["ctrl.fault"]
+    # the columns the metrics read, gathered once per chunk into contiguous rows;
+    # the rig's state: a diverging loop shows there first (NaN or inf)
+    want = ["plant.acc_c", "plant.tyre", "plant.F_m", "ctrl.F_d", "ctrl.x_sp", "ctrl.fault"]
+    idx = [col[c] for c in want] + [j for j, c in enumerate(spec.log) if c.startswith("x.")]
     x_lim = SAT * plant_p["x_sp_max"]
     loop.start(plant_p, ctrl_p)
     acc = _Acc()
@@ -170,18 +181,20 @@ def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
     for a in range(0, n, CHUNK):
         log = loop.run(E[a:a + CHUNK])
         if keep_log:
-            logs.append(log)
-        acc.finite &= bool(np.isfinite(log).all())
-        acc.faults += int(np.count_nonzero(log[:, ifl]))
-        w = log[max(skip - a, 0):]
-        if len(w):
-            fe = w[:, ifm] - w[:, ifd]
-            acc.ss["acc_c"] += float(np.dot(w[:, ia], w[:, ia]))
-            acc.ss["tyre"] += float(np.dot(w[:, it], w[:, it]))
-            acc.ss["ferr"] += float(np.dot(fe, fe))
-            acc.sat += int(np.count_nonzero(np.abs(w[:, isp]) >= x_lim))
-            acc.m += len(w)
-        last = log[-1]
+            logs.append(log.copy())
+        g = np.ascontiguousarray(log[:, idx].T)
+        acc_c, tyre, F_m, F_d, x_sp, fault = g[:6]
+        acc.finite &= bool(np.isfinite(g).all())
+        acc.faults += int(np.count_nonzero(fault))
+        w = slice(max(skip - a, 0), None)
+        if len(acc_c[w]):
+            fe = F_m[w] - F_d[w]
+            acc.ss["acc_c"] += _sumsq(acc_c[w])
+            acc.ss["tyre"] += _sumsq(tyre[w])
+            acc.ss["ferr"] += _sumsq(fe)
+            acc.sat += int(np.count_nonzero(np.abs(x_sp[w]) >= x_lim))
+            acc.m += len(acc_c[w])
+        last = log[-1].copy()
     row = {"case": i, "controller": controller, **vals}
     m = max(acc.m, 1)
     row["rms_acc_c"] = (acc.ss["acc_c"] / m) ** 0.5
