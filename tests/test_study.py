@@ -225,3 +225,13 @@ def test_case_values_are_a_pure_function_of_seed_and_index(small):
     assert cases.values(small, 17) == cases.values(again, 17)
     assert cases.values(small, 17) != cases.values(small, 18)
     assert cases.values(dataclasses.replace(small, seed=12), 17) != cases.values(small, 17)
+
+
+@pytest.mark.parametrize("name", ["rig_robustness", "friction_grid", "pd_gains", "sample_periods"])
+def test_packaged_studies_parse_and_probe(name):
+    from importlib import resources
+    text = resources.files("codegen").joinpath(f"studies/{name}.toml").read_text()
+    s = spec.parse(text, name)
+    plan = cases.probe(s)
+    cases.check_cases(s, range(s.n))
+    assert set(plan.plant_effect) == set(s.keys)

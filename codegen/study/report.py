@@ -40,7 +40,38 @@ def summary(study: Study, table, digest: str) -> str:
         if "stable" in cols:
             s = np.array(cols["stable"])[sel]
             lines.append(f"| {c} | stable | {s.mean():.3f} of cases | | | | |")
+    if study.grid:
+        lines += grid_table(study, cols)
     return "\n".join(lines) + "\n"
+
+
+def grid_table(study: Study, cols: dict, metric: str = "rms_acc_c") -> list[str]:
+    """Mean of a metric over the replicates of each grid point, per controller, and
+    the best point (the gain search's answer)."""
+    if metric not in cols:
+        return []
+    keys = [a.key for a in study.grid]
+    ctrl = np.array(cols["controller"])
+    x = np.array(cols[metric], dtype=float)
+    pts = sorted({tuple(cols[k][j] for k in keys) for j in range(len(ctrl))})
+    lines = ["", f"Mean {metric} over the replicates of each grid point:", "",
+             "| " + " | ".join(keys + list(study.controllers)) + " |",
+             "|" + "---|" * (len(keys) + len(study.controllers))]
+    best = {}
+    for p in pts:
+        at = np.all([np.array(cols[k]) == v for k, v in zip(keys, p)], axis=0)
+        means = []
+        for c in study.controllers:
+            m = float(np.mean(x[at & (ctrl == c)]))
+            means.append(m)
+            if c not in best or m < best[c][0]:
+                best[c] = (m, p)
+        lines.append("| " + " | ".join([f"{v:.4g}" for v in p] + [f"{m:.4g}" for m in means]) + " |")
+    lines.append("")
+    for c, (m, p) in best.items():
+        lines.append(f"Lowest mean {metric} for {c}: at " + ", ".join(f"{k} = {v:.4g}" for k, v in zip(keys, p))
+                     + f" (mean {metric} {m:.4g}).")
+    return lines
 
 
 def plots(out: Path, study: Study, table) -> list[Path]:
