@@ -31,12 +31,10 @@ def cpu_per_case(study, job, k: int = 10) -> dict:
         return out
     kernel.Loop.run = timed
     try:
-        for c in study.controllers:
-            kernel.run_case(job, c, 0)          # warm: module import, first allocation
+        kernel.run_batch(job, [0])              # warm: module import, first allocation
+        c_time[0] = 0.0
         t = time.process_time()
-        for i in range(k):
-            for c in study.controllers:
-                kernel.run_case(job, c, i)
+        kernel.run_batch(job, list(range(k)))   # as a worker does: road and noise once per case
         total = time.process_time() - t
     finally:
         kernel.Loop.run = real

@@ -124,11 +124,14 @@ def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.nda
     if study.disturbance:
         out["d"] = disturbance(np.arange(n) * T)
     if study.noise:
-        rng = np.random.default_rng(ss["noise"])
-        for name in sorted(names):           # one stream, a fixed order: the same noise for all
+        for name in names:
             s = signals.noise_for(name)
             if s is not None:
-                out[name] = s * rng.standard_normal(n)
+                # child k of the noise stream for NOISE_NAMES[k]: the same noise on a
+                # sensor whichever controllers the study runs, drawn only when needed
+                k = NOISE_NAMES.index(name)
+                seq = np.random.SeedSequence(study.seed, spawn_key=ss["noise"].spawn_key + (k,))
+                out[name] = s * np.random.default_rng(seq).standard_normal(n)
     return out
 
 
@@ -152,8 +155,9 @@ def _sumsq(x: np.ndarray) -> float:
     return float(np.cumsum(x * x)[-1])
 
 
-def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
-    """One case under one controller: (row, full log or None)."""
+def run_case(job: Job, controller: str, i: int, keep_log: bool = False, exo: dict | None = None):
+    """One case under one controller: (row, full log or None).  exo: the case's
+    exogenous records if already drawn (they are the same for every controller)."""
     plan = job.plan
     study = plan.study
     vals = cases.values(study, i)
@@ -163,7 +167,8 @@ def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
     skip = int(round(study.skip / T))
     loop = _loop(job, controller)
     spec = loop.spec
-    exo = exogenous(study, i, T, n, NOISE_NAMES)
+    if exo is None:
+        exo = case_exogenous(job, i, T, n)
     E = np.zeros((n, len(spec.exo)))
     for j, name in enumerate(spec.exo):
         if name in exo:
@@ -214,6 +219,17 @@ def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
     return row, (np.concatenate(logs) if keep_log else None)
 
 
+def case_exogenous(job: Job, i: int, T: float, n: int) -> dict[str, np.ndarray]:
+    names = sorted({e for spec in job.loops.values() for e in spec.exo if e in NOISE_NAMES})
+    return exogenous(job.plan.study, i, T, n, names)
+
+
 def run_batch(job: Job, batch: list[int]) -> list[dict]:
     """The task a worker runs: every controller on every case of the batch."""
-    return [run_case(job, c, i)[0] for i in batch for c in job.plan.study.controllers]
+    study = job.plan.study
+    rows = []
+    for i in batch:
+        T = cases.params(job.plan, study.controllers[0], cases.values(study, i))[0]["T"]
+        exo = case_exogenous(job, i, T, int(round(study.duration / T)))
+        rows += [run_case(job, c, i, exo=exo)[0] for c in study.controllers]
+    return rows
