@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from . import binding, config, generate
+from . import binding, config, generate, sample_check, systems
 
 PERIODS = (1e-4, 2e-4, 5e-4, 1e-3, 2e-3)
 FREQS = (5.0, 10.0)
@@ -26,13 +26,20 @@ def fit_sine(t: np.ndarray, y: np.ndarray, f: float) -> tuple[float, float]:
 
 def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: float = 4.0,
           cfg_path=None) -> list[dict]:
+    # One extension for every T: T is a runtime parameter.  Each T's parameters come
+    # from the blocks built for it (so anything derived from T follows), and the
+    # sample-period check judges the ARC loop's gains at that T as generation would.
+    full = generate.build_model(config.load(cfg_path))
+    model = dataclasses.replace(full, controllers=(full.block("arc"),), loops=(full.loop("arc"),))
+    sim = binding.ClosedLoop(binding.load(model), "arc")
     rows = []
     for T in periods:
         cfg = config.load(cfg_path, {"sample": {"T": T}})
-        full = generate.build_model(cfg)
-        # the ARC loop alone: the sample-period check then judges only its gains
-        model = dataclasses.replace(full, controllers=(full.block("arc"),), loops=(full.loop("arc"),))
-        sim = binding.ClosedLoop(binding.load(model), "arc")
+        sample_check.check(cfg, ("arc",))
+        for k, v in systems.force_loop_block(cfg, "arc").defaults().items():
+            sim.controller.params[k] = v
+        for k, v in systems.plant_block(cfg).defaults().items():
+            sim.plant.params[k] = v
         for f in freqs:
             n = int(round(duration / T))
             t = np.arange(n) * T
