@@ -194,16 +194,24 @@ def check_cases(study: Study, cases) -> None:
     """Every case's configuration must pass the configuration's rules and the
     sample-period check's errors; checked for all cases before any runs."""
     laws = tuple(sorted({c.split("_", 1)[1] for c in study.controllers} & set(systems.LAWS)))
+    def where(key: str) -> str:
+        return ("grid." if any(a.key == key for a in study.grid) else "vary.") + key
+
     for i in cases:
         vals = values(study, i)
         label = ", ".join(f"{k} = {v:.6g}" for k, v in vals.items())
         try:
             cfg = with_values(study.base, vals)
         except ConfigError as exc:
-            raise ConfigError(f"{next(iter(vals), 'study')}: case {i} ({label}) breaks a rule: {exc}"[:300]) from None
+            # the rule names its key; a varied key it names is the one to blame
+            named = str(exc).split(":", 1)[0]
+            key = named if named in vals else next(iter(vals))
+            raise ConfigError(f"{where(key)}: case {i} ({label}) breaks a rule: {exc}"[:300]) from None
         errors = [f.message for f in sample_check.findings(cfg, laws) if f.severity == "error"]
         if errors:
-            raise ConfigError(f"{next(iter(vals), 'study')}: case {i} ({label}) fails the sample-period "
+            # the check judges T against the gains: blame T if it is varied
+            key = "sample.T" if "sample.T" in vals else next(iter(vals))
+            raise ConfigError(f"{where(key)}: case {i} ({label}) fails the sample-period "
                               f"check: {errors[0]}"[:300])
 
 

@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 try:
     import tomllib
 except ModuleNotFoundError:      # Python 3.10
@@ -219,7 +221,6 @@ def _axis(key: str, t: dict) -> Axis:
         k = _int(f"{where}.{f}[2]", v[2], 1)
         if f == "logspace" and not (lo > 0 and hi > 0):
             raise ConfigError(f"{where}.logspace: lo and hi must be > 0, got {v!r}")
-        import numpy as np
         vals = tuple(float(x) for x in (np.geomspace(lo, hi, k) if f == "logspace" else np.linspace(lo, hi, k)))
     return Axis(key, vals, _scope(where, t))
 
