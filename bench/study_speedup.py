@@ -63,8 +63,8 @@ def main() -> None:
     from distributed import Client, LocalCluster
     with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
                       dashboard_address=":0") as cl, Client(cl) as client:
+        engine.warm(client)                               # what --scheduler local:K does
         ex = client.get_executor()
-        engine.run(study, min(a.n, 2 * a.workers), ex)   # warm the workers (imports)
         t = time.perf_counter()
         dist = engine.run(study, a.n, ex)
         t_dist = time.perf_counter() - t

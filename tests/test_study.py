@@ -54,10 +54,13 @@ def test_local_cluster_of_two_workers_equals_serial_bit_for_bit(small, serial_ro
     assert len(serial_rows) == 2 * 20
     with distributed.LocalCluster(processes=True, n_workers=2, threads_per_worker=1,
                                   dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
+        engine.warm(client)          # the worker plugin: the kernel imported before any task
+        # (eval: a builtin, so unpickling it imports nothing of ours on the worker)
+        warmed = client.run(eval, "'codegen.study.kernel' in __import__('sys').modules")
         rows = engine.run(small, executor=client.get_executor(), out=tmp_path)
         # both worker processes ran batches: the work really left this process
         pids = client.run(lambda: __import__("os").getpid())
-    assert len(pids) == 2
+    assert len(pids) == 2 and list(warmed.values()) == [True, True]
     assert bits(rows) == bits(serial_rows)
     on_disk = results.read(tmp_path).to_pylist()
     assert bits(on_disk) == bits(serial_rows)

@@ -148,10 +148,32 @@ def executor_for(spec: str, say=lambda s: print(s, file=sys.stderr)):
             with LocalCluster(n_workers=k, threads_per_worker=1, processes=True,
                               dashboard_address=":0") as cluster, Client(cluster) as client:
                 say(f"dask: LocalCluster with {k} workers, dashboard {client.dashboard_link}")
+                warm(client)
                 yield client.get_executor()
         else:
             with Client(spec) as client:
                 say(f"dask: scheduler {spec}, dashboard {client.dashboard_link}")
+                warm(client)
                 yield client.get_executor()
     else:
         raise ConfigError(f"--scheduler: must be {SCHEDULERS}, got {spec!r}")
+
+
+def _import_kernel() -> None:
+    # numpy, cffi, CasADi and the block code: seconds on a cold worker
+    from . import cases, kernel  # noqa: F401
+
+
+class WarmWorkers:
+    """Dask worker plugin: every worker, also one that joins later, imports the case
+    kernel when it starts rather than inside its first task."""
+    name = "marc-codegen-study-warm"
+
+    def setup(self, worker) -> None:
+        _import_kernel()
+
+
+def warm(client) -> None:
+    from distributed.diagnostics.plugin import WorkerPlugin
+    plugin = type("WarmWorkersPlugin", (WarmWorkers, WorkerPlugin), {})()
+    client.register_plugin(plugin)
