@@ -10,6 +10,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import contextlib
 import math
+import multiprocessing
 import sys
 from pathlib import Path
 
@@ -136,7 +137,9 @@ def executor_for(spec: str, say=lambda s: print(s, file=sys.stderr)):
     if spec == "serial":
         yield None
     elif spec.startswith("processes:"):
-        with cf.ProcessPoolExecutor(_workers(spec, "processes:")) as ex:
+        # spawn, not fork: the client has threads (the progress bar's monitor, BLAS)
+        with cf.ProcessPoolExecutor(_workers(spec, "processes:"),
+                                    mp_context=multiprocessing.get_context("spawn")) as ex:
             yield ex
     elif spec.startswith("local:") or spec.startswith("tcp://"):
         try:

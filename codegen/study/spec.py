@@ -11,7 +11,6 @@ config.ConfigError naming the key (the CLI prints it and exits 2).
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -328,6 +327,3 @@ def load(path: str | Path | None = None) -> Study:
         raise ConfigError(f"{path}: no such study file") from None
     return parse(text, str(path))
 
-
-def describe(s: Study) -> str:
-    return json.dumps({"controllers": s.controllers, "n": s.n, "keys": s.keys}, separators=(",", ":"))
