@@ -63,6 +63,7 @@ def cmd_replay(args, study: spec.Study) -> int:
 
 def cmd_run(args, study: spec.Study) -> int:
     out = Path(args.out)
+    engine.check(study, args.n, out, args.resume)      # refuse before starting any workers
     with engine.executor_for(args.scheduler) as ex:
         rows = engine.run(study, args.n, ex, out=out, resume=args.resume, progress=True)
     print(f"{len(rows)} rows ({len(study.controllers)} controllers) written to {out}/")

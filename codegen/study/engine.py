@@ -46,10 +46,9 @@ def batch_size(study: Study, n_todo: int) -> int:
     return min(BATCH_MAX, max(BATCH_MIN, math.ceil(n_todo / 64)))
 
 
-def run(study: Study, n: int | None = None, executor: cf.Executor | None = None, *,
-        out: str | Path | None = None, resume: bool = False, progress: bool = False) -> list[dict]:
-    """Run cases 0..n-1 (default study.n); returns the rows sorted by case.
-    With out: each finished batch is written there as a Parquet part first."""
+def check(study: Study, n: int | None = None, out: str | Path | None = None,
+          resume: bool = False) -> tuple[int, cases.Plan, set[int]]:
+    """Everything that can refuse a run, before anything starts: (n, plan, cases done)."""
     n = study.n if n is None else n
     if n < 1:
         raise ConfigError(f"--n: must be >= 1, got {n}")
@@ -65,6 +64,15 @@ def run(study: Study, n: int | None = None, executor: cf.Executor | None = None,
                 raise ConfigError(f"--out: {out} already holds results; pass --resume or another folder")
             done = results.done(out, study)
         results._pa()
+    return n, plan, done
+
+
+def run(study: Study, n: int | None = None, executor: cf.Executor | None = None, *,
+        out: str | Path | None = None, resume: bool = False, progress: bool = False) -> list[dict]:
+    """Run cases 0..n-1 (default study.n); returns the rows sorted by case.
+    With out: each finished batch is written there as a Parquet part first."""
+    n, plan, done = check(study, n, out, resume)
+    out = None if out is None else Path(out)
     job, digest = prepare(study, plan)
     todo = [i for i in range(n) if i not in done]
     sch = None
