@@ -112,6 +112,18 @@ def _loop(job: Job, controller: str) -> Loop:
     return _LOOPS[key]
 
 
+_DIST: dict = {}       # per process: the disturbance record, the same for every case of a T
+
+
+def _disturbance(T: float, n: int) -> np.ndarray:
+    if (T, n) not in _DIST:
+        if len(_DIST) > 8:
+            _DIST.clear()
+        _DIST[(T, n)] = disturbance(np.arange(n) * T)
+        _DIST[(T, n)].flags.writeable = False
+    return _DIST[(T, n)]
+
+
 def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.ndarray]:
     """Road, disturbance and sensor noise of case i (the same for every controller)."""
     ss = cases.streams(study, i)
@@ -122,7 +134,7 @@ def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.nda
         out["xr_dot"] = signals.spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0),
                                                    n, T, np.random.default_rng(ss["road"]))
     if study.disturbance:
-        out["d"] = disturbance(np.arange(n) * T)
+        out["d"] = _disturbance(T, n)
     if study.noise:
         for name in names:
             s = signals.noise_for(name)
