@@ -149,6 +149,11 @@ def cmd_experiments(args) -> int:
     return 0
 
 
+def cmd_study(args) -> int:
+    from .study import command   # Dask, pyarrow and tqdm only when asked for
+    return command.main(args)
+
+
 def _version() -> str:
     import platform
     import casadi
@@ -220,6 +225,19 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--seed", default="9", metavar="S",
                    help="road and noise seed of the estimation runs; C7 and C8 use S .. S+4 (default 9)")
     x.set_defaults(func=cmd_experiments)
+    st = sub.add_parser("study", help="many closed-loop cases (Monte Carlo, grids) on Dask; "
+                                      "`study replay --case I` reruns one")
+    st.add_argument("action", nargs="?", choices=("run", "replay"), default="run")
+    st.add_argument("--config", metavar="FILE", help="study file (default: the packaged rig-robustness study)")
+    st.add_argument("--n", type=int, metavar="N", help="number of cases (default: the study's n)")
+    st.add_argument("--scheduler", default="serial", metavar="S",
+                    help="serial, processes:K, local:K (Dask LocalCluster) or tcp://HOST:PORT")
+    st.add_argument("--out", default="study-results", metavar="DIR",
+                    help="Parquet dataset, summary and plots (default: study-results)")
+    st.add_argument("--resume", action="store_true", help="skip the cases already written in --out")
+    st.add_argument("--no-plots", action="store_true", help="summary only, no figures")
+    st.add_argument("--case", type=int, metavar="I", help="replay: the case to rerun")
+    st.set_defaults(func=cmd_study)
     return ap
 
 
