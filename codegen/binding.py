@@ -8,10 +8,15 @@ configurations) can be loaded side by side in one process.
 """
 from __future__ import annotations
 
+import fcntl
+import functools
 import hashlib
 import importlib.util
+import json
 import os
+import shlex
 import shutil
+import subprocess
 import sys
 import sysconfig
 import tempfile
@@ -37,6 +42,34 @@ def cache_dir() -> Path:
     return Path(base) / "marc-codegen"
 
 
+class ToolchainError(RuntimeError):
+    """No usable C compiler; the message names it and what to install (exit 2)."""
+
+
+ENTRY = "ENTRY.json"     # per cache entry: sha256 of the module, checked at every load
+MAX_ENTRIES = 64         # older entries beyond this are pruned after a build
+
+
+def compiler() -> list[str]:
+    """The compiler cffi (setuptools) will call: $CC, else the interpreter's CC."""
+    cc = os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc"
+    return shlex.split(cc)
+
+
+@functools.lru_cache(maxsize=None)
+def compiler_identity(cc: tuple[str, ...]) -> str:
+    """First line of `cc --version`: part of the cache key, and the missing-compiler check."""
+    exe = shutil.which(cc[0]) if cc else None
+    if exe is None:
+        raise ToolchainError(f"CC: C compiler {cc[0] if cc else '(none)'!r} not found; install one "
+                             "(Debian/Ubuntu: apt-get install gcc) or set CC")
+    try:
+        r = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.SubprocessError) as exc:
+        raise ToolchainError(f"CC: {exe} cannot be run ({exc})") from None
+    return exe + ": " + (r.stdout.splitlines() or ["?"])[0].strip()
+
+
 @dataclass(frozen=True)
 class Extension:
     ffi: object
@@ -55,8 +88,67 @@ def _digest(files: dict[str, str], decls: str, cflags: tuple[str, ...]) -> str:
     for name in sorted(files):
         h.update(name.encode() + b"\0" + files[name].encode() + b"\0")
     h.update(decls.encode())
-    h.update(repr((cflags, sys.version, cffi.__version__, sysconfig.get_platform())).encode())
+    cc = tuple(compiler())
+    h.update(repr((cflags, cc, compiler_identity(cc), os.environ.get("CFLAGS", ""), sys.version,
+                   cffi.__version__, sysconfig.get_platform())).encode())
     return h.hexdigest()[:20]
+
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _entry_problem(target_dir: Path, target: Path) -> str | None:
+    """Why a cache entry cannot be trusted, or None if its module matches its hash."""
+    try:
+        want = json.loads((target_dir / ENTRY).read_text(encoding="utf-8"))["sha256"]
+        got = _sha256_file(target)
+    except FileNotFoundError as exc:
+        return f"{Path(exc.filename).name} missing"
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        return f"unreadable entry ({exc.__class__.__name__})"
+    return None if got == want else "module does not match its hash"
+
+
+class _Lock:
+    """fcntl lock on a file in the cache: one builder per entry, across processes."""
+
+    def __init__(self, path: Path):
+        self.path = path
+
+    def __enter__(self):
+        self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o666)
+        fcntl.flock(self.fd, fcntl.LOCK_EX)
+        return self
+
+    def __exit__(self, *exc):
+        fcntl.flock(self.fd, fcntl.LOCK_UN)
+        os.close(self.fd)
+
+
+def _compile(name: str, files: dict[str, str], decls: str, cflags, verbose: bool, work: Path) -> Path:
+    src = work / "src"
+    src.mkdir()
+    for fname, text in files.items():
+        (src / fname).write_text(text, encoding="utf-8")
+    sources = sorted(str(src / f) for f in files if f.endswith(".c"))
+    headers = "".join(f'#include "{f}"\n' for f in sorted(files) if f.endswith(".h"))
+    ffi = cffi.FFI()
+    ffi.cdef(decls)
+    ffi.set_source(name, headers, sources=sources, include_dirs=[str(src)],
+                   extra_compile_args=list(cflags))
+    try:
+        return Path(ffi.compile(tmpdir=str(work / "build"), verbose=verbose))
+    except Exception as exc:     # cffi.VerificationError, distutils' CompileError/LinkError
+        if exc.__class__.__name__ in ("VerificationError", "CompileError", "LinkError", "DistutilsExecError",
+                                      "DistutilsPlatformError"):
+            raise ToolchainError(f"CC: compiling the generated C failed with {' '.join(compiler())} "
+                                 f"({' '.join(str(exc).split())[:160]})") from None
+        raise
 
 
 def _import(name: str, path: Path):
@@ -71,40 +163,77 @@ def _import(name: str, path: Path):
 
 def build(files: dict[str, str], decls: str, *, cflags: tuple[str, ...] = CFLAGS,
           verbose: bool = False) -> tuple[str, Path]:
-    """Compile the files into a cached extension; returns (module name, path)."""
+    """Compile the files into a cached extension; returns (module name, path).
+
+    An entry is a folder NAME/ with the module, its sources and ENTRY.json (the
+    module's sha256).  It is used only if the hash matches; otherwise it is
+    rebuilt, with one line on stderr.  A lock per entry makes concurrent first
+    use build once."""
     name = f"_marc_{_digest(files, decls, tuple(cflags))}"
-    target_dir = cache_dir() / name
+    root = cache_dir()
+    target_dir = root / name
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     target = target_dir / f"{name}{suffix}"
-    if target.exists():
+    if name in sys.modules:                       # already imported in this process
         return name, target
-    cache_dir().mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f"{name}.", dir=cache_dir()))
-    try:
-        src = work / "src"
-        src.mkdir()
-        for fname, text in files.items():
-            (src / fname).write_text(text, encoding="utf-8")
-        sources = sorted(str(src / f) for f in files if f.endswith(".c"))
-        headers = "".join(f'#include "{f}"\n' for f in sorted(files) if f.endswith(".h"))
-        ffi = cffi.FFI()
-        ffi.cdef(decls)
-        ffi.set_source(name, headers, sources=sources, include_dirs=[str(src)],
-                       extra_compile_args=list(cflags))
-        built = Path(ffi.compile(tmpdir=str(work / "build"), verbose=verbose))
-        stage = work / "out"
-        stage.mkdir()
-        shutil.copy2(built, stage / target.name)
-        for fname in files:   # keep the exact sources beside the module
-            shutil.copy2(src / fname, stage / fname)
+    root.mkdir(parents=True, exist_ok=True)
+    with _Lock(root / f".{name}.lock"):
+        if target_dir.exists():
+            problem = _entry_problem(target_dir, target)
+            if problem is None:
+                os.utime(target_dir)              # recently used: pruned last
+                return name, target
+            print(f"marc-codegen: cache: {name} is corrupt ({problem}); rebuilding it", file=sys.stderr)
+            shutil.rmtree(target_dir, ignore_errors=True)
+        work = Path(tempfile.mkdtemp(prefix=f"{name}.", dir=root))
         try:
+            built = _compile(name, files, decls, cflags, verbose, work)
+            stage = work / "out"
+            stage.mkdir()
+            shutil.copy2(built, stage / target.name)
+            for fname in files:   # keep the exact sources beside the module
+                (stage / fname).write_text(files[fname], encoding="utf-8")
+            (stage / ENTRY).write_text(json.dumps({"sha256": _sha256_file(stage / target.name),
+                                                   "cflags": list(cflags), "cc": compiler_identity(
+                                                       tuple(compiler()))}, indent=1) + "\n")
             os.replace(stage, target_dir)
-        except OSError:
-            if not target.exists():   # another process won the race: fine; else fail
-                raise
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+    prune(keep=MAX_ENTRIES)
     return name, target
+
+
+def entries() -> list[Path]:
+    root = cache_dir()
+    return sorted((p for p in root.glob("_marc_*") if p.is_dir() and "." not in p.name),
+                  key=lambda p: p.stat().st_mtime) if root.is_dir() else []
+
+
+def prune(keep: int) -> list[Path]:
+    """Remove the oldest entries beyond `keep` (an entry being built is locked: skipped)."""
+    gone = []
+    for p in entries()[:-keep] if keep else entries():
+        lock = cache_dir() / f".{p.name}.lock"
+        fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o666)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            continue
+        try:
+            shutil.rmtree(p, ignore_errors=True)
+            gone.append(p)
+        finally:
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            os.close(fd)
+    return gone
+
+
+def cache_info() -> dict:
+    es = entries()
+    size = sum(f.stat().st_size for e in es for f in e.rglob("*") if f.is_file())
+    bad = [e.name for e in es if _entry_problem(e, e / f"{e.name}{sysconfig.get_config_var('EXT_SUFFIX') or '.so'}")]
+    return {"path": str(cache_dir()), "entries": len(es), "bytes": size, "corrupt": bad}
 
 
 def load(model: Model | None = None, backend: CBackend = CBackend(), *,

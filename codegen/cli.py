@@ -4,12 +4,14 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+import warnings
 from pathlib import Path
 
-from . import binding, config, generate, readme, verify
+from . import binding, config, generate, publish, readme, verify
 from .replay import LogError, replay
 
 EXIT_BAD_INPUT = 2
+MAX_LINE = 300      # an error line, prefix included
 
 
 def _load_config(args) -> config.Config:
@@ -29,25 +31,51 @@ def _verify_all(ext: binding.Extension, tables: bool = True) -> bool:
 
 
 def cmd_build(args) -> int:
+    """Render, compile and verify in a staging folder; only a verified result
+    replaces --out (codegen.publish)."""
+    from .mainloop import stability
     cfg = _load_config(args)
     t0 = time.perf_counter()
+    stability.gate(cfg)                       # every loop, before anything is written
     model = generate.build_model(cfg)
     backend = generate.CBackend(precision=args.precision)
     files = generate.render_files(model, backend)
-    written = generate.write_atomic(files, Path(args.out))
-    print(f"generated {len(written)} files in {args.out}/ from the {cfg.source} configuration "
-          f"({args.precision} precision)")
-    ext = binding.load(model, backend, files=files)
-    print(f"compiled the generated C into {ext.path.name} (cffi, {' '.join(binding.CFLAGS)})")
-    ok = _verify_all(ext, tables=False)
-    print(f"build {'OK' if ok else 'FAILED: generated C differs from the symbolic model'} "
-          f"in {time.perf_counter() - t0:.1f} s")
-    return 0 if ok else 1
+    meta = {"precision": args.precision, "config_sha256": generate.config_digest(cfg)}
+    with publish.Staging(Path(args.out)) as st:
+        st.write(files, meta)
+        staged = st.read()                    # what is compiled is what is on disk
+        ext = binding.load(model, backend, files=staged)
+        print(f"compiled the {len(staged)} staged files into {ext.path.name} "
+              f"(cffi, {' '.join(binding.CFLAGS)})")
+        ok = _verify_all(ext, tables=False)
+        if not ok:
+            print(f"build FAILED: generated C differs from the symbolic model; {args.out}/ left "
+                  f"as it was ({time.perf_counter() - t0:.1f} s)")
+            return 1
+        st.commit()
+    kept = f", kept {len(st.kept)} file(s) it does not own ({', '.join(st.kept)})" if st.kept else ""
+    print(f"generated {len(files)} files in {args.out}/ from the {cfg.source} configuration "
+          f"({args.precision} precision){kept}")
+    print(f"build OK in {time.perf_counter() - t0:.1f} s")
+    return 0
 
 
 def cmd_verify(args) -> int:
+    """What is on disk: the manifest's hashes, then the closed loop of the files in --out."""
+    from . import ondisk
+    out = Path(args.out)
     cfg = _load_config(args)
-    ext = binding.load(generate.build_model(cfg))
+    disk = ondisk.check_hashes(out)           # exit 1 naming an edited or missing file
+    if disk.problems:
+        for line in disk.problems:
+            print(f"marc-codegen: verify: {line}", file=sys.stderr)
+        return 1
+    print(f"{out}/: {len(disk.files)} files match {publish.MANIFEST}")
+    ondisk.check_config(disk, cfg)
+    model = generate.build_model(cfg)
+    backend = generate.CBackend(precision=disk.precision)
+    ext = binding.load(model, backend, files=disk.files)
+    print(f"compiled the files of {out}/ into {ext.path.name}")
     return 0 if _verify_all(ext) else 1
 
 
@@ -113,6 +141,18 @@ def cmd_experiments(args) -> int:
     return 0
 
 
+def cmd_cache(args) -> int:
+    if args.action == "clear":
+        gone = binding.prune(keep=0)
+        print(f"removed {len(gone)} cache entries from {binding.cache_dir()}")
+        return 0
+    info = binding.cache_info()
+    print(f"cache: {info['path']} (set MARC_CODEGEN_CACHE to move it)")
+    print(f"entries: {info['entries']}, {info['bytes'] / 1e6:.1f} MB, corrupt: {len(info['corrupt'])}"
+          + (f" ({', '.join(info['corrupt'])}; rebuilt at next use)" if info["corrupt"] else ""))
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="marc-codegen", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -126,8 +166,14 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--precision", choices=("double", "float"), default="double")
     b.set_defaults(func=cmd_build)
 
-    v = with_config(sub.add_parser("verify", help="closed-loop check of the generated C against CasADi"))
+    v = with_config(sub.add_parser("verify", help="check the files in DIR against their manifest, then "
+                                                  "their closed loop against CasADi"))
+    v.add_argument("--out", default="generated", metavar="DIR", help="output folder (default: generated)")
     v.set_defaults(func=cmd_verify)
+
+    c = sub.add_parser("cache", help="the compiled-extension cache: info (location, size) or clear")
+    c.add_argument("action", choices=("info", "clear"))
+    c.set_defaults(func=cmd_cache)
 
     d = with_config(sub.add_parser("design", help="LQ / LQG main-loop design report (gains, poles, L)"))
     d.add_argument("--json", action="store_true", help="print the report as JSON")
@@ -161,16 +207,38 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+def one_line(text: str, limit: int = MAX_LINE) -> str:
+    """A message as one line of at most `limit` characters."""
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    # Our warnings are for the user: one line, no source location.  Library
+    # RuntimeWarnings (overflow in an intermediate) are filtered out in main().
+    print(one_line(f"marc-codegen: warning: {message}"), file=sys.stderr)
+
+
+def _error(msg: str) -> int:
+    print(one_line(f"marc-codegen: error: {msg}"), file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    try:
-        return args.func(args)
-    except (config.ConfigError, LogError, readme.MarkerError) as exc:
-        print(f"marc-codegen: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except FileExistsError as exc:
-        print(f"marc-codegen: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    import numpy as np
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.showwarning = _show_warning
+        warnings.simplefilter("ignore", RuntimeWarning)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        try:
+            return args.func(args)
+        except (config.ConfigError, LogError, readme.MarkerError, publish.PublishError,
+                binding.ToolchainError, FileExistsError) as exc:
+            return _error(str(exc))
+        except OSError as exc:
+            where = exc.filename if exc.filename else "file system"
+            return _error(f"{where}: {exc.strerror or exc}")
 
 
 if __name__ == "__main__":

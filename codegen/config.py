@@ -54,6 +54,27 @@ CHOICES = {
     "mainloop.observer": ("published", "computed"),
 }
 
+# Bounds against values that make work explode or the numerics break, checked
+# before any work starts (docs/trust.md, "Bounds").
+#  * sample.T: the verification runs 2 s of samples (2 / T steps per loop) and
+#    the RK4 rig needs T / substeps against its fastest mode: [1e-5, 1] s.
+#  * rig.substeps: the rig's step is unrolled substeps times into the generated
+#    C and the CasADi graph: [1, 100].
+#  * any other number a factor MAX_FACTOR from the paper's value (keys with a
+#    nonzero default), and every number at most MAX_ABS in magnitude, so that
+#    products of a few of them stay far from overflow and underflow.
+RANGES = {"sample.T": (1e-5, 1.0), "rig.substeps": (1, 100)}
+MAX_FACTOR = 1e6
+MAX_ABS = 1e12
+SHOW = 60          # characters of a value echoed in an error message
+
+
+def show(value: Any) -> str:
+    """repr of a value, abbreviated: an error line stays one short line."""
+    r = repr(value)
+    return r if len(r) <= SHOW else f"{r[:SHOW - 20]}... ({len(r)} characters)"
+
+
 _UNIT = re.compile(r"^\s*(\w+)\s*=\s*[^#]*#\s*(\S+)")
 
 
@@ -99,29 +120,52 @@ def _check_type(key: str, default: Any, value: Any) -> Any:
         if not isinstance(value, list) or len(value) != len(default):
             raise ConfigError(f"{key}: must be an array of {len(default)} "
                               f"{'arrays' if default and isinstance(default[0], list) else 'numbers'}"
-                              f", got {value!r}")
+                              f", got {show(value)}")
         return [_check_type(f"{key}[{i}]", d, v) for i, (d, v) in enumerate(zip(default, value))]
     if isinstance(default, str):
         if not isinstance(value, str):
-            raise ConfigError(f"{key}: must be a string, got {value!r}")
+            raise ConfigError(f"{key}: must be a string, got {show(value)}")
         return value
     if isinstance(default, bool):
         if not isinstance(value, bool):
-            raise ConfigError(f"{key}: must be a boolean (true/false), got {value!r}")
+            raise ConfigError(f"{key}: must be a boolean (true/false), got {show(value)}")
         return value
     if isinstance(default, int):
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{key}: must be an integer, got {value!r}")
+            raise ConfigError(f"{key}: must be an integer, got {show(value)}")
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{key}: must be a number, got {value!r}")
-    value = float(value)
+        raise ConfigError(f"{key}: must be a number, got {show(value)}")
+    try:
+        value = float(value)
+    except OverflowError:
+        raise ConfigError(f"{key}: must be a finite number, got an integer of "
+                          f"{len(str(abs(value)))} digits") from None
     if not math.isfinite(value):
         raise ConfigError(f"{key}: must be finite, got {value!r}")
+    if abs(value) > MAX_ABS:
+        raise ConfigError(f"{key}: must be at most {MAX_ABS:g} in magnitude, got {value!r}")
     return value
 
 
-def _check_rules(values: dict[str, dict[str, Any]]) -> None:
+def _check_ranges(values: dict[str, dict[str, Any]], defaults: Mapping[str, Mapping[str, Any]]) -> None:
+    for dotted, (lo, hi) in RANGES.items():
+        section, key = dotted.split(".")
+        v = values[section][key]
+        if not lo <= v <= hi:
+            raise ConfigError(f"{dotted}: must lie in [{lo:g}, {hi:g}], got {show(v)}")
+    for section, keys in POSITIVE.items():
+        for key in sorted(keys):
+            d, v = defaults[section][key], values[section][key]
+            if f"{section}.{key}" in RANGES or not d or isinstance(d, bool):
+                continue
+            lo, hi = d / MAX_FACTOR, d * MAX_FACTOR
+            if v > 0 and not lo <= v <= hi:
+                raise ConfigError(f"{section}.{key}: must lie within a factor {MAX_FACTOR:g} of the "
+                                  f"paper's {d:g}, i.e. in [{lo:.4g}, {hi:.4g}], got {v!r}")
+
+
+def _check_rules(values: dict[str, dict[str, Any]], defaults: Mapping[str, Mapping[str, Any]]) -> None:
     for section, keys in POSITIVE.items():
         for key in sorted(keys):
             if not values[section][key] > 0:
@@ -130,6 +174,7 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
         for key in sorted(keys):
             if not values[section][key] >= 0:
                 raise ConfigError(f"{section}.{key}: must be >= 0, got {values[section][key]!r}")
+    _check_ranges(values, defaults)
     for law in ("arc", "marc"):
         s = values[law]
         if not s["theta_1m"] < s["theta_1M"]:
@@ -144,7 +189,7 @@ def _check_rules(values: dict[str, dict[str, Any]]) -> None:
         section, name = key.split(".")
         if values[section][name] not in allowed:
             raise ConfigError(f"{key}: must be one of {', '.join(repr(a) for a in allowed)}, "
-                              f"got {values[section][name]!r}")
+                              f"got {show(values[section][name])}")
 
 
 def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
@@ -155,12 +200,12 @@ def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
         if section == "inherit":
             continue
         if section not in defaults:
-            raise ConfigError(f"{section}: unknown section (known: {', '.join(defaults)})")
+            raise ConfigError(f"{show(section)[1:-1]}: unknown section (known: {', '.join(defaults)})")
         if not isinstance(table, dict):
-            raise ConfigError(f"{section}: must be a table [{section}], got {table!r}")
+            raise ConfigError(f"{section}: must be a table [{section}], got {show(table)}")
         for key, value in table.items():
             if key not in defaults[section]:
-                raise ConfigError(f"{section}.{key}: unknown key (known in [{section}]: "
+                raise ConfigError(f"{section}.{show(key)[1:-1]}: unknown key (known in [{section}]: "
                                   f"{', '.join(defaults[section])})")
             merged[section][key] = _check_type(f"{section}.{key}", defaults[section][key], value)
     if not inherit:
@@ -172,6 +217,37 @@ def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
     return merged
 
 
+MAX_FILE = 1 << 20     # a configuration is a few kB; a larger file is a mistake
+
+
+def _read_user(path: Path) -> dict:
+    """The user's TOML table; every way the file can be unusable is a ConfigError."""
+    name = show(str(path))[1:-1]
+    try:
+        if path.is_dir():
+            raise ConfigError(f"--config: {name} is a folder, not a configuration file")
+        with path.open("rb") as fh:
+            raw = fh.read(MAX_FILE + 1)
+    except FileNotFoundError:
+        raise ConfigError(f"--config: {name}: no such configuration file") from None
+    except OSError as exc:
+        raise ConfigError(f"--config: {name}: cannot read it ({exc.strerror or exc})") from None
+    if len(raw) > MAX_FILE:
+        raise ConfigError(f"--config: {name}: larger than {MAX_FILE // 1024} kB; not a configuration")
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise ConfigError(f"--config: {name}: UTF-16 text; save it as UTF-8 (TOML is UTF-8)")
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"--config: {name}: not UTF-8 text (byte {exc.start}); TOML is UTF-8") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"--config: {name}: not valid TOML: {show(str(exc))[1:-1]}") from None
+    except RecursionError:
+        raise ConfigError(f"--config: {name}: not valid TOML: nested too deeply") from None
+
+
 def load(path: str | Path | None = None, overrides: Mapping[str, Any] | None = None) -> Config:
     """Load the defaults, then a user's file (if any), then in-memory overrides (if any)."""
     text = _defaults_text()
@@ -180,20 +256,15 @@ def load(path: str | Path | None = None, overrides: Mapping[str, Any] | None = N
     source = "defaults"
     if path is not None:
         path = Path(path)
-        try:
-            user = tomllib.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise ConfigError(f"{path}: no such configuration file") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+        user = _read_user(path)
         inherit = user.get("inherit", True)
         if not isinstance(inherit, bool):
-            raise ConfigError(f"inherit: must be a boolean (true/false), got {inherit!r}")
+            raise ConfigError(f"inherit: must be a boolean (true/false), got {show(inherit)}")
         values = merge(defaults, user, inherit=inherit)
         source = str(path)
     if overrides:
         values = merge(values, overrides)
-    _check_rules(values)
+    _check_rules(values, defaults)
     return Config(values=values, units=_units(text), source=source)
 
 

@@ -8,21 +8,18 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import shutil
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import casadi as ca
 
-from . import __version__, emit_c, loops, sample_check, systems
+from . import __version__, emit_c, loops, publish, sample_check, systems
 from .block import Block
 from .config import Config
 from .render import render
 
-MANIFEST = "MANIFEST.json"   # marks a folder as ours, lists what we wrote
-COMMAND = "marc-codegen build"
+MANIFEST = publish.MANIFEST   # marks a folder as ours, lists what we wrote
+COMMAND = publish.COMMAND
 
 
 @dataclass(frozen=True)
@@ -70,10 +67,17 @@ class Model:
         return tuple(law for law in systems.LAWS if law in used)
 
     def block(self, name: str) -> Block:
-        return next(b for b in self.blocks if b.name == name)
+        for b in self.blocks:
+            if b.name == name:
+                return b
+        raise KeyError(f"{name!r}: no such block (known: {', '.join(b.name for b in self.blocks)})")
 
     def loop(self, controller: str) -> loops.Loop:
-        return next(L for L in self.loops if L.controller.name == controller)
+        for L in self.loops:
+            if L.controller.name == controller:
+                return L
+        raise KeyError(f"{controller!r}: no closed loop for it (known: "
+                       f"{', '.join(L.controller.name for L in self.loops)})")
 
 
 def build_model(cfg: Config) -> Model:
@@ -179,38 +183,13 @@ def cdef(model: Model, backend: CBackend = CBackend()) -> str:
 
 
 def write_atomic(files: dict[str, str], out: Path) -> list[Path]:
-    """Write files into `out`, replacing it whole, or leave it exactly as it was.
-
-    The files are written to a temporary sibling folder which then takes the
-    place of `out`.  A folder that exists, is not empty and was not written by
-    us (no manifest) is refused rather than replaced.
-    """
-    out = Path(out)
-    if out.exists():
-        if not out.is_dir():
-            raise FileExistsError(f"{out}: exists and is not a folder")
-        if any(out.iterdir()) and not (out / MANIFEST).exists():
-            raise FileExistsError(f"{out}: not empty and not written by marc-codegen "
-                                  f"(no {MANIFEST}); refusing to replace it")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
-    try:
-        for name, text in sorted(files.items()):
-            (tmp / name).write_text(text, encoding="utf-8")
-        manifest = {"generator": f"marc-codegen {__version__}", "command": COMMAND,
-                    "files": {n: hashlib.sha256(t.encode()).hexdigest() for n, t in sorted(files.items())}}
-        (tmp / MANIFEST).write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-        if out.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old.", dir=out.parent))
-            os.replace(out, old / out.name)
-            os.replace(tmp, out)
-            shutil.rmtree(old)
-        else:
-            os.replace(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return [out / n for n in sorted(files)]
+    """Publish files as the folder `out`, replacing it in one step, or leave it as it
+    was (codegen.publish: lock, stage, swap).  No compilation or verification here;
+    `marc-codegen build` does those inside the transaction before it commits."""
+    with publish.Staging(out) as st:
+        st.write(files)
+        st.commit()
+    return [Path(out) / n for n in sorted(files)]
 
 
 def generate(cfg: Config, out: Path, backend: CBackend = CBackend()) -> list[Path]:

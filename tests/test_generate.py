@@ -10,7 +10,6 @@ from codegen import generate
 from conftest import ROOT, STRICT_CLANG, STRICT_GCC, have
 
 GOLDEN = ROOT / "generated"
-UPDATE = os.environ.get("MARC_UPDATE_GOLDEN") == "1"
 
 
 @pytest.fixture(scope="module")
@@ -20,18 +19,37 @@ def files(model):
 
 def test_generated_folder_is_up_to_date(files):
     """generated/ is the output for the default configuration.  Refresh it with
-    `marc-codegen build` (or MARC_UPDATE_GOLDEN=1 pytest tests/test_generate.py)."""
-    if UPDATE:
-        generate.write_atomic(files, GOLDEN)
+    `marc-codegen build` (never from the test: it would compare with itself)."""
     on_disk = {p.name for p in GOLDEN.iterdir() if p.name != generate.MANIFEST}
     assert on_disk == set(files), "generated/ has other files than a build writes"
     stale = [n for n, text in files.items() if (GOLDEN / n).read_text() != text]
     assert not stale, f"generated/ is stale ({', '.join(stale)}): run `marc-codegen build`"
+    # The manifest lists exactly these files with their hashes (what `verify` checks).
+    import hashlib
+    import json
+    listed = json.loads((GOLDEN / generate.MANIFEST).read_text())["files"]
+    assert listed == {n: hashlib.sha256(t.encode()).hexdigest() for n, t in files.items()}
 
 
-def test_regeneration_is_byte_identical(cfg, files):
-    again = generate.render_files(generate.build_model(cfg))
-    assert again == files
+_RENDER_DIGEST = (
+    "import hashlib, sys; from codegen import config, generate; "
+    "fs = generate.render_files(generate.build_model(config.load())); "
+    "h = hashlib.sha256(); [h.update(n.encode() + b'\\0' + fs[n].encode()) for n in sorted(fs)]; "
+    "print(h.hexdigest())")
+
+
+def test_regeneration_is_byte_identical_across_processes(files):
+    """Two fresh interpreters with different hash seeds render the same bytes as this one
+    (set or dict order, ids or addresses leaking into the output would differ)."""
+    import hashlib
+    import sys
+    h = hashlib.sha256()
+    for n in sorted(files):
+        h.update(n.encode() + b"\0" + files[n].encode())
+    for seed in ("1", "4242"):
+        r = subprocess.run([sys.executable, "-c", _RENDER_DIGEST], capture_output=True, text=True,
+                           env={**os.environ, "PYTHONHASHSEED": seed}, cwd=ROOT, check=True)
+        assert r.stdout.strip() == h.hexdigest(), f"PYTHONHASHSEED={seed}"
 
 
 def test_no_dates_or_machine_paths(files):
@@ -93,22 +111,3 @@ def test_no_heap_no_mutable_globals_no_recursion(tmp_path, files):
             assert not re.search(rf"\b{fn}\s*\(", body), f"{name}: {fn} calls itself"
 
 
-def test_write_is_atomic_when_rendering_fails(tmp_path, model, monkeypatch):
-    out = tmp_path / "gen"
-    generate.write_atomic(generate.render_files(model), out)
-    before = {p.name: p.read_bytes() for p in out.iterdir()}
-    files = generate.render_files(model)
-    files["../escape/evil.c"] = "x"      # unwritable name: the write fails midway
-    with pytest.raises(OSError):
-        generate.write_atomic(files, out)
-    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
-    assert [p.name for p in tmp_path.iterdir()] == ["gen"]    # no temporary left behind
-
-
-def test_refuses_to_replace_a_folder_it_did_not_write(tmp_path, model):
-    foreign = tmp_path / "mine"
-    foreign.mkdir()
-    (foreign / "notes.txt").write_text("keep me")
-    with pytest.raises(FileExistsError):
-        generate.write_atomic(generate.render_files(model), foreign)
-    assert (foreign / "notes.txt").read_text() == "keep me"
