@@ -2,71 +2,255 @@
 
 Input CSV: a header row naming at least the controller's inputs (ARC and MARC:
 F_d, F, v_rel in N, N, m/s; a full system: its measurements), other columns
-ignored, one row per sample period.  Output CSV: t and every controller
-output; row k comes from the controller's state at the start of step k and
-input row k.
+ignored, one row per sample period.  UTF-8 (a BOM is accepted), LF or CRLF.
+If a `t` column is present, row k must be sample k: round((t_k - t_0) / T) = k,
+else the first line that disagrees is named (a log taken at another period).
+Output CSV: t and every controller output; row k comes from the controller's
+state at the start of step k and input row k.
+
+Streaming: the log is read in blocks of about CHUNK bytes, each block is parsed
+with numpy (a vectorised fast path; a row-by-row pass only to name the line of
+an error), stepped through the binding's run() (the state carries over between
+blocks) and appended to a unique temporary file beside the output, which is
+renamed over the output at the end.  Memory is bounded by the block size,
+whatever the log's length.
 """
 from __future__ import annotations
 
 import csv
+import fcntl
+import os
+import tempfile
+import warnings
 from pathlib import Path
 
 import numpy as np
 
 from .binding import Controller, Extension
 
+CHUNK = 1 << 20          # bytes read per block
+MAX_CELL = 256           # characters per cell (a number needs < 30)
+MAX_HEADER = 1 << 16     # bytes of the header row
+
 
 class LogError(ValueError):
     """A malformed log; the message names the file and line."""
 
 
-def read_log(path: Path, columns: list[str]) -> np.ndarray:
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise LogError(f"{path}: no such file") from None
-    except UnicodeDecodeError as exc:
-        raise LogError(f"{path}: not a text file ({exc.reason})") from None
-    rows = list(csv.reader(text.splitlines()))
-    if not rows or not any(cell.strip() for cell in rows[0]):
-        raise LogError(f"{path}: line 1: empty file; expected a header row with {', '.join(columns)}")
-    header = [h.strip() for h in rows[0]]
-    missing = [c for c in columns if c not in header]
-    if missing:
-        raise LogError(f"{path}: line 1: missing column {', '.join(repr(m) for m in missing)} "
-                       f"(header has {', '.join(repr(h) for h in header)})")
-    idx = [header.index(c) for c in columns]
-    data = []
-    for lineno, row in enumerate(rows[1:], start=2):
-        if not row or all(not cell.strip() for cell in row):
-            continue
-        if len(row) != len(header):
-            raise LogError(f"{path}: line {lineno}: {len(row)} cells, the header has {len(header)}")
-        values = []
-        for c, i in zip(columns, idx):
+def _show(s: str, n: int = 40) -> str:
+    r = repr(s)
+    return r if len(r) <= n else r[:n - 10] + f"... ({len(s)} characters)"
+
+
+class _Reader:
+    """Blocks of rows of the wanted columns from a CSV log, with line numbers."""
+
+    def __init__(self, path: Path, columns: list[str]):
+        self.path = path
+        try:
+            if path.is_dir():
+                raise LogError(f"--input: {path} is a folder, not a log file")
+            self.fh = open(path, "rb")
+        except FileNotFoundError:
+            raise LogError(f"--input: {path}: no such file") from None
+        except OSError as exc:
+            raise LogError(f"--input: {path}: cannot read it ({exc.strerror or exc})") from None
+        head = self.fh.readline(MAX_HEADER + 1)
+        if head.startswith((b"\xff\xfe", b"\xfe\xff")):
+            raise LogError(f"{path}: line 1: UTF-16 text; save the log as UTF-8")
+        if head.startswith(b"\xef\xbb\xbf"):
+            head = head[3:]
+        if len(head) > MAX_HEADER:
+            raise LogError(f"{path}: line 1: header longer than {MAX_HEADER} bytes")
+        try:
+            text = head.decode("utf-8").rstrip("\r\n")
+        except UnicodeDecodeError as exc:
+            raise LogError(f"{path}: line 1: not UTF-8 text (byte {exc.start})") from None
+        header = [h.strip() for h in next(csv.reader([text]), [])]
+        if not any(header):
+            raise LogError(f"{path}: line 1: empty file; expected a header row with {', '.join(columns)}")
+        missing = [c for c in columns if c not in header]
+        if missing:
+            shown = ", ".join(_show(h) for h in header[:12]) + (", ..." if len(header) > 12 else "")
+            raise LogError(f"{path}: line 1: missing column {', '.join(repr(m) for m in missing)} "
+                           f"(header has {shown})")
+        self.header, self.columns = header, columns
+        self.idx = [header.index(c) for c in columns]
+        self.t_idx = header.index("t") if "t" in header else None
+        self.ncols = len(header)
+        self.max_line = self.ncols * (MAX_CELL + 1) + 2
+        self.lineno = 1          # last line consumed
+        self.rest = b""
+
+    def close(self) -> None:
+        self.fh.close()
+
+    def blocks(self):
+        """Yields (first line number, data rows (n, len(columns)), t or None)."""
+        while True:
+            data = self.fh.read(CHUNK)
+            buf = self.rest + data
+            if not buf:
+                return
+            cut = buf.rfind(b"\n")
+            if data and cut < 0:
+                if len(buf) > self.max_line:
+                    raise LogError(f"{self.path}: line {self.lineno + 1}: longer than {self.max_line} "
+                                   f"bytes (cells are at most {MAX_CELL} characters)")
+                self.rest = buf
+                continue
+            if not data:
+                cut = len(buf) - 1          # last line without a newline
+            block, self.rest = buf[:cut + 1], buf[cut + 1:]
+            first = self.lineno + 1
+            rows, t, n_lines = self._parse(block, first)
+            self.lineno += n_lines
+            if rows.shape[0]:
+                yield first, rows, t
+            if not data:
+                return
+
+    def _parse(self, block: bytes, first: int):
+        block = block.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+        if not block.endswith(b"\n"):
+            block += b"\n"
+        a = np.frombuffer(block, dtype=np.uint8)
+        nl = np.flatnonzero(a == 10)
+        n_lines = nl.size
+        starts = np.concatenate(([0], nl[:-1] + 1))
+        lengths = nl - starts
+        commas = np.concatenate(([0], np.cumsum(a == 44)[nl]))
+        per_line = np.diff(commas)
+        fast = (bool(np.all(per_line == self.ncols - 1)) and bool(np.all(lengths <= self.max_line))
+                and b'"' not in block)
+        if fast:
             try:
-                values.append(float(row[i]))
-            except ValueError:
-                raise LogError(f"{path}: line {lineno}, column {c!r}: not a number: {row[i]!r}") from None
-        data.append(values)
-    if not data:
-        raise LogError(f"{path}: line 2: no data rows after the header")
-    return np.array(data)
+                with warnings.catch_warnings():
+                    warnings.simplefilter("error")
+                    vals = np.fromstring(block.decode("ascii").replace("\n", ","), sep=",")
+            except (UnicodeDecodeError, DeprecationWarning, ValueError):
+                vals = None
+            if vals is not None and vals.size == n_lines * self.ncols:
+                m = vals.reshape(n_lines, self.ncols)
+                return (m[:, self.idx], None if self.t_idx is None else m[:, self.t_idx].copy(),
+                        n_lines)
+        return self._slow(block, first, n_lines)
+
+    def _slow(self, block: bytes, first: int, n_lines: int):
+        """Row by row: skips blank lines, names the first bad line and column."""
+        rows, ts = [], []
+        for k, raw in enumerate(block.split(b"\n")[:n_lines]):
+            lineno = first + k
+            if len(raw) > self.max_line:
+                raise LogError(f"{self.path}: line {lineno}: longer than {self.max_line} bytes "
+                               f"(cells are at most {MAX_CELL} characters)")
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                raise LogError(f"{self.path}: line {lineno}: not UTF-8 text (byte {exc.start})") from None
+            row = next(csv.reader([line]), [])
+            if not row or all(not c.strip() for c in row):
+                continue
+            if len(row) != self.ncols:
+                raise LogError(f"{self.path}: line {lineno}: {len(row)} cells, the header has {self.ncols}")
+            values = []
+            for c, i in zip(self.columns, self.idx):
+                if len(row[i]) > MAX_CELL:
+                    raise LogError(f"{self.path}: line {lineno}, column {c!r}: cell longer than "
+                                   f"{MAX_CELL} characters")
+                try:
+                    values.append(float(row[i]))
+                except ValueError:
+                    raise LogError(f"{self.path}: line {lineno}, column {c!r}: not a number: "
+                                   f"{_show(row[i])}") from None
+            if self.t_idx is not None:
+                try:
+                    ts.append(float(row[self.t_idx]))
+                except ValueError:
+                    raise LogError(f"{self.path}: line {lineno}, column 't': not a number: "
+                                   f"{_show(row[self.t_idx])}") from None
+            rows.append(values)
+        rows_a = np.array(rows, dtype=float).reshape(len(rows), len(self.columns))
+        return rows_a, (np.array(ts) if self.t_idx is not None else None), n_lines
+
+
+def _check_t(path: Path, t: np.ndarray, k0: int, t0: float, T: float, first_line: int) -> None:
+    """Row k is sample k: round((t_k - t_0) / T) == k (tolerates printed-digit rounding)."""
+    k = np.arange(k0, k0 + t.size)
+    with np.errstate(all="ignore"):
+        slot = np.round((t - t0) / T)
+    bad = np.flatnonzero(~(slot == k))
+    if bad.size:
+        i = int(bad[0])
+        raise LogError(f"{path}: line {first_line + i}, column 't': t = {t[i]!r} is not sample {k[i]} "
+                       f"of period T = {T:g} s from t = {t0!r} (the log's period differs from the "
+                       "controller's sample.T?)")
+
+
+def _clean_stale(out: Path) -> None:
+    """Remove temporaries of killed replays to this output (live ones hold a lock)."""
+    for p in out.parent.glob(f".{out.name}.*.tmp"):
+        try:
+            fd = os.open(p, os.O_RDONLY)
+        except OSError:
+            continue
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            p.unlink(missing_ok=True)
+        except OSError:
+            pass
+        finally:
+            os.close(fd)
+
+
+def _open_output(out: Path):
+    if out.is_dir():
+        raise LogError(f"--output: {out} is a folder, not a file")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        _clean_stale(out)
+        fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
+    except OSError as exc:
+        raise LogError(f"--output: {out}: cannot write beside it ({exc.strerror or exc})") from None
+    fcntl.flock(fd, fcntl.LOCK_EX)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.fchmod(fd, 0o666 & ~umask)          # mkstemp's 0600 would outlive the rename
+    return os.fdopen(fd, "w", encoding="utf-8", newline=""), Path(tmp)
 
 
 def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
     c = Controller(ext, controller)
-    U = read_log(log, c.input_names)
-    Y = c.run(U)
     T = c.params["T"]
+    reader = _Reader(Path(log), c.input_names)
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    with tmp.open("w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["t"] + c.output_names)
-        for k, y in enumerate(Y):
-            w.writerow([repr(k * T)] + [repr(float(v)) for v in y])
-    tmp.replace(out)
-    return len(Y)
+    try:
+        fh, tmp = _open_output(out)
+    except BaseException:
+        reader.close()
+        raise
+    n = 0
+    t0 = None
+    fmt = ",".join(["%r"] * (1 + len(c.output_names))) + "\n"
+    try:
+        with fh:
+            fh.write(",".join(["t"] + c.output_names) + "\n")
+            for first, U, t in reader.blocks():
+                if t is not None:
+                    t0 = float(t[0]) if t0 is None else t0
+                    _check_t(Path(log), t, n, t0, T, first)
+                Y = c.run(U)
+                tk = (np.arange(n, n + len(Y)) * T).tolist()
+                fh.write("".join(fmt % (tt, *row) for tt, row in zip(tk, Y.tolist())))
+                n += len(Y)
+            if n == 0:
+                raise LogError(f"{log}: line 2: no data rows after the header")
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, out)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    finally:
+        reader.close()
+    return n
