@@ -82,6 +82,21 @@ def compare(names: list[str], c: np.ndarray, ref: np.ndarray) -> tuple[Row, ...]
     return tuple(rows)
 
 
+def compare_params(sim: ClosedLoop) -> Row:
+    """The C's initial parameters against the symbolic model's values: the closed
+    loop below runs CasADi at the C's parameters, so a constant edited in the C
+    (c1 = 999 instead of 140) is caught here, not there.  One row: the worst."""
+    worst = Row("params", 0.0, 0.0, 0.0)
+    for part, ctl in (("plant", sim.plant), ("ctrl", sim.controller)):
+        for name, want in ctl.block.defaults().items():
+            got = ctl.params[name]
+            err = abs(got - want) if np.isfinite(got) else float("inf")
+            rel = err / abs(want) if want else (0.0 if err == 0 else float("inf"))
+            if rel > worst.max_rel or worst.signal == "params":
+                worst = Row(f"params ({part}.{name})", abs(want), err, rel)
+    return worst
+
+
 def verify_loop(ext: Extension, controller: str, duration: float = 2.0) -> Report:
     sim = ClosedLoop(ext, controller)
     loop = sim.loop
@@ -91,7 +106,8 @@ def verify_loop(ext: Extension, controller: str, duration: float = 2.0) -> Repor
     c = sim.run(E)
     ref = simulate.reference_run(loop, E, sim.plant.params.as_dict(), sim.controller.params.as_dict())
     prec = ext.backend.precision
-    return Report(loop.name, prec, E.shape[0], compare(loop.log_names(), c, ref), REL_TOL.get(prec, 0.0))
+    rows = compare(loop.log_names(), c, ref) + (compare_params(sim),)
+    return Report(loop.name, prec, E.shape[0], rows, REL_TOL.get(prec, 0.0))
 
 
 def format_report(rep: Report) -> str:
