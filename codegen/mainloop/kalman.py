@@ -17,7 +17,8 @@ sample period T (zero-order hold), of the continuous observer
     X_hat[k+1] = Phi X_hat[k] + Gam_F F[k] + L_d Y[k],
     Phi = expm((A - L C) T),  [Gam_F, L_d] = int_0^T expm((A - L C) s) ds [B - L D, L],
 
-both from one matrix exponential of the augmented matrix (scipy.linalg.expm).
+both from one matrix exponential of the augmented matrix, at 50 digits and
+correctly rounded (precise.zoh_observer: no scipy version in the last bit).
 This is exact for any stable A - L C; the paper's L has a pole near -1.0e4 rad/s,
 |lambda T| ~ 2 at 5 kHz, where an Euler or innovation-held update would be unstable.
 """
@@ -29,7 +30,7 @@ import numpy as np
 import scipy.linalg
 
 from ..config import Config
-from . import checks
+from . import checks, precise
 from .checks import DesignError
 from .lq import plant
 
@@ -55,7 +56,7 @@ def gain(A, C, Q, R, G=None) -> Kalman:
         P = scipy.linalg.solve_continuous_are(A.T, C.T, G @ Q @ G.T, R)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise DesignError(f"Kalman Riccati equation: no stabilising solution ({exc})") from None
-    L = P @ C.T @ np.linalg.inv(R)
+    L, P = precise.kalman_gain(A, C, G @ Q @ G.T, R, P)     # correctly rounded (precise.py)
     return Kalman(L=L, P=P, poles=np.linalg.eigvals(A - L @ C))
 
 
@@ -68,13 +69,8 @@ class Sampled:
 
 def discretise(A, B, C, D, L, T: float) -> Sampled:
     """Exact ZOH of the continuous observer with inputs [F, Y] held over T."""
-    A_o = A - L @ C
-    B_o = np.hstack([B - L @ D, L])
-    n, m = B_o.shape
-    M = np.zeros((n + m, n + m))
-    M[:n, :n], M[:n, n:] = A_o * T, B_o * T
-    E = scipy.linalg.expm(M)
-    return Sampled(Phi=E[:n, :n], Gam_F=E[:n, n:n + 1], L_d=E[:n, n + 1:])
+    Phi, Gam_F, L_d = precise.zoh_observer(A, B, C, D, L, T)   # correctly rounded
+    return Sampled(Phi=Phi, Gam_F=Gam_F, L_d=L_d)
 
 
 def design(cfg: Config) -> dict:

@@ -10,7 +10,7 @@ output z = [x_r - x_w, x_w - x_c, x_c''] = C_z X + D_z F and W = diag(1, r1, r2)
 
 The cross term N is what the body acceleration weight brings; dropping it would
 change the problem.  The Riccati equation is scipy's (solve_continuous_are with
-s = N), not a hand-written solver.
+s = N), refined to a correctly rounded solution by precise.lq_gain.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ import scipy.linalg
 
 from ..config import Config
 from ..models import suspension
-from . import checks
+from . import checks, precise
 from .checks import DesignError
 
 
@@ -69,7 +69,9 @@ def gain(A, B, Q, R, N=None) -> LQ:
         P = scipy.linalg.solve_continuous_are(A, B, Q, R, s=N)
     except (np.linalg.LinAlgError, ValueError) as exc:
         raise DesignError(f"LQ Riccati equation: no stabilising solution ({exc})") from None
-    K = np.linalg.solve(R, B.T @ P + N.T)
+    # scipy's P is only the start: the constants are refined at 50 digits and
+    # rounded once, so they do not depend on the scipy version (precise.py).
+    K, P = precise.lq_gain(A, B, Q, R, N, P)
     return LQ(K=K, P=P, poles=np.linalg.eigvals(A - B @ K))
 
 
