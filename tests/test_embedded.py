@@ -177,7 +177,13 @@ def test_generated_makefile_host_and_cortex_m4f(float_dir):
 
 
 def test_binding_does_not_compile_target_files(float_ext):
-    assert not hasattr(float_ext.lib, "main")
+    # cffi's lib exposes only declared names, so hasattr(lib, "main") proves nothing:
+    # look at the symbols of the compiled module instead.
+    r = subprocess.run(["nm", "-D", "--defined-only", str(float_ext.path)], capture_output=True,
+                       text=True, check=True)
+    symbols = {line.split()[-1] for line in r.stdout.splitlines() if line.strip()}
+    assert "marc_step" in symbols or any(s.endswith("_step") for s in symbols)
+    assert "main" not in symbols
 
 
 # --- sample-period check -----------------------------------------------------------------

@@ -258,14 +258,25 @@ def test_lqg_observer_converges_on_the_linear_model(ext, cfg):
 
 @pytest.mark.parametrize("name", systems.FULL_SYSTEMS)
 def test_bad_measurement_zeroes_the_spool(ext, name):
+    # Other inputs at nonzero values after one good sample: the law's x_sp is then
+    # not 0 (checked on the sanitised row), so x_sp = 0 below is the fault rule
+    # (all-zero inputs gave x_sp = 0 with the rule removed, too).
     c = binding.Controller(ext, name)
     n_in = len(c.input_names)
+    typical = np.array([(0.01 if i % 2 else -0.02) * (100.0 if n == "F" else 1.0)
+                        for i, n in enumerate(c.input_names)])
+    x_sp = c.output_names.index("x_sp")
     for i in range(n_in):
         c.reset()
-        u = np.zeros(n_in)
+        c.step(typical)
+        u = typical.copy()
+        u[i] = 0.0
+        assert c.step(u)[x_sp] != 0.0
+        c.reset()
+        c.step(typical)
         u[i] = np.nan
         y = c.step(u)
-        assert y[c.output_names.index("x_sp")] == 0.0
+        assert y[x_sp] == 0.0
         assert int(y[c.output_names.index("fault")]) == 2 ** i
 
 

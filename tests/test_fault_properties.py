@@ -1,0 +1,123 @@
+"""Fault handling of every generated controller, from its block metadata (hypothesis).
+
+For each controller the model builds (nine today, and any added), the guarded
+inputs and their bits are read from the block's `fault` output, the limits from
+its parameters (by unit: N -> F_max, m/s -> v_max, m -> x_max, m/s^2 -> a_max).
+For any sequence of rows, each input good (within half its limit, so other inputs
+keep the law's output away from 0) or bad (NaN, +-inf, beyond the limit):
+  * on a row with a bad input: fault = the bits of exactly those inputs, and every
+    spool output (x_sp, i_sv) is 0 -- removing a controller's spool-on-fault rule
+    makes this fail (.ci/mutation_check.py);
+  * the state is held over a bad row;
+  * every output is finite, |x_sp| <= x_sp_max.
+"""
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from codegen import binding, config, generate
+
+MODEL = generate.build_model(config.load())
+LIMIT_BY_UNIT = {"N": "F_max", "m/s": "v_max", "m": "x_max", "m/s^2": "a_max"}
+SPOOL = ("x_sp", "i_sv")
+
+
+def guarded(block) -> list[tuple[str, int]]:
+    """(input, bit) from the fault output's documentation, e.g. '(1=F_d, 2=F, 4=v_rel)'."""
+    doc = next(s.doc for s in block.outputs if s.name == "fault")
+    pairs = re.search(r"\(([^)]*)\)", doc).group(1)
+    return [(n.strip(), int(b)) for b, n in (p.split("=") for p in pairs.split(","))]
+
+
+def limits(block) -> dict[str, float]:
+    d = block.defaults()
+    return {s.name: d[LIMIT_BY_UNIT[s.unit]] for s in block.inputs}
+
+
+CONTROLLERS = [c.name for c in MODEL.controllers]
+
+
+@pytest.fixture(scope="module")
+def ext():
+    return binding.load(MODEL)
+
+
+def test_every_controller_declares_its_guards_and_spool_rule():
+    assert len(CONTROLLERS) >= 9
+    for c in MODEL.controllers:
+        g = guarded(c)
+        assert [n for n, _ in g] == c.names("inputs"), c.name
+        assert [b for _, b in g] == [2 ** i for i in range(len(g))], c.name
+        assert {"x_sp", "fault"} <= set(c.names("outputs")), c.name
+
+
+def _rows(block):
+    lim = limits(block)
+
+    def cell(name):
+        L = lim[name]
+        good = st.floats(-0.5 * L, 0.5 * L, allow_nan=False, allow_infinity=False)
+        bad = st.sampled_from([math.nan, math.inf, -math.inf, 1e30, -1e30, 1.001 * L, -1.001 * L])
+        return st.one_of(good, good, good, bad)
+
+    return st.lists(st.tuples(*[cell(n) for n in block.names("inputs")]), min_size=1, max_size=40)
+
+
+def _check(ext, name, rows):
+    block = MODEL.block(name)
+    c = binding.Controller(ext, name)
+    lim = limits(block)
+    out = {n: j for j, n in enumerate(c.output_names)}
+    x_sp_max = block.defaults()["x_sp_max"]
+    bits = dict(guarded(block))
+    for row in rows:
+        before = c.state
+        y = c.step(np.array(row, dtype=float))
+        bad = [n for n, v in zip(c.input_names, row) if not abs(v) <= lim[n]]
+        assert int(y[out["fault"]]) == sum(bits[n] for n in bad), (row, y[out["fault"]])
+        assert np.all(np.isfinite(y)), row
+        assert abs(y[out["x_sp"]]) <= x_sp_max
+        if bad:
+            for s in SPOOL:
+                if s in out:
+                    assert y[out[s]] == 0.0, (name, s, row)
+            assert c.state == before, (name, row)
+
+
+@pytest.mark.parametrize("name", CONTROLLERS)
+def test_fault_properties(ext, name):
+    block = MODEL.block(name)
+
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(_rows(block))
+    def prop(rows):
+        _check(ext, name, rows)
+
+    prop()
+
+
+@pytest.mark.parametrize("name", CONTROLLERS)
+def test_a_bad_input_beside_good_ones_zeroes_a_spool_that_would_move(ext, name):
+    """Deterministic companion: with the other inputs at typical values the law's
+    spool command is not 0, so x_sp = 0 on the fault is the rule, not a coincidence."""
+    block = MODEL.block(name)
+    lim = limits(block)
+    c = binding.Controller(ext, name)
+    x_sp = c.output_names.index("x_sp")
+    typical = np.array([0.3 * lim[n] * (-1) ** i for i, n in enumerate(c.input_names)])
+    for i in range(len(typical)):
+        c.reset()
+        c.step(typical)                   # one good sample first (observer, filters start)
+        sanitised = typical.copy()
+        sanitised[i] = 0.0                # what the law sees of a bad input
+        assert c.step(sanitised)[x_sp] != 0.0, (name, c.input_names[i])
+        c.reset()
+        c.step(typical)
+        bad = typical.copy()
+        bad[i] = math.nan
+        assert c.step(bad)[x_sp] == 0.0, (name, c.input_names[i])
