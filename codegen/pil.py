@@ -214,9 +214,24 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bad-every", type=int, default=97, help="a bad sample every N (0: none)")
     ap.add_argument("--keep", metavar="DIR", help="build and run in DIR and keep it")
     a = ap.parse_args(argv)
+
+    def bad(msg: str) -> int:
+        print(f"marc-codegen: error: {msg}"[:300], file=sys.stderr)
+        return 2
+
+    if not 1 <= a.steps <= MAX_STEPS:
+        return bad(f"--steps: must lie in [1, {MAX_STEPS}], got {a.steps}")
+    if a.bad_every < 0:
+        return bad(f"--bad-every: must be >= 0 (0: no bad samples), got {a.bad_every}")
+    known = [c.name for c in generate.build_model(config.load()).controllers]
+    if a.controller not in known:
+        return bad(f"--controller: unknown controller {a.controller[:60]!r} (known: {', '.join(known)})")
+    if a.keep and Path(a.keep).exists() and not Path(a.keep).is_dir():
+        return bad(f"--keep: {a.keep} exists and is not a folder")
     missing = missing_tools()
     if missing:
-        print(f"pil: skipped, missing {', '.join(missing)}")
+        print(f"pil: skipped, missing {', '.join(missing)} (Debian: apt-get install gcc-arm-none-eabi "
+              "libnewlib-arm-none-eabi qemu-system-arm)")
         return 0
     r = run_pil(a.controller, a.steps, a.bad_every, keep=Path(a.keep) if a.keep else None)
     print(f"pil: {r.controller}, {r.steps} steps on qemu mps2-an386 (Cortex-M4F) vs host float build: "

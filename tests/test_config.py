@@ -72,3 +72,21 @@ def test_every_default_has_a_unit(cfg):
     for section, table in cfg.values.items():
         for key in table:
             assert cfg.units[section].get(key), f"{section}.{key} has no unit beside it"
+
+
+def test_a_late_failure_leaves_existing_output_as_it_was(tmp_path, capsys, monkeypatch):
+    """Everything rendered, written to the stage and compiled, then verification
+    fails: the existing output is exactly as it was, no stage is left."""
+    import shutil
+
+    from conftest import ROOT
+    out = tmp_path / "out"
+    shutil.copytree(ROOT / "generated", out)
+    before = _tree_digest(out)
+    cfg_file = tmp_path / "other.toml"
+    cfg_file.write_text("[arc]\nc1 = 120.0\n")           # valid: a different output
+    monkeypatch.setattr(cli, "_verify_all", lambda ext, tables=True: False)
+    assert cli.main(["build", "--config", str(cfg_file), "--out", str(out)]) == 1
+    assert "left as it was" in capsys.readouterr().out
+    assert _tree_digest(out) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".out.lock", "other.toml", "out"]

@@ -196,3 +196,16 @@ def test_no_c_compiler(tmp_path, existing):
     assert r.returncode == 2, r.stderr
     _one_error_line(r.stderr, "CC", "apt-get install gcc")
     _untouched(existing, before)
+
+
+@pytest.mark.parametrize("args,key", [
+    (["--controller", "nope"], "--controller"),
+    (["--steps", "0"], "--steps"),
+    (["--steps", "100000000"], "--steps"),
+    (["--bad-every", "-3"], "--bad-every"),
+])
+def test_bad_pil_arguments(capsys, args, key):
+    from codegen import pil
+    assert pil.main(args) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("marc-codegen: error: " + key), err
