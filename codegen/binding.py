@@ -185,6 +185,8 @@ def build(files: dict[str, str], decls: str, *, cflags: tuple[str, ...] = CFLAGS
                 return name, target
             print(f"marc-codegen: cache: {name} is corrupt ({problem}); rebuilding it", file=sys.stderr)
             shutil.rmtree(target_dir, ignore_errors=True)
+        for stale in root.glob(f"{name}.*"):      # work folders of killed builds (we hold the lock)
+            shutil.rmtree(stale, ignore_errors=True)
         work = Path(tempfile.mkdtemp(prefix=f"{name}.", dir=root))
         try:
             built = _compile(name, files, decls, cflags, verbose, work)

@@ -37,4 +37,14 @@ generate.write_atomic(files, Path(sys.argv[1]))
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/fuzz_$prec.log")
     cov=$(grep -o 'cov: [0-9]*' "$out/fuzz_$prec.log" | tail -1)
     echo "fuzz ($prec): OK, $execs executions, $cov"
+    # Every controller of the model, harness generated from the block metadata.
+    (cd "$root" && "$PYTHON" "$here/gen_harness.py" "$out/fuzz_all_$prec.c")
+    ctrl=$(ls "$gen"/*.c | grep -v -e '/sim\.c$' -e '/plant\.c$' -e '/example_main\.c$')
+    "$CLANG" -std=c99 -g -O1 -ffp-contract=off -fsanitize=fuzzer,address,undefined \
+        -fno-sanitize-recover=all -I"$gen" "$out/fuzz_all_$prec.c" $ctrl -lm -o "$out/fuzz_all_$prec"
+    mkdir -p "$out/corpus_all_$prec"
+    "$out/fuzz_all_$prec" -max_total_time="$secs" -max_len=2048 -print_final_stats=1 "$out/corpus_all_$prec" \
+        > "$out/fuzz_all_$prec.log" 2>&1 || { tail -40 "$out/fuzz_all_$prec.log"; echo "fuzz all ($prec): FAILED"; exit 1; }
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/fuzz_all_$prec.log")
+    echo "fuzz all controllers ($prec): OK, $execs executions ($(echo $ctrl | wc -w) controllers)"
 done
