@@ -149,18 +149,23 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
 
 
 def command(a, cfg: config.Config | None = None) -> int:
-    """Run PIL and print the result; 1 when a tool is missing (one line naming its
-    Debian package) or when the bound is exceeded."""
+    """Run PIL and print the result; exit 2 on bad arguments (checked first), 1 when a
+    tool is missing (one line naming its Debian package) or when the bound is exceeded."""
+    if not 1 <= a.steps <= MAX_STEPS:
+        raise config.ConfigError(f"--steps: must lie in [1, {MAX_STEPS}], got {a.steps}")
+    if a.bad_every < 0:
+        raise config.ConfigError(f"--bad-every: must be >= 0 (0: no bad samples), got {a.bad_every}")
+    if a.keep and Path(a.keep).exists() and not Path(a.keep).is_dir():
+        raise config.ConfigError(f"--keep: {a.keep} exists and is not a folder")
+    cfg = cfg or config.load()
+    known = [c.name for c in generate.build_model(cfg).controllers]
+    if a.controller not in known:
+        raise config.ConfigError(f"--controller: unknown controller {config.show(a.controller)} "
+                                 f"(known: {', '.join(known)})")
     missing = missing_tools()
     if missing:
         print(f"marc-codegen: pil: cannot run: {missing[0]}", file=sys.stderr)
         return 1
-    cfg = cfg or config.load()
-    known = [c.name for c in generate.build_model(cfg).controllers]
-    if a.controller not in known:
-        raise config.ConfigError(f"--controller: unknown controller {a.controller!r} (known: {', '.join(known)})")
-    if not 0 < a.steps <= MAX_STEPS:
-        raise config.ConfigError(f"--steps: must be in 1..{MAX_STEPS}, got {a.steps}")
     r = run_pil(a.controller, a.steps, a.bad_every, cfg=cfg, keep=Path(a.keep) if a.keep else None)
     print(f"pil: {r.controller}, {r.steps} steps on qemu mps2-an386 (Cortex-M4F) vs host float build: "
           f"max {r.max_ulp} ULP ({r.worst_signal}), bound {ULP_TOL} -> {'OK' if r.ok else 'FAIL'}")

@@ -70,9 +70,7 @@ def with_values(cfg: config.Config, vals: dict[str, float]) -> config.Config:
         s, n = k.split(".")
         d = cfg.values[s][n]
         over.setdefault(s, {})[n] = int(round(v)) if isinstance(d, int) and not isinstance(d, bool) else v
-    merged = config.merge(cfg.values, over)
-    config._check_rules(merged)
-    return config.Config(values=merged, units=cfg.units, source=cfg.source)
+    return config.override(cfg, over)
 
 
 def controller_block(cfg: config.Config, name: str):

@@ -230,16 +230,11 @@ def parse(text: str, source: str = "<study>") -> Study:
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{source}: not valid TOML: {exc}") from None
     ordinary = {k: v for k, v in raw.items() if k not in STUDY_SECTIONS}
-    # the configuration part goes through config's own checks (keys, types, rules)
-    defaults = config.tomllib.loads(config._defaults_text())
-    inherit = ordinary.get("inherit", True)
-    if not isinstance(inherit, bool):
-        raise ConfigError(f"inherit: must be a boolean (true/false), got {inherit!r}")
-    values = config.merge(defaults, ordinary, inherit=inherit)
-    config._check_rules(values)
+    # the configuration part goes through config's own checks (keys, types, rules);
     # the source names the extension's banner: an unchanged rig shares the default build
-    base = config.Config(values=values, units=config._units(config._defaults_text()),
-                         source="defaults" if values == defaults else source)
+    base = config.from_table(ordinary, source)
+    if base.values == config.load().values:
+        base = config.load()
 
     st = raw.get("study")
     if not isinstance(st, dict):
