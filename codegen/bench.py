@@ -40,7 +40,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from . import __version__, baremetal, binding, config, generate, simulate, toolchain, verify
+from . import __version__, baremetal, binding, config, generate, progress, simulate, toolchain, verify
 
 # bench/ and bench/target/ of the source tree, installed as codegen.harness(.target).
 BENCH_DIR = Path(str(resources.files("codegen.harness")))
@@ -461,7 +461,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
               "host_cflags": " ".join(HOST_CFLAGS), "controllers": {}}
     with tempfile.TemporaryDirectory(prefix="marc-bench.") as tmp:
         work = Path(tmp)
-        for block in model.controllers:
+        for block in progress.steps(model.controllers, "bench"):
             name = block.name
             T = block.defaults()["T"]
             r: dict = {"sample_period_s": T}

@@ -7,7 +7,7 @@ import time
 import warnings
 from pathlib import Path
 
-from . import binding, config, generate, publish, readme, verify
+from . import binding, config, generate, progress, publish, readme, verify
 from .replay import LogError, replay
 
 EXIT_BAD_INPUT = 2
@@ -49,8 +49,8 @@ def cmd_build(args) -> int:
         st.write(files, meta)
         staged = st.read()                    # what is compiled is what is on disk
         ext = binding.load(model, backend, files=staged)
-        print(f"compiled the {len(staged)} staged files into {ext.path.name} "
-              f"(cffi, {' '.join(binding.CFLAGS)})")
+        progress.note(f"compiled the {len(staged)} staged files into {ext.path.name} "
+                      f"(cffi, {' '.join(binding.CFLAGS)}); verifying every closed loop ...")
         ok = _verify_all(ext, tables=False)
         if not ok:
             print(f"build FAILED: generated C differs from the symbolic model; {args.out}/ left "
@@ -169,7 +169,8 @@ def cmd_experiments(args) -> int:
         raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
-    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed))
+    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
+            progress=progress.note)
     if args.readme:
         summary = readme.report_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
         readme.replace_section(Path(args.readme), "experiments", summary)

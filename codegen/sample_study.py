@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from . import binding, config, generate, sample_check, systems
+from . import binding, config, generate, progress, sample_check, systems
 
 PERIODS = (1e-4, 2e-4, 5e-4, 1e-3, 2e-3)
 FREQS = (5.0, 10.0)
@@ -33,7 +33,7 @@ def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: flo
     model = dataclasses.replace(full, controllers=(full.block("arc"),), loops=(full.loop("arc"),))
     sim = binding.ClosedLoop(binding.load(model), "arc")
     rows = []
-    for T in periods:
+    for T in progress.steps(periods, "sample-study: T"):
         cfg = config.load(cfg_path, {"sample": {"T": T}})
         sample_check.check(cfg, ("arc",))
         for k, v in systems.force_loop_block(cfg, "arc").defaults().items():
