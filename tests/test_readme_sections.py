@@ -58,3 +58,11 @@ def test_version_names_the_package_version(capsys):
         cli.main(["--version"])
     assert exc.value.code == 0
     assert capsys.readouterr().out.startswith(f"marc-codegen {declared} ")
+
+
+def test_readme_is_a_guide_and_every_linked_doc_exists():
+    import re
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert len(text.splitlines()) <= 250
+    for link in re.findall(r"\]\(((?:docs/)[^)#]+)\)", text):
+        assert (ROOT / link).exists(), link

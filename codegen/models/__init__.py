@@ -3,4 +3,26 @@
 Each module holds one part of the paper and says which equations it implements.
 The functions take and return CasADi SX expressions (or plain floats) so that the
 same law is used for symbolic analysis, code generation and simulation.
+
+Index, paper equation -> function (Chantranuwathana & Peng 2004):
+
+- Eq. (1), (2) quarter car ............ suspension.accelerations
+- Eq. (3) state space, A B G C D ...... suspension.state_derivative, .measured, .linear_matrices
+- Eq. (4) hydraulic actuator .......... actuator.coefficients, .force_rate, .orifice_drop;
+                                        valve lag (the rig) actuator.spool_rate
+- Eq. (5) LQ main loop ................ codegen/mainloop/lq.py (design, not a model)
+- Eq. (6) normalised force dynamics ... arc.plant_terms
+- Eq. (7) inversion to the spool ...... arc.spool
+- Eq. (8) u = u_1a + u_1s, pi(.) ...... arc.control, projection.pi_smooth
+- Eq. (9) ARC adaptation .............. arc.update
+- Eq. (11) A_z ........................ marc.A_z
+- Eq. (12), (13) swapping filters ..... marc.filter_step, .flow_term, .open_loop_input
+- Eq. (14), (19) prediction error ..... marc.prediction_error
+- Eq. (16) mu(.), Theta(.) ............ projection.mu, projection.saturate
+- Eq. (17) phi(.) ..................... projection.phi
+- Eq. (18) command filter ............. command_filter.zoh_step, .outputs
+- Eq. (20)-(23) least-squares update .. marc.update
+- not in the paper (docs/identifier.md): friction regressor marc.friction_filter_step,
+  orifice friction path marc.orifice_friction_step, known valve lag marc.valve_step,
+  marc.valve_mean; non-finite guard marc.all_finite
 """
