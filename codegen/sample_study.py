@@ -12,16 +12,10 @@ import dataclasses
 import numpy as np
 
 from . import binding, config, generate, sample_check, systems
+from .experiments.signals import sine_fit
 
 PERIODS = (1e-4, 2e-4, 5e-4, 1e-3, 2e-3)
 FREQS = (5.0, 10.0)
-
-
-def fit_sine(t: np.ndarray, y: np.ndarray, f: float) -> tuple[float, float]:
-    """Least-squares a sin + b cos + c; returns (amplitude, phase in degrees)."""
-    M = np.column_stack([np.sin(2 * np.pi * f * t), np.cos(2 * np.pi * f * t), np.ones_like(t)])
-    a, b, _ = np.linalg.lstsq(M, y, rcond=None)[0]
-    return float(np.hypot(a, b)), float(np.degrees(np.arctan2(b, a)))
 
 
 def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: float = 4.0,
@@ -50,8 +44,9 @@ def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: flo
             late = t >= duration / 2
             F = log[late, sim.log_names.index("plant.F_m")]
             err = F - log[late, sim.log_names.index("ctrl.F_df")]
-            amp, ph = fit_sine(t[late], F, f)
-            rows.append({"T": T, "f": f, "gain_db": 20 * np.log10(amp / amplitude), "phase_deg": ph,
+            fit = sine_fit(t[late], F, f)
+            rows.append({"T": T, "f": f, "gain_db": 20 * np.log10(fit.amplitude / amplitude),
+                         "phase_deg": float(np.degrees(fit.phase)),
                          "rms_error": float(np.sqrt(np.mean(err ** 2)))})
     return rows
 

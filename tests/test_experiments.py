@@ -5,7 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from codegen.experiments import linear, metrics, signals
+from codegen import linear
+from codegen.experiments import metrics, signals
+from codegen.mainloop import baselines
 
 
 def test_sine_fit_recovers_gain_and_phase_from_noisy_sine():
@@ -23,7 +25,7 @@ def test_sine_fit_recovers_gain_and_phase_from_noisy_sine():
 
 
 def test_sweep_of_linear_passive_model_matches_analytic_transfer_function(cfg):
-    sys_ = linear.passive(cfg["suspension"], 0.35)
+    sys_ = baselines.passive(cfg, 0.35)
     T = 1e-3
     freqs = np.array([0.5, 1.3, 4.0, 11.0, 20.0])
 

@@ -11,7 +11,7 @@ import pytest
 import scipy.linalg
 import scipy.signal
 
-from codegen import binding, cli, config, systems, verify
+from codegen import binding, cli, config, linear, systems, verify
 from codegen.mainloop import DesignError, baselines, kalman, lq
 from codegen.models import suspension
 from conftest import quarter_car_by_hand
@@ -80,10 +80,22 @@ def test_heavy_force_weight_approaches_the_passive_suspension(cfg, lin):
     np.testing.assert_allclose(np.sort_complex(g.poles), np.sort_complex(np.linalg.eigvals(lin["A"])),
                                rtol=1e-6)
     # and its response to the road is the rig's passive one (zeta = the rig's own)
-    w = 2 * np.pi * np.logspace(-1, 1.5, 30)
-    active = baselines.lq_ideal(cfg, g.K, math.inf)
-    rig = baselines.passive(cfg, baselines.damping_ratio(cfg["suspension"]))
-    np.testing.assert_allclose(np.abs(active(1j * w)), np.abs(rig(1j * w)), rtol=1e-5)
+    f = np.logspace(-1, 1.5, 30)
+    active = baselines.lq_ideal(cfg, g.K, math.inf).frequency_response(f)
+    rig = baselines.passive(cfg, baselines.damping_ratio(cfg["suspension"])).frequency_response(f)
+    for o in ("acc_c", "tyre", "stroke"):
+        np.testing.assert_allclose(np.abs(active[o]), np.abs(rig[o]), rtol=1e-5)
+
+
+def test_designs_agree_with_python_control(cfg):
+    """python-control's lqr / lqe (its own Riccati path, in the test extra only) as an
+    independent cross-check of lq.gain (with the cross term N) and kalman.gain (G = I)."""
+    import control
+    d, k, m = lq.design(cfg), kalman.design(cfg), cfg["mainloop"]
+    K, _, _ = control.lqr(d["A"], d["B"], d["Q"], d["R"], d["N"])
+    np.testing.assert_allclose(d["computed"].K, K, rtol=1e-8)
+    L, _, _ = control.lqe(k["A"], np.eye(4), k["C"], np.array(m["Q"]), np.array(m["R"]))
+    np.testing.assert_allclose(k["computed"].L, L, rtol=1e-8)
 
 
 def test_kalman_gain_reproduces_the_papers_L_and_is_stable(cfg):
@@ -122,10 +134,32 @@ def test_passive_baseline_has_35_percent_damping(cfg):
 
 
 def test_ideal_force_loop_is_first_order_10_hz(cfg):
-    sys = baselines.ideal_force_loop(cfg["mainloop"]["f_ideal"])
-    w = 2 * np.pi * 10
-    assert abs(sys(1j * w)) == pytest.approx(1 / math.sqrt(2), rel=1e-12)
-    assert abs(sys(0j)) == pytest.approx(1.0)
+    f_c = cfg["mainloop"]["f_ideal"]
+    assert abs(linear.first_order(10.0, f_c)[()]) == pytest.approx(1 / math.sqrt(2), rel=1e-12)
+    assert abs(linear.first_order(0.0, f_c)[()]) == pytest.approx(1.0)
+    # its sampled response is the exact ZOH of w / (s + w): a unit step reaches 1 - exp(-w k T)
+    T = 1e-3
+    x = linear.first_order_response(np.ones(50), T, f_c)
+    k = np.arange(50)
+    np.testing.assert_allclose(x, 1 - np.exp(-2 * np.pi * f_c * k * T), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(linear.first_order_response(np.ones(50), T, f_c, delay=False), x[1:].tolist()
+                               + [1 - math.exp(-2 * math.pi * f_c * 50 * T)], rtol=1e-12)
+
+
+def test_lq_ideal_baseline_matches_its_closed_loop(cfg):
+    """The one LQ-ideal system: its poles are those of the quarter car under F' = w (-K X - F),
+    and at infinite bandwidth those of A - B K."""
+    d = lq.design(cfg)
+    A, B, K = d["A"], d["B"], d["K"]
+    np.testing.assert_allclose(np.sort_complex(baselines.lq_ideal(cfg, K, math.inf).poles()),
+                               np.sort_complex(np.linalg.eigvals(A - B @ K)), rtol=1e-12)
+    w = 2 * np.pi * cfg["mainloop"]["f_ideal"]
+    s = baselines.lq_ideal(cfg, K)
+    # F = w / (s + w) F_d with F_d = -K X: at any s, F = -K X w / (s + w) on the same state
+    f = 3.0
+    H = s.frequency_response([f])
+    X = np.linalg.solve(2j * np.pi * f * np.eye(5) - s.A, s.B)[:, 0]
+    assert H["F"][0] == pytest.approx((-K @ X[:4])[0] * w / (2j * np.pi * f + w), rel=1e-9)
 
 
 def test_lq_gain_rejects_an_unstabilisable_pair():

@@ -3,13 +3,15 @@ import numpy as np
 import pytest
 
 from codegen import sample_study
+from codegen.experiments.signals import sine_fit
 
 
-def test_fit_sine_recovers_amplitude_and_phase():
+def test_the_studys_sine_fit_recovers_amplitude_and_phase():
     t = np.arange(0, 1, 1e-3)
     y = 3.0 * np.sin(2 * np.pi * 7 * t + np.radians(-40)) + 0.5
-    amp, ph = sample_study.fit_sine(t, y, 7.0)
-    assert amp == pytest.approx(3.0, rel=1e-9) and ph == pytest.approx(-40.0, abs=1e-7)
+    fit = sine_fit(t, y, 7.0)
+    assert fit.amplitude == pytest.approx(3.0, rel=1e-9)
+    assert np.degrees(fit.phase) == pytest.approx(-40.0, abs=1e-7)
 
 
 def test_study_rows_are_sane_and_a_slower_rate_tracks_worse():

@@ -3,8 +3,8 @@
 Reusable pieces (each tested on its own):
 - signals: least-squares sinusoid fit, frequency sweep, road generators, sensor noise;
 - metrics: performance indices, -3 dB bandwidth, bands within / below a reference;
-- linear: the linear quarter car (passive, LQ with an ideal force loop) and its
-  transfer functions;
+(the linear baselines, passive and LQ / LQG with an ideal force loop, are
+codegen.mainloop.baselines, on codegen.linear);
 - pd_force: a PD force-loop block (built here from the Builder) and its gain search.
 The experiments themselves: force_loop (4.1), complete_system (4.2), estimation (4.3);
 runner.run_all writes figures, a JSON of every number and a Markdown report.

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..mainloop import lq
-from . import linear, metrics, plots, signals
+from ..mainloop import baselines, kalman, lq
+from . import metrics, plots, signals
 from .rig import Rig, disturbance, noise
 
 SYSTEMS = ("lq_arc", "lqg_arc", "lq_pd", "lqg_pd")
@@ -41,12 +41,10 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     f = s["freqs"]
     sus = cfg["suspension"]
     K = lq_gain(cfg)
-    ml = cfg["mainloop"]
-    pas = linear.passive(sus, ml["zeta_passive"])
-    ideal = linear.lq_ideal(sus, K, ml["f_ideal"])
+    pas = baselines.passive(cfg)
+    ideal = baselines.lq_ideal(cfg, K)
     # C5's baseline: the LQG observer (the L the generated LQG uses) with the ideal force loop
-    from ..mainloop import kalman
-    lqg_id = linear.lqg_ideal(sus, K, kalman.design(cfg)["L"], ml["f_ideal"])
+    lqg_id = baselines.lqg_ideal(cfg, K, kalman.design(cfg)["L"])
     G = {o: {"passive": np.abs(pas.frequency_response(f)[o]),
              "LQ-ideal": np.abs(ideal.frequency_response(f)[o]),
              "LQG-ideal": np.abs(lqg_id.frequency_response(f)[o])} for o in OUTPUTS}

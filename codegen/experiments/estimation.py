@@ -21,7 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import linear, metrics, plots, signals
+from ..mainloop import baselines
+from . import metrics, plots, signals
 from .complete_system import lq_gain
 from .rig import Rig, disturbance, noise
 
@@ -111,7 +112,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     theta_1 = cfg["rig"]["beta"] / cfg["actuator"]["beta"]
     k_f = float(cfg["rig"]["k_f"])
     seeds = [seed] if quick else [seed + i for i in range(N_SEEDS)]
-    lq_ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), cfg["mainloop"]["f_ideal"])
+    lq_ideal = baselines.lq_ideal(cfg, lq_gain(cfg))
     base_plant = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": k_f,
                   "beta": float(cfg["rig"]["beta"])}
     roads = {}

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import linear, metrics, pd_force, plots, signals
+from .. import linear
+from . import metrics, pd_force, plots, signals
 from .rig import DISTURBANCE, Rig, disturbance, noise
 
 AMPLITUDE = 300.0     # N; 1000 N saturates the 1 mm spool at the 1.3 Hz body mode

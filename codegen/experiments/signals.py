@@ -185,9 +185,8 @@ def paper_road_velocity(duration: float, T: float, cutoff: float = 10.0,
     sigma = math.sqrt(dc / (2 * T))                     # white: PSD = 2 sigma^2 T
     w = np.random.default_rng(seed).standard_normal(n) * sigma
     # Exact discretisation of x' = wc (w - x) with w held over a sample.
-    from scipy.signal import lfilter
-    e = math.exp(-2 * math.pi * cutoff * T)
-    return lfilter([1 - e], [1, -e], w)
+    from ..linear import first_order_response
+    return first_order_response(w, T, cutoff, delay=False)
 
 
 def psd(x: np.ndarray, T: float, nperseg: int = 2 ** 14) -> tuple[np.ndarray, np.ndarray]:

@@ -18,9 +18,9 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-import scipy.linalg
 
 from .. import sample_check
+from ..linear import LinearSystem
 from ..config import Config, ConfigError, load as load_config
 from . import kalman, lq
 
@@ -38,14 +38,6 @@ def _z(p: complex) -> str:
     return f"{p.real:.6g}{p.imag:+.6g}j"
 
 
-def _zoh(A: np.ndarray, B: np.ndarray, T: float) -> tuple[np.ndarray, np.ndarray]:
-    n, m = B.shape
-    M = np.zeros((n + m, n + m))
-    M[:n, :n], M[:n, n:] = A * T, B * T
-    E = scipy.linalg.expm(M)
-    return E[:n, :n], E[:n, n:]
-
-
 def _key(choice: str, published: str, computed: str) -> str:
     return published if choice == "published" else computed
 
@@ -60,7 +52,7 @@ def check_lq(cfg: Config, design: dict | None = None) -> None:
         raise ConfigError(f"{key}: {what} does not stabilise the configured suspension: "
                           f"closed-loop pole eig(A - B K) at {_z(p)} rad/s (need Re < 0)")
     T = float(cfg["sample"]["T"])
-    Phi, Gam = _zoh(A, B, T)
+    Phi, Gam = LinearSystem(A, B, np.eye(A.shape[0]), np.zeros_like(B), ()).zoh(T)
     z = _worst(np.linalg.eigvals(Phi - Gam @ K), discrete=True)
     if not abs(z) < 1:
         raise ConfigError(f"{key}: {what} sampled at T = {T:g} s is unstable: pole of "
