@@ -94,7 +94,10 @@ def build_model(cfg: Config) -> Model:
     plant = systems.plant_block(cfg)
     force = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS) + (
         systems.force_loop_block(cfg, "marc", two_sensors=True),)
-    full = tuple(systems.full_system_block(cfg, name) for name in systems.FULL_SYSTEMS)
+    # The main-loop designs depend on the configuration only: once, for every full system.
+    from .mainloop import kalman, lq
+    d_lq, d_obs = lq.design(cfg), kalman.design(cfg)
+    full = tuple(systems.full_system_block(cfg, name, d_lq, d_obs) for name in systems.FULL_SYSTEMS)
     return Model(controllers=force + full, plant=plant,
                  loops=tuple(loops.force_loop(plant, c) for c in force)
                  + tuple(loops.full_loop(plant, c) for c in full), config=cfg)

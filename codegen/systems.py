@@ -334,11 +334,14 @@ FULL_STATE = (
 )
 
 
-def full_system_block(cfg: Config, name: str) -> Block:
+def full_system_block(cfg: Config, name: str, lq_design: dict | None = None,
+                      observer: dict | None = None) -> Block:
     """Measurements -> LQ or LQG main loop -> F_d = -K X (or -K X_hat) -> force loop -> spool.
 
     The gains are runtime parameters (scalars K1..K4; for LQG the sampled observer
-    Phi, Gam_F, L_d of codegen.mainloop.kalman), computed here from the configuration.
+    Phi, Gam_F, L_d of codegen.mainloop.kalman).  lq_design / observer: lq.design(cfg)
+    and kalman.design(cfg) when the caller has them (build_model designs once for all
+    full systems); computed here from the configuration otherwise.
     """
     from .mainloop import kalman, lq   # numpy/scipy design; only the numbers enter the block
     main, law = name.split("_", 1)
@@ -351,13 +354,13 @@ def full_system_block(cfg: Config, name: str) -> Block:
     u = {n: b.input(n, unit, doc) for n, unit, doc, _ in inputs}
     lim = add_limits(b, cfg, ("F_max", "v_max", "x_max", "a_max"))
 
-    K_used = lq.design(cfg)["K"].ravel()
+    K_used = (lq_design or lq.design(cfg))["K"].ravel()
     K = [b.param(f"K{i + 1}", K_used[i], "N/[X]", f"main-loop gain, F_d = -K X ({cfg['mainloop']['gain']})")
          for i in range(4)]
     if main == "lq":
         X = [u[n] for n, *_ in FULL_STATE]
     else:
-        obs = kalman.design(cfg)["sampled"]
+        obs = (observer or kalman.design(cfg))["sampled"]
         Phi = [[b.param(f"Phi{i + 1}{j + 1}", obs.Phi[i, j], "-",
                         "sampled observer: expm((A - L C) T)") for j in range(4)] for i in range(4)]
         GF = [b.param(f"GF{i + 1}", obs.Gam_F[i, 0], "[X]/N",

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from codegen import generate
+from codegen import config, generate, systems
 from conftest import ROOT, STRICT_CLANG, STRICT_GCC, have
 
 GOLDEN = ROOT / "generated"
@@ -111,3 +111,13 @@ def test_no_heap_no_mutable_globals_no_recursion(tmp_path, files):
             assert not re.search(rf"\b{fn}\s*\(", body), f"{name}: {fn} calls itself"
 
 
+
+
+def test_build_model_designs_the_main_loop_once_for_all_full_systems(monkeypatch):
+    from codegen.mainloop import kalman, lq
+    calls = []
+    for mod in (lq, kalman):
+        monkeypatch.setattr(mod, "design", lambda cfg, f=mod.design, n=mod.__name__: calls.append(n) or f(cfg))
+    model = generate.build_model(config.load())
+    assert len([b for b in model.controllers if b.name in systems.FULL_SYSTEMS]) == 8
+    assert sorted(calls) == ["codegen.mainloop.kalman", "codegen.mainloop.lq"]
