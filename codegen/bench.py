@@ -137,24 +137,13 @@ def _chunked(step, n: int, chunk: int = 20) -> float:
     return statistics.median(per)
 
 
-def scenario(loop, T: float, duration: float) -> np.ndarray:
-    """verify.scenario for loops with the force-loop record; other exogenous
-    signals get a slow sine so a new loop still has a record."""
-    try:
-        return verify.scenario(loop, T, duration)
-    except KeyError:
-        n = int(round(duration / T))
-        t = np.arange(n) * T
-        return np.column_stack([0.1 * np.sin(2 * np.pi * (1 + i) * t) for i in range(len(loop.exo))])
-
-
 def controller_record(ext, name: str, n: int) -> tuple[np.ndarray, np.ndarray]:
     """(E, U): an exogenous record and the inputs the controller saw in the generated
     closed loop on it (so every step follows a realistic state trajectory)."""
     sim = binding.ClosedLoop(ext, name)
     loop = sim.loop
     T = loop.controller.defaults()["T"]
-    E = scenario(loop, T, n * T)[:n]
+    E = verify.scenario(loop, T, n * T)[:n]
     sim.reset()
     log = sim.run(E)
     col = {c: i for i, c in enumerate(loop.log_names())}
@@ -308,7 +297,7 @@ def closed_loop_long(ext, name: str, n: int) -> dict:
     loop) against ClosedLoop.run(E, out=log) reusing one log; median of 3 each."""
     sim = binding.ClosedLoop(ext, name)
     T = sim.loop.controller.defaults()["T"]
-    E = scenario(sim.loop, T, n * T)[:n]
+    E = verify.scenario(sim.loop, T, n * T)[:n]
     log = np.empty((n, len(sim.log_names)), dtype=ext.dtype)
 
     def fresh():
@@ -328,7 +317,7 @@ def closed_loop(ext, name: str, n: int) -> dict:
     sim = binding.ClosedLoop(ext, name)
     loop = sim.loop
     T = loop.controller.defaults()["T"]
-    E = scenario(loop, T, n * T)[:n]
+    E = verify.scenario(loop, T, n * T)[:n]
 
     def c_run():
         sim.reset()

@@ -70,8 +70,6 @@ class Block:
     def defaults(self) -> dict[str, float]:
         return {s.name: s.default for s in self.params}
 
-    def signal(self, group: str, name: str) -> Signal:
-        return next(s for s in getattr(self, group) if s.name == name)
 
 
 @dataclass

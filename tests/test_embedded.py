@@ -1,4 +1,4 @@
-"""Embedded grade (issue 6): true single precision, the float closed-loop bound,
+"""Embedded grade: true single precision, the float closed-loop bound,
 processor-in-the-loop, the target build file and example, the sample-period check."""
 from __future__ import annotations
 

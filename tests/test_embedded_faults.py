@@ -1,4 +1,4 @@
-"""Bad measurements through the binding (issue 6): property tests with hypothesis.
+"""Bad measurements through the binding: property tests with hypothesis.
 
 For any sequence of measurements, each either good, extreme-but-plausible, or bad
 (NaN, +-inf, absurd, just beyond the [limits]), in double and float builds:

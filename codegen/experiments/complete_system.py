@@ -48,8 +48,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     G = {o: {"passive": np.abs(pas.frequency_response(f)[o]),
              "LQ-ideal": np.abs(ideal.frequency_response(f)[o]),
              "LQG-ideal": np.abs(lqg_id.frequency_response(f)[o])} for o in OUTPUTS}
-    available = [n for n in SYSTEMS if rig.has(n)]
-    missing = [n for n in SYSTEMS if n not in available]
+    available = SYSTEMS      # build_model always builds the four
     params = {n: (dict(pd_gains) if n.endswith("_pd") else {}) for n in available}
     x_max = cfg["actuator"]["x_sp_max"]
     sat, noise_used = {}, {}
@@ -106,23 +105,20 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
         road_sat[LABEL[name]] = float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max))
     vs_passive = {k: {m: v[m] / idx["passive"][m] for m in v} for k, v in idx.items()}
     # C4's sensitivity to the assumed spool stroke (not in the paper): LQ-ARC with 2 mm
-    stroke = {}
-    if "lq_arc" in available:
-        x2 = 2.0 * x_max
-        progress(f"  LQ-ARC on the same road, spool stroke {1e3 * x2:g} mm")
-        nz, _ = noise(rig.sim("lq_arc").exo_names, n, 22)
-        log = rig.run("lq_arc", {"xr_dot": r, "d": disturbance(t), **nz}, n,
-                      ctrl_params=dict(params["lq_arc"]) | {"x_sp_max": x2}, plant_params={"x_sp_max": x2})
-        i2 = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
-                                  sus["k_us"], sus["m_s"], sus["m_us"])
-        stroke = {"x_sp_max_m": [x_max, x2],
-                  "rms_acc_c_over_passive": [vs_passive["LQ-ARC"]["rms_acc_c"],
-                                             i2["rms_acc_c"] / idx["passive"]["rms_acc_c"]],
-                  "spool_saturated_fraction": [road_sat["LQ-ARC"],
-                                               float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x2))]}
+    x2 = 2.0 * x_max
+    progress(f"  LQ-ARC on the same road, spool stroke {1e3 * x2:g} mm")
+    nz, _ = noise(rig.sim("lq_arc").exo_names, n, 22)
+    log = rig.run("lq_arc", {"xr_dot": r, "d": disturbance(t), **nz}, n,
+                  ctrl_params=dict(params["lq_arc"]) | {"x_sp_max": x2}, plant_params={"x_sp_max": x2})
+    i2 = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
+                              sus["k_us"], sus["m_s"], sus["m_us"])
+    stroke = {"x_sp_max_m": [x_max, x2],
+              "rms_acc_c_over_passive": [vs_passive["LQ-ARC"]["rms_acc_c"],
+                                         i2["rms_acc_c"] / idx["passive"]["rms_acc_c"]],
+              "spool_saturated_fraction": [road_sat["LQ-ARC"],
+                                           float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x2))]}
     return {
         "available": [LABEL[n] for n in available],
-        "not_available": [LABEL[n] for n in missing],
         "K": K,
         "road_amplitude_m_per_s": ROAD_AMPLITUDE,
         "noise_std": noise_used,

@@ -64,8 +64,7 @@ def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
     rms_z = np.sqrt(np.mean(z ** 2, axis=1))
     sat = np.mean(np.abs(xs) >= 0.999 * x_max, axis=1)
     bad = (sat > 0.2) | (np.max(np.abs(Fm), axis=1) > F_max) | ~np.all(np.isfinite(Fm), axis=1)
-    if "fault" in log:
-        bad |= np.any(windows(log["fault"], n) != 0, axis=1)
+    bad |= np.any(windows(log["fault"], n) != 0, axis=1)     # every block has a fault output
     first = int(np.argmax(bad)) if bad.any() else None
     span = int(round(ONSET_SPAN / WINDOW))
     onset = next((i for i in range(len(bad) - span + 1) if np.mean(bad[i:i + span]) > 0.5), None)

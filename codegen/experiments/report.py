@@ -63,9 +63,6 @@ def markdown(r: dict) -> str:
 
     c = r["complete_system"]
     w("\n## 2. Complete system (Section 4.2, Figures 9-10)\n")
-    if c["not_available"]:
-        w(f"**Not available** in this build of the toolkit: {', '.join(c['not_available'])} "
-          "(no such generated systems); their rows are missing.\n")
     w(f"Road-velocity sine of {c['road_amplitude_m_per_s']:g} m/s, {len(c['freq_Hz'])} frequencies; "
       f"passive = 35 % body damping, LQ-ideal = LQ (K = {[round(k, 1) for k in c['K']]}) with an "
       f"ideal 10 Hz force loop, both linear and exact. Noise std: {c['noise_std']} "

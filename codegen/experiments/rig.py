@@ -1,6 +1,5 @@
 """The compiled closed loops the experiments run: the toolkit's model (whatever
-generate.build_model provides: ARC, MARC and, once they exist, the main-loop
-systems) plus the PD force loop of pd_force, all through the cffi binding."""
+generate.build_model provides: the force loops and the main-loop systems) plus the PD force loop of pd_force, all through the cffi binding."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -48,9 +47,6 @@ class Rig:
     def names(self) -> list[str]:
         return [L.controller.name for L in self.ext.model.loops]
 
-    def has(self, name: str) -> bool:
-        return name in self.names()
-
     def sim(self, name: str) -> binding.ClosedLoop:
         if name not in self._sims:
             self._sims[name] = binding.ClosedLoop(self.ext, name)
@@ -80,9 +76,6 @@ class Rig:
         return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
                 for i, ln in reversed(list(enumerate(sim.log_names)))} | \
                {ln: log[:, i] for i, ln in enumerate(sim.log_names)}
-
-    def defaults(self, name: str) -> dict[str, float]:
-        return self.ext.model.loop(name).controller.defaults()
 
 
 def noise(exo_names, n: int, seed: int, scale: float = 1.0) -> tuple[dict[str, np.ndarray], dict]:

@@ -55,11 +55,6 @@ class Sweep:
     phase: dict[str, np.ndarray] = field(default_factory=dict)
     records: dict[float, dict[str, np.ndarray]] = field(default_factory=dict)  # kept on request
 
-    def to_json(self) -> dict:
-        return {"freq_Hz": self.freqs.tolist(),
-                "gain": {k: v.tolist() for k, v in self.gain.items()},
-                "phase_deg": {k: v.tolist() for k, v in self.phase.items()}}
-
 
 def sweep_window(f: float, T: float, settle_periods: float = 3, measure_periods: float = 4,
                  min_settle: float = 1.0, min_measure: float = 0.5) -> tuple[int, int]:
