@@ -151,7 +151,7 @@ def cmd_pil(args) -> int:
 
 
 def cmd_design(args) -> int:
-    from .mainloop import report    # scipy / python-control only when asked for
+    from .mainloop import report    # scipy only when asked for
     r = report.design_report(_load_config(args))
     print(report.to_json(r) if args.json else report.format_report(r))
     return 0
@@ -234,8 +234,9 @@ def parser() -> argparse.ArgumentParser:
 
     r = with_config(sub.add_parser("replay", help="run a measurement log through a generated controller"))
     r.add_argument("--controller", required=True, metavar="NAME",
-                   help="arc, marc, or a full system (lq_arc, lqg_marc, ...); the log's columns "
-                        "are the controller's inputs (arc/marc: F_d, F, v_rel)")
+                   help="arc, marc, marc_pf, or a full system (lq_arc, lqg_marc, ...); the log's "
+                        "columns are the controller's inputs (arc/marc: F_d, F, v_rel; marc_pf: "
+                        "F_d, F, F_m, v_rel)")
     r.add_argument("--input", required=True, metavar="LOG.csv")
     r.add_argument("--output", required=True, metavar="OUT.csv")
     r.set_defaults(func=cmd_replay)

@@ -21,7 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import linear, metrics, plots, signals
+from ..mainloop import baselines
+from . import metrics, plots, signals
 from .complete_system import lq_gain
 from .rig import Rig, disturbance, noise
 
@@ -63,8 +64,7 @@ def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
     rms_z = np.sqrt(np.mean(z ** 2, axis=1))
     sat = np.mean(np.abs(xs) >= 0.999 * x_max, axis=1)
     bad = (sat > 0.2) | (np.max(np.abs(Fm), axis=1) > F_max) | ~np.all(np.isfinite(Fm), axis=1)
-    if "fault" in log:
-        bad |= np.any(windows(log["fault"], n) != 0, axis=1)
+    bad |= np.any(windows(log["fault"], n) != 0, axis=1)     # every block has a fault output
     first = int(np.argmax(bad)) if bad.any() else None
     span = int(round(ONSET_SPAN / WINDOW))
     onset = next((i for i in range(len(bad) - span + 1) if np.mean(bad[i:i + span]) > 0.5), None)
@@ -111,7 +111,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     theta_1 = cfg["rig"]["beta"] / cfg["actuator"]["beta"]
     k_f = float(cfg["rig"]["k_f"])
     seeds = [seed] if quick else [seed + i for i in range(N_SEEDS)]
-    lq_ideal = linear.lq_ideal(cfg["suspension"], lq_gain(cfg), cfg["mainloop"]["f_ideal"])
+    lq_ideal = baselines.lq_ideal(cfg, lq_gain(cfg))
     base_plant = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": k_f,
                   "beta": float(cfg["rig"]["beta"])}
     roads = {}
