@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import fastcsv
 from .binding import Controller, Extension
 
 CHUNK = 1 << 20          # bytes read per block
@@ -111,6 +112,12 @@ class _Reader:
                 return
 
     def _parse(self, block: bytes, first: int):
+        if not block.endswith(b"\n"):
+            block += b"\n"
+        m = fastcsv.parse(block, self.ncols)       # plain numeric rows: the C fast path
+        if m is not None:
+            return (m[:, self.idx], None if self.t_idx is None else m[:, self.t_idx].copy(),
+                    m.shape[0])
         block = block.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
         if not block.endswith(b"\n"):
             block += b"\n"
@@ -216,7 +223,7 @@ def _open_output(out: Path):
     umask = os.umask(0)
     os.umask(umask)
     os.fchmod(fd, 0o666 & ~umask)          # mkstemp's 0600 would outlive the rename
-    return os.fdopen(fd, "w", encoding="utf-8", newline=""), Path(tmp)
+    return os.fdopen(fd, "wb"), Path(tmp)
 
 
 def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
@@ -231,17 +238,15 @@ def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
         raise
     n = 0
     t0 = None
-    fmt = ",".join(["%r"] * (1 + len(c.output_names))) + "\n"
     try:
         with fh:
-            fh.write(",".join(["t"] + c.output_names) + "\n")
+            fh.write((",".join(["t"] + c.output_names) + "\n").encode("utf-8"))
             for first, U, t in reader.blocks():
                 if t is not None:
                     t0 = float(t[0]) if t0 is None else t0
                     _check_t(Path(log), t, n, t0, T, first)
                 Y = c.run(U)
-                tk = (np.arange(n, n + len(Y)) * T).tolist()
-                fh.write("".join(fmt % (tt, *row) for tt, row in zip(tk, Y.tolist())))
+                fh.write(fastcsv.rows(Y, n, T))    # t = k T and each output as repr() writes it
                 n += len(Y)
             if n == 0:
                 raise LogError(f"{log}: line 2: no data rows after the header")
