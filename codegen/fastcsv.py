@@ -51,14 +51,20 @@ def reprs(x) -> list[str]:
     return bytes(buf[:n]).decode("ascii").split("\n")[:-1]
 
 
-def rows(Y: np.ndarray, k0: int, T: float) -> bytes:
-    """Row i: repr(float((k0 + i) * T)), then repr of each Y[i, j], comma-separated, LF."""
+_out = bytearray()        # rows()' buffer, reused: a block's text is written before the next block
+
+
+def rows(Y: np.ndarray, k0: int, T: float) -> memoryview:
+    """Row i: repr(float((k0 + i) * T)), then repr of each Y[i, j], comma-separated, LF.
+    The view is into a shared buffer, valid until the next call (write it at once)."""
     ffi, lib = _lib()
     Y = np.ascontiguousarray(Y, dtype=np.float64)
     n, m = Y.shape
-    buf = bytearray(n * (m + 1) * (MAX_CHARS + 1))
-    size = lib.fastcsv_rows(ffi.cast("double *", ffi.from_buffer(Y)), n, m, k0, T, ffi.from_buffer(buf))
-    return memoryview(buf)[:size]
+    need = n * (m + 1) * (MAX_CHARS + 1)
+    if len(_out) < need:
+        _out[:] = bytes(need)
+    size = lib.fastcsv_rows(ffi.cast("double *", ffi.from_buffer(Y)), n, m, k0, T, ffi.from_buffer(_out))
+    return memoryview(_out)[:size]
 
 
 def parse(block: bytes, ncols: int) -> np.ndarray | None:

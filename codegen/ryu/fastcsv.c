@@ -6,7 +6,9 @@
 #include "ryu_d2s.inc"
 
 static char *put_digits(char *p, uint64_t m, int n) {
-    for (int i = n - 1; i >= 0; --i) { p[i] = (char)('0' + (int)(m % 10)); m /= 10; }
+    int i = n;
+    for (; i >= 2; i -= 2) { memcpy(p + i - 2, DIGIT_TABLE + 2 * (m % 100), 2); m /= 100; }  /* Ryu's pairs */
+    if (i) p[0] = (char)('0' + (int)m);
     return p + n;
 }
 
@@ -73,6 +75,7 @@ size_t fastcsv_rows(const double *Y, size_t n, size_t m, int64_t k0, double T, c
  * else (spaces, quotes, blank lines, a lone CR, nan/inf, hex, '_', a long cell)
  * returns -1 and replay takes its general path, which names the bad line. */
 #include <float.h>
+#include <math.h>
 
 static const double POW10[23] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -86,14 +89,17 @@ static int parse_cell(const char *s, const char *e, double *v) {
     int neg = 0;
     if (*p == '+' || *p == '-') { neg = *p == '-'; ++p; }
     uint64_t m = 0;
-    int nd = 0, nsig = 0, scale = 0;
+    int nd = 0, nsig = 0, scale = 0, dropped = 0;
     for (; p < e && is_digit(*p); ++p, ++nd) {
-        if (m || *p != '0') { if (nsig < 19) { m = m * 10 + (uint64_t)(*p - '0'); ++nsig; } else ++scale; }
+        if (m || *p != '0') {
+            if (nsig < 19) { m = m * 10 + (uint64_t)(*p - '0'); ++nsig; } else { ++scale; dropped = 1; }
+        }
     }
     if (p < e && *p == '.') {
         for (++p; p < e && is_digit(*p); ++p, ++nd) {
-            if (m || *p != '0') { if (nsig < 19) { m = m * 10 + (uint64_t)(*p - '0'); ++nsig; --scale; } }
-            else --scale;
+            if (m || *p != '0') {
+                if (nsig < 19) { m = m * 10 + (uint64_t)(*p - '0'); ++nsig; --scale; } else dropped = 1;
+            } else --scale;
         }
     }
     if (nd == 0) return -1;
@@ -118,6 +124,21 @@ static int parse_cell(const char *s, const char *e, double *v) {
         *v = neg ? -d : d;
         return 0;
     }
+#if LDBL_MANT_DIG >= 64
+    /* Up to 19 digits: m and 10^|e10| are exact in long double, one rounding there; its
+     * rounding to double is the correct one unless it lies within 4 long-double ulps
+     * of a halfway point between doubles (then strtod decides). */
+    static const long double P10L[28] = {1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L, 1e8L, 1e9L,
+        1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L, 1e20L, 1e21L, 1e22L,
+        1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+    if (!dropped && e10 >= -27 && e10 <= 27) {
+        const long double x = e10 < 0 ? (long double)m / P10L[-e10] : (long double)m * P10L[e10];
+        const double d = (double)x;
+        const long double r = x - (long double)d;                       /* exact */
+        const long double hu = 0.5L * fabsl((long double)nextafter(d, r > 0 ? INFINITY : 0.0) - d);
+        if (fabsl(fabsl(r) - hu) > ldexpl(x, -61)) { *v = neg ? -d : d; return 0; }
+    }
+#endif
     char tmp[FASTCSV_MAX_CELL + 1];
     memcpy(tmp, s, (size_t)(e - s));
     tmp[e - s] = '\0';
