@@ -1,7 +1,9 @@
 """Replay throughput: the C reader/writer (codegen/fastcsv) against the previous
 pure numpy/repr path, on one generated log, outputs compared byte for byte.
 
-    python -m codegen.harness.replay_speed [--rows 1000000] [--controller arc]
+    python -m codegen.harness.replay_speed [--rows 1000000] [--controller arc] [--log PATH]
+
+--log also keeps the generated log there (for timing the CLI on it).
 
 The previous path is the one replay.py still takes for logs that are not plain
 (np.fromstring, then row by row) with the `"%r"` formatter it used before; both
@@ -52,18 +54,19 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rows", type=int, default=1_000_000)
     ap.add_argument("--controller", default="arc", choices=("arc", "marc"))
+    ap.add_argument("--log", type=Path, help="write the generated log here and keep it")
     args = ap.parse_args(argv)
     ext = binding.load(generate.build_model(config.load(None)))
     T = binding.Controller(ext, args.controller).params["T"]
     with tempfile.TemporaryDirectory() as tmp:
-        log, out = Path(tmp) / "log.csv", Path(tmp) / "out.csv"
+        log, out = args.log or Path(tmp) / "log.csv", Path(tmp) / "out.csv"
         write_log(log, args.rows, T)
         fastcsv.parse(b"0\n", 1)                       # build/load the helper outside the timing
         n, w_new, c_new, h_new = _timed(ext, args.controller, log, out)
         with mock.patch.object(fastcsv, "parse", lambda block, ncols: None), \
              mock.patch.object(fastcsv, "rows", _old_rows):
             _, w_old, c_old, h_old = _timed(ext, args.controller, log, out)
-    print(f"replay {args.controller}, {n} rows ({log.name} {T:g} s apart):")
+    print(f"replay {args.controller}, {n} rows {T:g} s apart:")
     print(f"  fastcsv (C reader/writer): {w_new:.2f} s = {n / w_new:.3g} rows/s wall, "
           f"{n / c_new:.3g} rows/s CPU")
     print(f"  previous (numpy + repr):   {w_old:.2f} s = {n / w_old:.3g} rows/s wall, "

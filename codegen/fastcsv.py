@@ -1,12 +1,13 @@
-"""Fast CSV output for replay: rows of doubles as text, each number exactly as
-Python's repr(float) writes it (the shortest round-trip digits), and the input
-side: a block of plain numeric CSV rows to doubles, rounded as float() rounds.  A small C helper (Ryu + repr's layout, codegen/ryu/), built
-once through binding.build's cache like the controllers; the generated C is not
-involved."""
+"""Replay's CSV in C: rows of doubles to text, each number exactly as Python's
+repr(float) writes it (Ryu's shortest round-trip digits in repr's layout), and a
+block of plain numeric rows to doubles, rounded as float() rounds.  A small
+helper (codegen/ryu/) built once through binding.build's cache like the
+controllers; the generated C is not involved."""
 from __future__ import annotations
 
 import functools
 import re
+import threading
 from importlib import resources
 
 import numpy as np
@@ -51,20 +52,21 @@ def reprs(x) -> list[str]:
     return bytes(buf[:n]).decode("ascii").split("\n")[:-1]
 
 
-_out = bytearray()        # rows()' buffer, reused: a block's text is written before the next block
+_local = threading.local()   # rows()' buffer per thread, reused: a block is written before the next
 
 
 def rows(Y: np.ndarray, k0: int, T: float) -> memoryview:
     """Row i: repr(float((k0 + i) * T)), then repr of each Y[i, j], comma-separated, LF.
-    The view is into a shared buffer, valid until the next call (write it at once)."""
+    The view is into this thread's buffer, valid until its next call (write it at once)."""
     ffi, lib = _lib()
     Y = np.ascontiguousarray(Y, dtype=np.float64)
     n, m = Y.shape
     need = n * (m + 1) * (MAX_CHARS + 1)
-    if len(_out) < need:
-        _out[:] = bytes(need)
-    size = lib.fastcsv_rows(ffi.cast("double *", ffi.from_buffer(Y)), n, m, k0, T, ffi.from_buffer(_out))
-    return memoryview(_out)[:size]
+    out = getattr(_local, "out", None)
+    if out is None or len(out) < need:
+        out = _local.out = bytearray(need)
+    size = lib.fastcsv_rows(ffi.cast("double *", ffi.from_buffer(Y)), n, m, k0, T, ffi.from_buffer(out))
+    return memoryview(out)[:size]
 
 
 def parse(block: bytes, ncols: int) -> np.ndarray | None:

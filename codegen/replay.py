@@ -9,11 +9,12 @@ Output CSV: t and every controller output; row k comes from the controller's
 state at the start of step k and input row k.
 
 Streaming: the log is read in blocks of about CHUNK bytes, each block is parsed
-with numpy (a vectorised fast path; a row-by-row pass only to name the line of
-an error), stepped through the binding's run() (the state carries over between
-blocks) and appended to a unique temporary file beside the output, which is
-renamed over the output at the end.  Memory is bounded by the block size,
-whatever the log's length.
+by fastcsv's C reader if its rows are plain numbers, else with numpy
+(vectorised; a row-by-row pass only to name the line of an error), stepped
+through the binding's run() (the state carries over between blocks) and
+appended to a unique temporary file beside the output, which is renamed over
+the output at the end; fastcsv writes each number exactly as repr() does.
+Memory is bounded by the block size, whatever the log's length.
 """
 from __future__ import annotations
 
@@ -32,6 +33,7 @@ from .binding import Controller, Extension
 CHUNK = 1 << 20          # bytes read per block
 MAX_CELL = 256           # characters per cell (a number needs < 30)
 MAX_HEADER = 1 << 16     # bytes of the header row
+OUT_ROWS = 1 << 14       # rows formatted per call (its text buffer: OUT_ROWS x 25 B per column)
 
 
 class LogError(ValueError):
@@ -189,7 +191,7 @@ def _check_t(path: Path, t: np.ndarray, k0: int, t0: float, T: float, first_line
     bad = np.flatnonzero(~(slot == k))
     if bad.size:
         i = int(bad[0])
-        raise LogError(f"{path}: line {first_line + i}, column 't': t = {t[i]!r} is not sample {k[i]} "
+        raise LogError(f"{path}: line {first_line + i}, column 't': t = {float(t[i])!r} is not sample {k[i]} "
                        f"of period T = {T:g} s from t = {t0!r} (the log's period differs from the "
                        "controller's sample.T?)")
 
@@ -246,7 +248,8 @@ def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
                     t0 = float(t[0]) if t0 is None else t0
                     _check_t(Path(log), t, n, t0, T, first)
                 Y = c.run(U)
-                fh.write(fastcsv.rows(Y, n, T))    # t = k T and each output as repr() writes it
+                for i in range(0, len(Y), OUT_ROWS):   # t = k T and each output as repr() writes it
+                    fh.write(fastcsv.rows(Y[i:i + OUT_ROWS], n + i, T))
                 n += len(Y)
             if n == 0:
                 raise LogError(f"{log}: line 2: no data rows after the header")

@@ -124,6 +124,7 @@ def test_a_time_column_at_another_period_is_refused_at_its_first_line(tmp_path, 
     assert code == 2 and not out.exists()
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "line 3, column 't'" in err and "not sample 1" in err
+    assert f"t = {2 * T!r} is not" in err         # the number as logged, not numpy's repr
 
 
 @pytest.mark.parametrize("content,needle", [
