@@ -9,11 +9,12 @@ Output CSV: t and every controller output; row k comes from the controller's
 state at the start of step k and input row k.
 
 Streaming: the log is read in blocks of about CHUNK bytes, each block is parsed
-with numpy (a vectorised fast path; a row-by-row pass only to name the line of
-an error), stepped through the binding's run() (the state carries over between
-blocks) and appended to a unique temporary file beside the output, which is
-renamed over the output at the end.  Memory is bounded by the block size,
-whatever the log's length.
+by fastcsv's C reader if its rows are plain numbers, else with numpy
+(vectorised; a row-by-row pass only to name the line of an error), stepped
+through the binding's run() (the state carries over between blocks) and
+appended to a unique temporary file beside the output, which is renamed over
+the output at the end; fastcsv writes each number exactly as repr() does.
+Memory is bounded by the block size, whatever the log's length.
 """
 from __future__ import annotations
 
@@ -26,11 +27,13 @@ from pathlib import Path
 
 import numpy as np
 
+from . import fastcsv
 from .binding import Controller, Extension
 
 CHUNK = 1 << 20          # bytes read per block
 MAX_CELL = 256           # characters per cell (a number needs < 30)
 MAX_HEADER = 1 << 16     # bytes of the header row
+OUT_ROWS = 1 << 14       # rows formatted per call (its text buffer: OUT_ROWS x 25 B per column)
 
 
 class LogError(ValueError):
@@ -111,6 +114,12 @@ class _Reader:
                 return
 
     def _parse(self, block: bytes, first: int):
+        if not block.endswith(b"\n"):
+            block += b"\n"
+        m = fastcsv.parse(block, self.ncols)       # plain numeric rows: the C fast path
+        if m is not None:
+            return (m[:, self.idx], None if self.t_idx is None else m[:, self.t_idx].copy(),
+                    m.shape[0])
         block = block.replace(b"\r\n", b"\n").replace(b"\r", b"\n")
         if not block.endswith(b"\n"):
             block += b"\n"
@@ -182,7 +191,7 @@ def _check_t(path: Path, t: np.ndarray, k0: int, t0: float, T: float, first_line
     bad = np.flatnonzero(~(slot == k))
     if bad.size:
         i = int(bad[0])
-        raise LogError(f"{path}: line {first_line + i}, column 't': t = {t[i]!r} is not sample {k[i]} "
+        raise LogError(f"{path}: line {first_line + i}, column 't': t = {float(t[i])!r} is not sample {k[i]} "
                        f"of period T = {T:g} s from t = {t0!r} (the log's period differs from the "
                        "controller's sample.T?)")
 
@@ -216,7 +225,7 @@ def _open_output(out: Path):
     umask = os.umask(0)
     os.umask(umask)
     os.fchmod(fd, 0o666 & ~umask)          # mkstemp's 0600 would outlive the rename
-    return os.fdopen(fd, "w", encoding="utf-8", newline=""), Path(tmp)
+    return os.fdopen(fd, "wb"), Path(tmp)
 
 
 def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
@@ -231,17 +240,16 @@ def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
         raise
     n = 0
     t0 = None
-    fmt = ",".join(["%r"] * (1 + len(c.output_names))) + "\n"
     try:
         with fh:
-            fh.write(",".join(["t"] + c.output_names) + "\n")
+            fh.write((",".join(["t"] + c.output_names) + "\n").encode("utf-8"))
             for first, U, t in reader.blocks():
                 if t is not None:
                     t0 = float(t[0]) if t0 is None else t0
                     _check_t(Path(log), t, n, t0, T, first)
                 Y = c.run(U)
-                tk = (np.arange(n, n + len(Y)) * T).tolist()
-                fh.write("".join(fmt % (tt, *row) for tt, row in zip(tk, Y.tolist())))
+                for i in range(0, len(Y), OUT_ROWS):   # t = k T and each output as repr() writes it
+                    fh.write(fastcsv.rows(Y[i:i + OUT_ROWS], n + i, T))
                 n += len(Y)
             if n == 0:
                 raise LogError(f"{log}: line 2: no data rows after the header")
