@@ -33,14 +33,20 @@ def test_failure_after_the_files_are_staged_leaves_the_output_as_it_was(tmp_path
     assert _siblings(out) == [".gen.lock"]      # no stage left behind
 
 
-def test_commit_replaces_and_leaves_no_old_folder(tmp_path):
+def test_commit_replaces_and_keeps_only_the_previous_version(tmp_path):
+    """The replaced folder stays as .gen.previous (a reader that opened it just before
+    the swap must not see it emptied) until the next build removes it: one at most."""
     out = tmp_path / "gen"
     generate.write_atomic(FILES, out)
-    new = dict(FILES, **{"f0.c": "changed\n"})
-    generate.write_atomic(new, out)
-    assert (out / "f0.c").read_text() == "changed\n"
-    assert publish.read_manifest(out)["files"]["f0.c"] == publish.digest(b"changed\n")
-    assert _siblings(out) == [".gen.lock"]
+    assert _siblings(out) == [".gen.lock"]              # nothing was replaced
+    for k in range(3):
+        new = dict(FILES, **{"f0.c": f"changed {k}\n"})
+        generate.write_atomic(new, out)
+        assert (out / "f0.c").read_text() == f"changed {k}\n"
+        assert publish.read_manifest(out)["files"]["f0.c"] == publish.digest(f"changed {k}\n".encode())
+        assert _siblings(out) == [".gen.lock", ".gen.previous"]
+        old = FILES["f0.c"] if k == 0 else f"changed {k - 1}\n"
+        assert (tmp_path / ".gen.previous" / "f0.c").read_text() == old
 
 
 def test_leftovers_of_a_killed_run_are_removed(tmp_path):
@@ -160,4 +166,4 @@ def test_concurrent_builds_of_one_folder_are_serialised(tmp_path):
     assert [p.exitcode for p in procs] == [0, 0, 0, 0]
     m = publish.read_manifest(out)
     assert all(publish.digest((out / n).read_bytes()) == h for n, h in m["files"].items())
-    assert _siblings(out) == [".gen.lock"]
+    assert _siblings(out) == [".gen.lock", ".gen.previous"]     # no stage left, one previous version
