@@ -58,6 +58,7 @@ class Block:
     guarded: tuple[str, ...] = ()
     fault_values: tuple[tuple[str, float], ...] = ()
     rules: tuple[Rule, ...] = ()
+    spec: object = None      # the codegen.spec.SystemSpec it declares (None: the rig, ad hoc)
 
     @property
     def param_fault_bit(self) -> int:

@@ -40,8 +40,8 @@ def cmd_build(args) -> int:
     else:
         cfg = _load_config(args)
     t0 = time.perf_counter()
-    stability.gate(cfg)                       # every loop, before anything is written
-    model = generate.with_prefix(generate.build_model(cfg), cfg["codegen"]["prefix"])
+    designs = stability.gate(cfg)             # every loop, before anything is written
+    model = generate.with_prefix(generate.build_model(cfg, designs=designs), cfg["codegen"]["prefix"])
     backend = generate.CBackend(precision=args.precision)
     files = generate.render_files(model, backend)
     meta = {"precision": args.precision, "config_sha256": generate.config_digest(cfg)}

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import __version__, emit_c, loops, publish, sample_check, systems, toolchain
+from . import __version__, emit_c, loops, publish, sample_check, spec, systems, toolchain
 from .block import Block
 from .config import Config, toml_sections
 from .render import render
@@ -71,10 +71,8 @@ class Model:
 
     @property
     def laws(self) -> tuple[str, ...]:
-        """The force laws (arc, marc) the model's controllers use."""
-        used = {law for c in self.controllers for law in systems.LAWS
-                if law in c.name[len(self.prefix):].split("_")}
-        return tuple(law for law in systems.LAWS if law in used)
+        """The force laws with the ARC control law (arc, marc) the model's controllers use."""
+        return spec.laws_of(c.spec for c in self.controllers if c.spec is not None)
 
     def block(self, name: str) -> Block:
         for b in self.blocks:
@@ -89,18 +87,30 @@ class Model:
         raise KeyError(f"{controller!r}: no closed loop for it (known: "
                        f"{', '.join(L.controller.name for L in self.loops)})")
 
+    def only(self, *names: str) -> "Model":
+        """The same model cut down to the named controllers and their loops."""
+        return dataclasses.replace(self, controllers=tuple(self.block(n) for n in names),
+                                   loops=tuple(self.loop(n) for n in names))
 
-def build_model(cfg: Config) -> Model:
+    def adding(self, controller: Block, system: spec.SystemSpec | None = None) -> "Model":
+        """The model with one more controller (e.g. an experiment's) and its loop on the
+        rig, wired as `system` (default: the block's own spec) says."""
+        return dataclasses.replace(self, controllers=self.controllers + (controller,),
+                                   loops=self.loops + (loops.loop(self.plant, controller, system),))
+
+
+def build_model(cfg: Config, selection: tuple[spec.SystemSpec, ...] = spec.SYSTEMS,
+                designs=None) -> Model:
+    """The blocks and loops of `selection` (default: every system of spec.SYSTEMS).
+    designs: the configuration's main-loop designs (mainloop.designs.compute, e.g. the
+    ones stability.gate checked); computed here, once, when a full system needs them."""
     plant = systems.plant_block(cfg)
-    force = tuple(systems.force_loop_block(cfg, law) for law in systems.LAWS) + (
-        systems.force_loop_block(cfg, "marc", two_sensors=True),)
-    # The main-loop designs depend on the configuration only: once, for every full system.
-    from .mainloop import kalman, lq
-    d_lq, d_obs = lq.design(cfg), kalman.design(cfg)
-    full = tuple(systems.full_system_block(cfg, name, d_lq, d_obs) for name in systems.FULL_SYSTEMS)
-    return Model(controllers=force + full, plant=plant,
-                 loops=tuple(loops.force_loop(plant, c) for c in force)
-                 + tuple(loops.full_loop(plant, c) for c in full), config=cfg)
+    if designs is None and any(s.full for s in selection):
+        from .mainloop import designs as main_designs
+        designs = main_designs.compute(cfg)
+    ctrl = tuple(systems.controller_block(cfg, s, designs) for s in selection)
+    return Model(controllers=ctrl, plant=plant, loops=tuple(loops.loop(plant, c) for c in ctrl),
+                 config=cfg)
 
 
 def with_prefix(model: Model, prefix: str) -> Model:

@@ -7,11 +7,9 @@ F - F_df is reported.  `marc-codegen sample-study` prints the table.
 """
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
-from . import binding, config, generate, progress, sample_check, systems
+from . import binding, config, generate, progress, sample_check, spec, systems
 from .experiments.signals import sine_fit
 
 PERIODS = (1e-4, 2e-4, 5e-4, 1e-3, 2e-3)
@@ -23,14 +21,14 @@ def study(periods=PERIODS, freqs=FREQS, amplitude: float = 1000.0, duration: flo
     # One extension for every T: T is a runtime parameter.  Each T's parameters come
     # from the blocks built for it (so anything derived from T follows), and the
     # sample-period check judges the ARC loop's gains at that T as generation would.
-    full = generate.build_model(config.load(cfg_path))
-    model = dataclasses.replace(full, controllers=(full.block("arc"),), loops=(full.loop("arc"),))
+    arc = spec.get("arc")
+    model = generate.build_model(config.load(cfg_path), (arc,))
     sim = binding.ClosedLoop(binding.load(model), "arc")
     rows = []
     for T in progress.steps(periods, "sample-study: T"):
         cfg = config.load(cfg_path, {"sample": {"T": T}})
-        sample_check.check(cfg, ("arc",))
-        for k, v in systems.force_loop_block(cfg, "arc").defaults().items():
+        sample_check.check(cfg, spec.laws_of((arc,)))
+        for k, v in systems.controller_block(cfg, arc).defaults().items():
             sim.controller.params[k] = v
         for k, v in systems.plant_block(cfg).defaults().items():
             sim.plant.params[k] = v

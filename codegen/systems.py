@@ -6,17 +6,26 @@
   loop (Section 3.1) + ARC, MARC or PD force loop, one block each;
 - the rig: quarter car (Eq. 1-3) + actuator (Eq. 4) + valve lag, friction, a true
   bulk modulus, a disturbance and the spool limit; simulation only.
+
+Which systems exist, and what each one's inputs are, is codegen.spec's data; this
+module only declares each block's parameters, states, inputs, outputs, guards and
+rules, and calls the maths of codegen/models for everything it computes.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import casadi as ca
 
+from . import spec
 from .block import Block, Builder
 from .config import Config
 from .discretise import rk4
-from .models import actuator, arc, command_filter, marc, projection, suspension
+from .models import actuator, arc, command_filter, main_loop, marc, pd, projection
+from .models import rig as rig_model
+from .spec import SystemSpec
 
-LAWS = ("arc", "marc")
+LAWS = spec.ADAPTIVE_LAWS      # the force laws with the ARC control law
 ACTUATOR_NOMINAL = ("A_p", "V", "beta", "k_as", "k_p", "K_xd", "P_s", "K_sv", "x_sp_max", "dp_min")
 LAW_COMMON = ("c1", "eps11", "eps12", "d_M", "theta_1m", "theta_1M", "a_f", "gamma_1", "pi_delta",
               "kappa")
@@ -82,23 +91,19 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -
         b.next("theta_hat", arc.update(p, theta_hat, c["z1"], c["phi1"], p["adapt"]))
     else:
         sig |= _add_identifier(b, cfg, p, c, s, started, theta_hat, theta_pi, dF_df, x_sp, F, v_rel, F_m)
-    sig["i_sv"] = x_sp / p["K_sv"]
+    sig["i_sv"] = actuator.valve_current(x_sp, p["K_sv"])
     return sig
-
-
-# The MARC identifier's states with their units and meaning (models/marc.py).
-IDENTIFIER_STATES = ("theta_hat", "P1", "k_f_hat", "P2", "Omega", "Omega_0", "x_m")
 
 
 def _add_identifier(b: Builder, cfg: Config, p, c, s, started, theta_hat, theta_pi, dF_df, x_sp,
                     F, v_rel, F_m) -> dict[str, ca.SX]:
-    """The MARC identifier of models/marc.py (Eq. 11-23 with docs/identifier.md's changes)."""
+    """The MARC identifier's parameters and states; its maths is marc.identify
+    (Eq. 11-23 with docs/identifier.md's changes)."""
     units = cfg.units["marc"]
     P1_0 = b.param("P1_0", s["P1_0"], units["P1_0"], "P_1(t0)")
     P2_0 = b.param("P2_0", s["P2_0"], units["P2_0"], "P_2(t0)")
     k_f_hat0 = b.param("k_f_hat0", s["k_f_hat0"], "N/(m/s)", "k_f_hat(t0)")
-    tau = b.param("tau", cfg["actuator"]["tau"], "s", "valve time constant the identifier assumes")
-    one = F_m is None
+    p["tau"] = b.param("tau", cfg["actuator"]["tau"], "s", "valve time constant the identifier assumes")
     st = {"theta_hat": theta_hat,
           "P1": b.state("P1", P1_0, units["P1_0"], "covariance of theta_hat, Eq. (22)"),
           "Omega": b.state("Omega", 0.0, "N", "regressor filter, Eq. (12)"),
@@ -106,40 +111,14 @@ def _add_identifier(b: Builder, cfg: Config, p, c, s, started, theta_hat, theta_
           "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
           "P2": b.state("P2", P2_0, units["P2_0"], "covariance of k_f_hat, Eq. (23)"),
           "x_m": b.state("x_m", 0.0, "m", "spool position of the identifier's valve model")}
-    # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
-    Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -c["z1"])
-    Az = marc.A_z(p, theta_pi, c["b"], c["s1"])
-    x_mean = marc.valve_mean(p["T"], tau, st["x_m"], x_sp)
-    if one:
-        psi = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
-        chi = b.state("chi", 0.0, "m/s", "friction-through-the-orifice regressor filter")
-        psi_now = ca.if_else(started > 0.5, psi, -v_rel)     # zeta(t0) = 0
-        F_a_hat = F - st["k_f_hat"] * v_rel                    # estimated fluid force
-        w1, g = marc.flow_term(p, F_a_hat, v_rel, x_mean)
-        zeta_e = v_rel + psi_now       # k_f's signature in z1 (e_1 at k_f_tilde = 0)
-        zeta = zeta_e + chi            # the regressor of k_f_tilde (chi: through the orifice)
-        z1_id = c["z1"]
-    else:
-        w1, g = marc.flow_term(p, F, v_rel, x_mean)           # F is the fluid force
-        zeta = zeta_e = v_rel                                # Eq. (19), (21) as printed
-        z1_id = c["z1"] + F_m - F                           # F_m - F_df
-    e1 = marc.prediction_error(z1_id, st["Omega"], Omega_0, theta_hat, st["k_f_hat"], zeta_e)
-    new = marc.update(p, st, e1, zeta, p["adapt"])
-    new |= {"Omega": marc.filter_step(Az, p["T"], st["Omega"], w1),
-            "Omega_0": marc.filter_step(Az, p["T"], Omega_0, marc.open_loop_input(dF_df, Az, c["z1"])),
-            "x_m": marc.valve_step(p["T"], tau, st["x_m"], x_sp)}
-    held = {n: st[n] for n in IDENTIFIER_STATES}
-    if one:
-        new |= {"psi": marc.friction_filter_step(Az, p["T"], psi_now, v_rel),
-                "chi": marc.orifice_friction_step(Az, p["T"], chi, theta_pi, g, v_rel)}
-        held |= {"psi": psi, "chi": chi}
-    # A non-finite candidate (overflowing filters, a NaN covariance) is not taken:
-    # the identifier's state is held and fault_id says so, as for a bad measurement.
-    ok = marc.all_finite(list(new.values()) + [e1])
-    for name, e in new.items():
-        b.next(name, ca.if_else(ok > 0.5, e, held[name]))
-    return {"e1": e1, "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"], "zeta": zeta,
-            "fault_id": 1.0 - ok}
+    if F_m is None:
+        st["psi"] = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
+        st["chi"] = b.state("chi", 0.0, "m/s", "friction-through-the-orifice regressor filter")
+    r = marc.identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m)
+    for name, e in r["next"].items():
+        b.next(name, e)
+    return {"e1": r["e1"], "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"],
+            "zeta": r["zeta"], "fault_id": r["fault_id"]}
 
 
 FORCE_LOOP_OUTPUTS = (
@@ -161,13 +140,14 @@ MARC_OUTPUTS = (
 )
 
 
-def add_param_rules(b: Builder, law: str) -> None:
+def add_param_rules(b: Builder, law_rules: bool) -> None:
     """Ranges checked at run time by NAME_check_params (a bad value set from the
-    application must not become a saturated spool command)."""
+    application must not become a saturated spool command); law_rules: those of the
+    ARC law's projection too."""
     b.require("T", ">", 0.0, "sample period T > 0")
     b.require("x_sp_max", ">", 0.0, "spool limit x_sp_max > 0")
     b.require("K_sv", "!=", 0.0, "valve gain K_sv != 0 (i_sv = x_sp / K_sv)")
-    if law in LAWS:
+    if law_rules:
         b.require("theta_1m", "<", "theta_1M", "bound order theta_1m < theta_1M")
         b.require("pi_delta", ">", 0.0, "projection width pi_delta > 0")
 
@@ -178,38 +158,44 @@ def add_limits(b: Builder, cfg: Config, names) -> dict[str, ca.SX]:
                          {n: "largest plausible |measurement|; beyond it, a fault" for n in names})
 
 
-TWO_SENSOR_SUFFIX = "_pf"    # marc_pf: the law on the pressure (fluid) force, e_1 on the load cell
+def _declare_inputs(b: Builder, system: SystemSpec) -> dict[str, ca.SX]:
+    return {m.name: b.input(m.name, m.unit, m.doc) for m in system.inputs}
 
 
-def force_loop_block(cfg: Config, law: str, two_sensors: bool = False) -> Block:
-    """ARC or MARC force loop.  two_sensors (MARC): the law acts on the fluid force F
-    (A_p times the chamber pressure difference) and the identifier's e_1 on the load
-    cell's F_m, the arrangement in which Eq. (19)-(23) hold as printed."""
-    if two_sensors and law != "marc":
-        raise ValueError("two force sensors only change the MARC identifier")
-    name = law + (TWO_SENSOR_SUFFIX if two_sensors else "")
-    b = Builder(name, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)"
-                + (", two force sensors (fluid force for the law, load cell for e_1)" if two_sensors else ""))
-    F_d = b.input("F_d", "N", "desired force from the main loop")
-    if two_sensors:
-        F = b.input("F", "N", "fluid force A_p (P_u - P_l) from the chamber pressures")
-        F_m = b.input("F_m", "N", "load-cell force F_a + k_f v_rel (identifier only)")
-    else:
-        F = b.input("F", "N", "measured actuator force (load cell)")
-        F_m = None
-    v_rel = b.input("v_rel", "m/s", "suspension deflection rate x_w' - x_c'")
+def _guard_inputs(b: Builder, system: SystemSpec, lim: dict[str, ca.SX]) -> None:
+    for m in system.inputs:
+        b.guard(m.name, lim[m.limit])
+
+
+def _built(b: Builder, system: SystemSpec) -> Block:
+    return dataclasses.replace(b.build(), spec=system)
+
+
+def force_loop_block(cfg: Config, law: str | SystemSpec, two_sensors: bool = False) -> Block:
+    """ARC or MARC force loop (a spec of SYSTEMS, or its law and sensors).  Two
+    sensors (MARC): the law acts on the fluid force F (A_p times the chamber pressure
+    difference) and the identifier's e_1 on the load cell's F_m, the arrangement in
+    which Eq. (19)-(23) hold as printed."""
+    system = law if isinstance(law, SystemSpec) else next(
+        (s for s in spec.FORCE_LOOPS if s.law == law and s.two_sensors == two_sensors), None)
+    if system is None or system.full:
+        raise ValueError(f"no force loop {law!r} with {2 if two_sensors else 1} sensor(s) "
+                         f"(known: {', '.join(s.name for s in spec.FORCE_LOOPS)})")
+    law, two = system.law, system.two_sensors
+    b = Builder(system.name, f"{law.upper()} force-loop controller (Chantranuwathana & Peng 2004)"
+                + (", two force sensors (fluid force for the law, load cell for e_1)" if two else ""))
+    u = _declare_inputs(b, system)
     lim = add_limits(b, cfg, ("F_max", "v_max"))
-    sig = add_force_loop(b, cfg, law, F_d, F, v_rel, F_m=F_m)
-    for out, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ()):
+    sig = add_force_loop(b, cfg, law, u["F_d"], u["F"], u["v_rel"], F_m=u["F_m"] if two else None)
+    for out, unit, doc in FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if system.identifier else ()):
         b.output(out, sig[out], unit, doc)
-    for inp in b.names_of_inputs():
-        b.guard(inp, lim["v_max"] if inp == "v_rel" else lim["F_max"])
+    _guard_inputs(b, system, lim)
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
-    add_param_rules(b, law)
+    add_param_rules(b, True)
     for n in ("F_max", "v_max"):
         b.require(n, ">", 0.0, f"limit {n} > 0")
-    return b.build()
+    return _built(b, system)
 
 
 PLANT_STATE = (
@@ -223,7 +209,7 @@ PLANT_STATE = (
 
 
 def plant_block(cfg: Config) -> Block:
-    """The rig, for simulation only: integrated by RK4 with sub-steps, inputs held."""
+    """The rig (models/rig.py), for simulation only: integrated by RK4 with sub-steps, inputs held."""
     b = Builder("plant", "quarter-car rig with electro-hydraulic actuator (simulation only)")
     p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys(),
                       cfg.docs["suspension"])
@@ -239,30 +225,18 @@ def plant_block(cfg: Config) -> Block:
     d = b.input("d", "N/s", "additive disturbance on F_a'")
 
     cmd = actuator.clip(x_sp_cmd, p["x_sp_max"])
-    lag = p["valve_lag"]
-
-    def rhs(x):
-        v_rel = x[1] - x[3]
-        x_sp = lag * x[5] + (1 - lag) * cmd
-        F_m = x[4] + p["k_f"] * v_rel
-        dX = suspension.state_derivative(p, x[:4], F_m, xr_dot)
-        return dX + [actuator.force_rate(p, p["beta"], v_rel, x[4], x_sp) + d,
-                     lag * actuator.spool_rate(p, x[5], cmd)]
-
     b.require("T", ">", 0.0, "sample period T > 0")
-    x_next = rk4(rhs, X, T, cfg["rig"]["substeps"])
+    x_next = rk4(lambda x: rig_model.state_derivative(p, x, cmd, xr_dot, d), X, T, cfg["rig"]["substeps"])
     for (n, _, _), e in zip(PLANT_STATE, x_next):
         b.next(n, e)
 
-    v_rel = X[1] - X[3]
-    F_m = X[4] + p["k_f"] * v_rel
-    acc_c, acc_w = suspension.accelerations(p, X[:4], F_m, xr_dot)
+    y = rig_model.measured(p, X, xr_dot)
     for name, e, unit, doc in (
-            ("F_m", F_m, "N", "force between the masses, what the load cell reads"),
-            ("v_rel", v_rel, "m/s", "x_w' - x_c'"),
+            ("F_m", y["F_m"], "N", "force between the masses, what the load cell reads"),
+            ("v_rel", y["v_rel"], "m/s", "x_w' - x_c'"),
             ("stroke", X[2], "m", "x_w - x_c"),
-            ("acc_w", acc_w, "m/s^2", "x_w''"),
-            ("acc_c", acc_c, "m/s^2", "x_c''"),
+            ("acc_w", y["acc_w"], "m/s^2", "x_w''"),
+            ("acc_c", y["acc_c"], "m/s^2", "x_c''"),
             ("tyre", X[0], "m", "x_r - x_w"),
             ("F_a", X[4], "N", "fluid force"),
             ("v_w", X[1], "m/s", "x_w', wheel velocity (full state for the LQ main loop)"),
@@ -273,20 +247,10 @@ def plant_block(cfg: Config) -> Block:
 
 # --- PD force loop and the full systems (main loop + force loop) -------------------
 
-FORCE_LAWS = LAWS + ("pd",)
-MAIN_LOOPS = ("lq", "lqg")
-# marc_pf: the two-sensor MARC (law on the fluid force F_p, e_1 on the load cell F)
-FULL_FORCE_LAWS = ("arc", "marc", "marc" + TWO_SENSOR_SUFFIX, "pd")
-FULL_SYSTEMS = tuple(f"{m}_{f}" for m in MAIN_LOOPS for f in FULL_FORCE_LAWS)
-
-
 def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
-    """The paper's PD benchmark: x_sp = kp e + kd D, e = F_d - F, within the stroke limit.
+    """The paper's PD benchmark (models/pd.py): its gains, filter and states.
 
-    D is the filtered rate of e, s / (tau_d s + 1) discretised by backward Euler:
-    D = (tau_d D_prev + e - e_prev) / (tau_d + T); tau_d = 0 is the plain backward
-    difference.  e_prev = e on the first step, so a nonzero start does not kick the
-    spool.  (Same law and parameter names as experiments/pd_force.py, so a searched
+    (Same law and parameter names as experiments/pd_force.py, so a searched
     (kp, kd, tau_d) applies to lq_pd / lqg_pd as it is.)
     """
     s, units = cfg["mainloop"], cfg.units["mainloop"]
@@ -298,14 +262,11 @@ def add_pd_force_loop(b: Builder, cfg: Config, F_d, F) -> dict[str, ca.SX]:
     started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
     e_prev = b.state("e_prev", 0.0, "N", "force error of the previous step")
     D_prev = b.state("D", 0.0, "N/s", "filtered force-error rate")
-    e = F_d - F
-    e_last = ca.if_else(started > 0.5, e_prev, e)
-    de = (tau_d * D_prev + e - e_last) / (tau_d + T)
-    x_sp = actuator.clip(kp * e + kd * de, p["x_sp_max"])
+    sig = pd.step(kp, kd, tau_d, T, p["x_sp_max"], F_d, F, started, e_prev, D_prev)
     b.next("started", 1.0)
-    b.next("e_prev", e)
-    b.next("D", de)
-    return {"x_sp": x_sp, "i_sv": x_sp / p["K_sv"], "e": e, "de": de}
+    b.next("e_prev", sig["e"])
+    b.next("D", sig["de"])
+    return sig | {"i_sv": actuator.valve_current(sig["x_sp"], p["K_sv"])}
 
 
 PD_OUTPUTS = (
@@ -315,50 +276,33 @@ PD_OUTPUTS = (
     ("de", "N/s", "its filtered rate D"),
 )
 
-# Measurements of the rig (Section 3.1, 4.2) and the limit that guards each.
-MEASUREMENTS = (
-    ("stroke", "m", "suspension stroke x_w - x_c", "x_max"),
-    ("acc_w", "m/s^2", "wheel acceleration x_w''", "a_max"),
-    ("acc_c", "m/s^2", "body acceleration x_c''", "a_max"),
-    ("F", "N", "measured actuator force (load cell)", "F_max"),
-    ("v_rel", "m/s", "suspension deflection rate x_w' - x_c'", "v_max"),
-)
-# The fluid force, an input of the two-sensor (marc_pf) variants only.
-FLUID_FORCE = (("F_p", "N", "fluid force A_p (P_u - P_l) from the chamber pressures", "F_max"),)
-# The full state X of Eq. (3), an input of the LQ variants only.
-FULL_STATE = (
-    ("X1", "m", "X1 = x_r - x_w, tyre deflection", "x_max"),
-    ("X2", "m/s", "X2 = x_w', wheel velocity", "v_max"),
-    ("X3", "m", "X3 = x_w - x_c, suspension stroke", "x_max"),
-    ("X4", "m/s", "X4 = x_c', body velocity", "v_max"),
-)
 
-
-def full_system_block(cfg: Config, name: str, lq_design: dict | None = None,
+def full_system_block(cfg: Config, name: str | SystemSpec, lq_design: dict | None = None,
                       observer: dict | None = None) -> Block:
     """Measurements -> LQ or LQG main loop -> F_d = -K X (or -K X_hat) -> force loop -> spool.
 
     The gains are runtime parameters (scalars K1..K4; for LQG the sampled observer
     Phi, Gam_F, L_d of codegen.mainloop.kalman).  lq_design / observer: lq.design(cfg)
-    and kalman.design(cfg) when the caller has them (build_model designs once for all
-    full systems); computed here from the configuration otherwise.
+    and kalman.design(cfg) when the caller has them (build_model designs once per
+    configuration); computed here from the configuration otherwise.
     """
     from .mainloop import kalman, lq   # numpy/scipy design; only the numbers enter the block
-    main, law = name.split("_", 1)
-    if main not in MAIN_LOOPS or law not in FULL_FORCE_LAWS:
-        raise ValueError(f"unknown full system {name!r} (known: {', '.join(FULL_SYSTEMS)})")
-    b = Builder(name, f"{main.upper()} main loop + {law.upper()} force loop "
-                      "(Chantranuwathana & Peng 2004, Section 3.1 and 4.2)")
-    two = law.endswith(TWO_SENSOR_SUFFIX)
-    inputs = MEASUREMENTS + (FULL_STATE if main == "lq" else ()) + (FLUID_FORCE if two else ())
-    u = {n: b.input(n, unit, doc) for n, unit, doc, _ in inputs}
+    system = name if isinstance(name, SystemSpec) else spec.BY_NAME.get(name)
+    if system is None or not system.full:
+        raise ValueError(f"unknown full system {name!r} (known: "
+                         f"{', '.join(s.name for s in spec.FULL_SYSTEMS)})")
+    main, law = system.main, system.law
+    label = law.upper() + ("_PF" if system.two_sensors else "")
+    b = Builder(system.name, f"{main.upper()} main loop + {label} force loop "
+                             "(Chantranuwathana & Peng 2004, Section 3.1 and 4.2)")
+    u = _declare_inputs(b, system)
     lim = add_limits(b, cfg, ("F_max", "v_max", "x_max", "a_max"))
 
     K_used = (lq_design or lq.design(cfg))["K"].ravel()
     K = [b.param(f"K{i + 1}", K_used[i], "N/[X]", f"main-loop gain, F_d = -K X ({cfg['mainloop']['gain']})")
          for i in range(4)]
-    if main == "lq":
-        X = [u[n] for n, *_ in FULL_STATE]
+    if not system.observer:
+        X = [u[m.name] for m in spec.FULL_STATE]
     else:
         obs = (observer or kalman.design(cfg))["sampled"]
         Phi = [[b.param(f"Phi{i + 1}{j + 1}", obs.Phi[i, j], "-",
@@ -368,34 +312,43 @@ def full_system_block(cfg: Config, name: str, lq_design: dict | None = None,
         Ld = [[b.param(f"Ld{i + 1}{j + 1}", obs.L_d[i, j], "[X]/[Y]",
                        "sampled observer: measurement input, ZOH of L (discrete L)")
                for j in range(3)] for i in range(4)]
-        X = [b.state(f"X_hat{i + 1}", 0.0, unit, "estimate of " + doc)
-             for i, (_, unit, doc, _) in enumerate(FULL_STATE)]
+        X = [b.state(f"X_hat{i + 1}", 0.0, m.unit, "estimate of " + m.doc)
+             for i, m in enumerate(spec.FULL_STATE)]
         Y = [u["stroke"], u["acc_w"], u["acc_c"]]       # order of suspension.OUTPUTS
-        for i in range(4):
-            b.next(f"X_hat{i + 1}", sum(Phi[i][j] * X[j] for j in range(4)) + GF[i] * u["F"]
-                   + sum(Ld[i][j] * Y[j] for j in range(3)))
-    F_d = -sum(K[i] * X[i] for i in range(4))
+        for i, e in enumerate(main_loop.observer_step(Phi, GF, Ld, X, u["F"], Y)):
+            b.next(f"X_hat{i + 1}", e)
+    F_d = main_loop.force_demand(K, X)
 
     if law == "pd":
         sig = add_pd_force_loop(b, cfg, F_d, u["F"])
         outs = PD_OUTPUTS
-    elif two:       # the law on the fluid force, e_1 on the load cell (Eq. 19-23 as printed)
-        sig = add_force_loop(b, cfg, "marc", F_d, u["F_p"], u["v_rel"], F_m=u["F"])
+    elif system.two_sensors:   # the law on the fluid force, e_1 on the load cell (Eq. 19-23 as printed)
+        sig = add_force_loop(b, cfg, law, F_d, u["F_p"], u["v_rel"], F_m=u["F"])
         outs = FORCE_LOOP_OUTPUTS + MARC_OUTPUTS
     else:
         sig = add_force_loop(b, cfg, law, F_d, u["F"], u["v_rel"])
-        outs = FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if law == "marc" else ())
+        outs = FORCE_LOOP_OUTPUTS + (MARC_OUTPUTS if system.identifier else ())
     for n, unit, doc in outs:
         b.output(n, sig[n], unit, doc)
-    b.output("F_d", F_d, "N", "desired force of the main loop, -K X" + ("_hat" if main == "lqg" else ""))
-    if main == "lqg":
-        for i in range(4):
-            b.output(f"X_hat{i + 1}", X[i], FULL_STATE[i][1], "state estimate at the start of the step")
-    for n, _, _, limit in inputs:
-        b.guard(n, lim[limit])
+    b.output("F_d", F_d, "N", "desired force of the main loop, -K X" + ("_hat" if system.observer else ""))
+    if system.observer:
+        for i, m in enumerate(spec.FULL_STATE):
+            b.output(f"X_hat{i + 1}", X[i], m.unit, "state estimate at the start of the step")
+    _guard_inputs(b, system, lim)
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
-    add_param_rules(b, law)
+    # NOTE: the two-sensor full systems have never had the projection's rules (their
+    # law was named "marc_pf", not in LAWS); kept so that generated/ stays as it is.
+    add_param_rules(b, law in LAWS and not system.two_sensors)
     for n in ("F_max", "v_max", "x_max", "a_max"):
         b.require(n, ">", 0.0, f"limit {n} > 0")
-    return b.build()
+    return _built(b, system)
+
+
+def controller_block(cfg: Config, system: SystemSpec | str, designs=None) -> Block:
+    """The block of one system of spec.SYSTEMS; designs: mainloop.designs.Designs of
+    this configuration (computed here when a full system needs them and none is given)."""
+    system = spec.get(system) if isinstance(system, str) else system
+    if not system.full:
+        return force_loop_block(cfg, system)
+    return full_system_block(cfg, system, designs and designs.lq, designs and designs.observer)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import simulate
+from . import simulate, spec
 from .binding import ClosedLoop, Extension
 from .loops import Loop
 
@@ -24,7 +24,8 @@ REL_TOL = {"double": 1e-12, "float": 1e-3}
 
 
 def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.ndarray:
-    """A force command, a road input, a disturbance and sensor noise (fixed seed)."""
+    """A force command, a road input, a disturbance and sensor noise (fixed seed): every
+    noise input at its check level of spec.EXOGENOUS, drawn in that table's order."""
     n = int(round(duration / T))
     t = np.arange(n) * T
     rng = np.random.default_rng(seed)
@@ -32,19 +33,10 @@ def scenario(loop: Loop, T: float, duration: float = 2.0, seed: int = 1) -> np.n
         "F_d": 800 * np.sin(2 * np.pi * 2 * t) + 400 * np.sin(2 * np.pi * 7 * t) + 300 * (t > 0.5 * duration),
         "xr_dot": 0.08 * np.sin(2 * np.pi * 1.5 * t) + 0.03 * np.sin(2 * np.pi * 11 * t),
         "d": 50 * np.sin(2 * np.pi * 3 * t),
-        "n_F": 5.0 * rng.standard_normal(n),
-        "n_Fm": 5.0 * rng.standard_normal(n),
-        "n_v": 1e-3 * rng.standard_normal(n),
-        # full systems: noise on the stroke, the accelerations and the full state
-        "n_stroke": 1e-4 * rng.standard_normal(n),
-        "n_acc_w": 0.2 * rng.standard_normal(n),
-        "n_acc_c": 0.05 * rng.standard_normal(n),
-        "n_X1": 1e-5 * rng.standard_normal(n),
-        "n_X2": 1e-3 * rng.standard_normal(n),
-        "n_X3": 1e-4 * rng.standard_normal(n),
-        "n_X4": 1e-3 * rng.standard_normal(n),
-        "n_Fp": 5.0 * rng.standard_normal(n),      # two-sensor full systems: the fluid force
     }
+    for e in spec.EXOGENOUS:
+        if e.name not in cols:
+            cols[e.name] = e.check_std() * rng.standard_normal(n)
     return np.column_stack([cols[s.name] for s in loop.exo])
 
 

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from codegen import config, generate, systems
+from codegen import config, generate
 from conftest import ROOT, STRICT_CLANG, STRICT_GCC, have
 
 GOLDEN = ROOT / "generated"
@@ -119,5 +119,10 @@ def test_build_model_designs_the_main_loop_once_for_all_full_systems(monkeypatch
     for mod in (lq, kalman):
         monkeypatch.setattr(mod, "design", lambda cfg, f=mod.design, n=mod.__name__: calls.append(n) or f(cfg))
     model = generate.build_model(config.load())
-    assert len([b for b in model.controllers if b.name in systems.FULL_SYSTEMS]) == 8
+    assert len([b for b in model.controllers if b.spec.full]) == 8
+    assert sorted(calls) == ["codegen.mainloop.kalman", "codegen.mainloop.lq"]
+    # `build`: the stability gate designs, build_model takes its designs (once in all)
+    calls.clear()
+    from codegen.mainloop import stability
+    generate.build_model(config.load(), designs=stability.gate(config.load()))
     assert sorted(calls) == ["codegen.mainloop.kalman", "codegen.mainloop.lq"]

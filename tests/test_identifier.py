@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy.signal import lfilter
 
-from codegen import binding
+from codegen import binding, spec
 from codegen.experiments import signals
 from codegen.experiments.rig import Rig, disturbance, noise
 
@@ -138,8 +138,8 @@ def test_two_sensor_marc_identifies_the_rig_friction(ext):
     col = sim.exo_names.index
     E[:, col("F_d")] = _lowpassed(rng, n, T, 3000.0)
     E[:, col("xr_dot")] = _lowpassed(rng, n, T, 0.8)
-    for name, std in (("n_F", 5.0), ("n_Fm", 5.0), ("n_v", 1e-3)):
-        E[:, col(name)] = std * rng.standard_normal(n)
+    for name in ("n_F", "n_Fm", "n_v"):
+        E[:, col(name)] = spec.noise_std(name) * rng.standard_normal(n)
     log = sim.run(E)
     k_f = sim.plant.params["k_f"]
     k_f_hat = log[:, sim.log_names.index("ctrl.k_f_hat")]

@@ -11,10 +11,12 @@ import pytest
 import scipy.linalg
 import scipy.signal
 
-from codegen import binding, cli, config, linear, systems, verify
+from codegen import binding, cli, config, linear, spec, verify
 from codegen.mainloop import DesignError, baselines, kalman, lq
 from codegen.models import suspension
 from conftest import quarter_car_by_hand
+
+FULL = [s.name for s in spec.FULL_SYSTEMS]
 
 K_PAPER = np.array([[7.074e4, -1.192e3, 4.876e3, 4.854e4]])
 L_PAPER = np.array([[0.115, 2.22, 0.267], [-8.36, 2.79, 29.6], [1.9, 4.55e-4, 0.59],
@@ -232,7 +234,7 @@ def test_config_arrays_and_choices(tmp_path):
 
 # --- the full systems in generated C ---------------------------------------------------
 
-@pytest.mark.parametrize("name", systems.FULL_SYSTEMS)
+@pytest.mark.parametrize("name", FULL)
 def test_full_system_C_matches_casadi_in_closed_loop(ext, name):
     rep = verify.verify_loop(ext, name, duration=1.0)
     assert rep.ok, verify.format_report(rep)
@@ -241,20 +243,21 @@ def test_full_system_C_matches_casadi_in_closed_loop(ext, name):
 
 def test_every_full_system_is_generated_and_verified(model):
     names = [c.name for c in model.controllers]
-    assert set(systems.FULL_SYSTEMS) <= set(names)
+    assert set(FULL) <= set(names)
     assert {L.controller.name for L in model.loops} == set(names)
 
 
-@pytest.mark.parametrize("name", systems.FULL_SYSTEMS)
+@pytest.mark.parametrize("name", FULL)
 def test_full_system_interface(model, name):
-    b = model.block(name)
+    b, s = model.block(name), spec.get(name)
+    assert b.spec is s
     inputs = b.names("inputs")
     assert inputs[:5] == ["stroke", "acc_w", "acc_c", "F", "v_rel"]
-    assert (inputs[-1] == "F_p") == name.endswith("_pf")        # the fluid force, two sensors
+    assert (inputs[-1] == "F_p") == (s.sensors == 2)        # the fluid force, two sensors
     inputs = [n for n in inputs if n != "F_p"]
-    assert (inputs[5:] == ["X1", "X2", "X3", "X4"]) == name.startswith("lq_")
+    assert (inputs[5:] == ["X1", "X2", "X3", "X4"]) == (s.main == "lq")
     assert all(f"K{i}" in b.names("params") for i in range(1, 5))
-    if name.startswith("lqg"):
+    if s.main == "lqg":
         assert [n for n in b.names("state") if n.startswith("X_hat")] == [f"X_hat{i}" for i in range(1, 5)]
         assert {"Ld11", "Ld43", "Phi44", "GF4"} <= set(b.names("params"))
     assert {"x_sp", "i_sv", "F_d", "fault"} <= set(b.names("outputs"))
@@ -292,7 +295,7 @@ def test_lqg_observer_converges_on_the_linear_model(ext, cfg):
     assert np.all(err < 0.02 * np.maximum(scale, err0)), (err, scale, err0)
 
 
-@pytest.mark.parametrize("name", systems.FULL_SYSTEMS)
+@pytest.mark.parametrize("name", FULL)
 def test_bad_measurement_zeroes_the_spool(ext, name):
     # Other inputs at nonzero values after one good sample: the law's x_sp is then
     # not 0 (checked on the sanitised row), so x_sp = 0 below is the fault rule

@@ -7,7 +7,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .. import binding, generate, loops
+from .. import binding, generate, spec
 from ..config import Config
 from . import pd_force, signals
 
@@ -24,9 +24,8 @@ def build_models(cfg: Config) -> generate.Model:
     m = generate.build_model(cfg)
     if any(c.name == pd_force.NAME for c in m.controllers):
         return m
-    pd = pd_force.pd_force_block(cfg)
-    return generate.Model(controllers=m.controllers + (pd,), plant=m.plant,
-                          loops=m.loops + (loops.force_loop(m.plant, pd),), config=cfg)
+    # wired as a force loop alone: the ARC/MARC inputs (F_d, load cell, v_rel)
+    return m.adding(pd_force.pd_force_block(cfg), spec.SystemSpec(pd_force.NAME, None, "pd"))
 
 
 @dataclass

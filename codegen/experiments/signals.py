@@ -191,32 +191,9 @@ def psd(x: np.ndarray, T: float, nperseg: int = 2 ** 14) -> tuple[np.ndarray, np
 
 
 # --- sensor noise -------------------------------------------------------------------
-# Paper, Section 3.1: measurement covariance R of the LQG design, for
-# Y = [x_w - x_c, x_w'', x_c''].  Used as the per-sample variance of white noise
-# at the controller's sample rate.
-PAPER_R = {"stroke": 1.2e-4, "acc_w": 0.2, "acc_c": 0.02}
-# Force-loop measurements (not given in the paper; plausible values for the rig's
-# load cell and the difference of its two LVTs): standard deviations per sample.
-FORCE_LOOP_NOISE_STD = {"F": 5.0, "v_rel": 1.0e-3}
-
-
-def noise_std() -> dict[str, float]:
-    """Standard deviation per sample of each measured signal, by signal name."""
-    s = {k: math.sqrt(v) for k, v in PAPER_R.items()}
-    s.update(FORCE_LOOP_NOISE_STD)
-    return s
-
-
-def noise_for(exo_name: str) -> float | None:
-    """The noise std of an exogenous noise input named n_<signal> (e.g. n_F, n_acc_c),
-    None if the name is not a known noise input."""
-    if not exo_name.startswith("n_"):
-        return None
-    key = {"v": "v_rel"}.get(exo_name[2:], exo_name[2:])
-    table = noise_std()
-    if key in table:
-        return table[key]
-    for k, v in table.items():      # n_x_c_dd, n_acc_body, ... : match by content
-        if k in key:
-            return v
-    return None
+def noise_for(exo_name: str, cfg=None) -> float | None:
+    """The nominal noise std of an exogenous noise input (e.g. n_F, n_acc_c), None if
+    it has none: codegen.spec.EXOGENOUS, the one table (R's from [mainloop] R of cfg,
+    default the packaged configuration)."""
+    from ..spec import noise_std
+    return noise_std(exo_name, cfg)

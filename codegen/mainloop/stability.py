@@ -20,9 +20,10 @@ import warnings
 import numpy as np
 
 from .. import sample_check
+from ..spec import ADAPTIVE_LAWS
 from ..linear import LinearSystem
 from ..config import Config, ConfigError, load as load_config
-from . import kalman, lq
+from . import designs as main_designs, kalman, lq
 
 
 class StabilityWarning(UserWarning):
@@ -99,13 +100,15 @@ def warn_published_on_other_rig(cfg: Config) -> list[str]:
     return out
 
 
-def gate(cfg: Config, laws=("arc", "marc")) -> None:
-    """All checks, in the order a user fixes them: force loop, main loop, observer."""
+def gate(cfg: Config, laws=ADAPTIVE_LAWS) -> main_designs.Designs:
+    """All checks, in the order a user fixes them: force loop, main loop, observer.
+    Returns the main-loop designs it checked, for build_model (designed once)."""
     check_force_loop(cfg, laws)
     try:
-        d_lq, d_obs = lq.design(cfg), kalman.design(cfg)
+        d = main_designs.compute(cfg)
     except ConfigError as exc:
         raise ConfigError(f"suspension: the main-loop design fails for the configured rig: {exc}") from None
-    check_lq(cfg, d_lq)
-    check_observer(cfg, d_obs)
+    check_lq(cfg, d.lq)
+    check_observer(cfg, d.observer)
     warn_published_on_other_rig(cfg)
+    return d

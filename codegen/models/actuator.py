@@ -38,3 +38,8 @@ def spool_rate(p, x_sp, x_sp_cmd):
 def clip(x, limit):
     """Saturate x to [-limit, limit]."""
     return ca.fmin(ca.fmax(x, -limit), limit)
+
+
+def valve_current(x_sp, K_sv):
+    """The servo-valve current that commands spool position x_sp: i_sv = x_sp / K_sv."""
+    return x_sp / K_sv

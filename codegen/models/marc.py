@@ -126,3 +126,51 @@ def all_finite(values):
     for v in values:
         ok = ok * ca.if_else(ca.fabs(v) <= FINITE_LIMIT, 1.0, 0.0)
     return ok
+
+
+# The identifier's states held on a non-finite candidate (with psi, chi: one sensor).
+STATES = ("theta_hat", "P1", "k_f_hat", "P2", "Omega", "Omega_0", "x_m")
+
+
+def identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m=None) -> dict:
+    """One sample of the whole identifier: the next states (key "next") and its signals.
+
+    st: the states of STATES (+ psi, chi when F_m is None: one sensor); c: the ARC
+    law's signals (arc.control: z1, b, s1); p: the law's parameters with tau, the
+    valve time constant the identifier assumes.  One sensor (F_m None): F is the load
+    cell, the fluid force is estimated as F - k_f_hat v_rel and the friction
+    regressor is zeta = v_rel + psi + chi.  Two: F is the fluid force, F_m the load
+    cell, and e_1, Eq. (19), (21) are as printed (regressor v_rel).  A non-finite
+    candidate (overflowing filters, a NaN covariance) is not taken: every state is
+    held and fault_id = 1, as for a bad measurement.
+    """
+    one = F_m is None
+    z1 = c["z1"]
+    # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
+    Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -z1)
+    Az = A_z(p, theta_pi, c["b"], c["s1"])
+    x_mean = valve_mean(p["T"], p["tau"], st["x_m"], x_sp)
+    if one:
+        psi_now = ca.if_else(started > 0.5, st["psi"], -v_rel)     # zeta(t0) = 0
+        F_a_hat = F - st["k_f_hat"] * v_rel                          # estimated fluid force
+        w1, g = flow_term(p, F_a_hat, v_rel, x_mean)
+        zeta_e = v_rel + psi_now       # k_f's signature in z1 (e_1 at k_f_tilde = 0)
+        zeta = zeta_e + st["chi"]      # the regressor of k_f_tilde (chi: through the orifice)
+        z1_id = z1
+    else:
+        w1, g = flow_term(p, F, v_rel, x_mean)           # F is the fluid force
+        zeta = zeta_e = v_rel                            # Eq. (19), (21) as printed
+        z1_id = z1 + F_m - F                             # F_m - F_df
+    e1 = prediction_error(z1_id, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta_e)
+    new = update(p, st, e1, zeta, p["adapt"])
+    new |= {"Omega": filter_step(Az, p["T"], st["Omega"], w1),
+            "Omega_0": filter_step(Az, p["T"], Omega_0, open_loop_input(dF_df, Az, z1)),
+            "x_m": valve_step(p["T"], p["tau"], st["x_m"], x_sp)}
+    held = {n: st[n] for n in STATES}
+    if one:
+        new |= {"psi": friction_filter_step(Az, p["T"], psi_now, v_rel),
+                "chi": orifice_friction_step(Az, p["T"], st["chi"], theta_pi, g, v_rel)}
+        held |= {"psi": st["psi"], "chi": st["chi"]}
+    ok = all_finite(list(new.values()) + [e1])
+    return {"next": {n: ca.if_else(ok > 0.5, e, held[n]) for n, e in new.items()},
+            "e1": e1, "zeta": zeta, "fault_id": 1.0 - ok}

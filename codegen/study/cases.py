@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import config, sample_check, systems
+from .. import config, sample_check, spec, systems
 from ..config import ConfigError
 from .spec import Study
 
@@ -74,7 +74,7 @@ def with_values(cfg: config.Config, vals: dict[str, float]) -> config.Config:
 
 
 def controller_block(cfg: config.Config, name: str):
-    return systems.full_system_block(cfg, name)
+    return systems.controller_block(cfg, spec.get(name))
 
 
 def _signature(block) -> tuple:
@@ -191,7 +191,7 @@ def _probe(study: Study) -> Plan:
 def check_cases(study: Study, cases) -> None:
     """Every case's configuration must pass the configuration's rules and the
     sample-period check's errors; checked for all cases before any runs."""
-    laws = tuple(sorted({c.split("_", 1)[1] for c in study.controllers} & set(systems.LAWS)))
+    laws = spec.laws_of(spec.get(c) for c in study.controllers)
     def where(key: str) -> str:
         return ("grid." if any(a.key == key for a in study.grid) else "vary.") + key
 

@@ -23,7 +23,7 @@ try:
 except ModuleNotFoundError:      # Python 3.10
     import tomli as tomllib
 
-from .. import config, systems
+from .. import config, spec as systems_spec
 from ..config import ConfigError
 
 STUDY_SECTIONS = ("study", "vary", "grid")
@@ -248,9 +248,9 @@ def parse(text: str, source: str = "<study>") -> Study:
     if not isinstance(ctrls, list) or not ctrls or len(set(ctrls)) != len(ctrls):
         raise ConfigError(f"study.controllers: must be a non-empty array of distinct names, got {ctrls!r}")
     for c in ctrls:
-        if c not in systems.FULL_SYSTEMS:
+        if c not in systems_spec.BY_NAME or not systems_spec.BY_NAME[c].full:
             raise ConfigError(f"study.controllers: {c!r} is not a full system on a road (known: "
-                              f"{', '.join(systems.FULL_SYSTEMS)})")
+                              f"{', '.join(s.name for s in systems_spec.FULL_SYSTEMS)})")
     duration = _num("study.duration", st.get("duration", 10.0), positive=True)
     skip = _num("study.skip", st.get("skip", min(2.0, 0.2 * duration)), nonneg=True)
     if not skip < duration:
