@@ -244,24 +244,10 @@ MAX_FILE = 1 << 20     # a configuration is a few kB; a larger file is a mistake
 
 def _read_user(path: Path) -> dict:
     """The user's TOML table; every way the file can be unusable is a ConfigError."""
+    from .userfile import read_text
     name = show(str(path))[1:-1]
-    try:
-        if path.is_dir():
-            raise ConfigError(f"--config: {name} is a folder, not a configuration file")
-        with path.open("rb") as fh:
-            raw = fh.read(MAX_FILE + 1)
-    except FileNotFoundError:
-        raise ConfigError(f"--config: {name}: no such configuration file") from None
-    except OSError as exc:
-        raise ConfigError(f"--config: {name}: cannot read it ({exc.strerror or exc})") from None
-    if len(raw) > MAX_FILE:
-        raise ConfigError(f"--config: {name}: larger than {MAX_FILE // 1024} kB; not a configuration")
-    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
-        raise ConfigError(f"--config: {name}: UTF-16 text; save it as UTF-8 (TOML is UTF-8)")
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise ConfigError(f"--config: {name}: not UTF-8 text (byte {exc.start}); TOML is UTF-8") from None
+    text = read_text(path, "--config", "configuration file", MAX_FILE, ConfigError, name,
+                     why=" (TOML is UTF-8)")
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

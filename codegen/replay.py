@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import fastcsv
+from . import fastcsv, userfile
 from .binding import Controller, Extension
 
 CHUNK = 1 << 20          # bytes read per block
@@ -50,25 +50,11 @@ class _Reader:
 
     def __init__(self, path: Path, columns: list[str]):
         self.path = path
-        try:
-            if path.is_dir():
-                raise LogError(f"--input: {path} is a folder, not a log file")
-            self.fh = open(path, "rb")
-        except FileNotFoundError:
-            raise LogError(f"--input: {path}: no such file") from None
-        except OSError as exc:
-            raise LogError(f"--input: {path}: cannot read it ({exc.strerror or exc})") from None
+        self.fh = userfile.open_binary(path, "--input", "log file", LogError)
         head = self.fh.readline(MAX_HEADER + 1)
-        if head.startswith((b"\xff\xfe", b"\xfe\xff")):
-            raise LogError(f"{path}: line 1: UTF-16 text; save the log as UTF-8")
-        if head.startswith(b"\xef\xbb\xbf"):
-            head = head[3:]
         if len(head) > MAX_HEADER:
             raise LogError(f"{path}: line 1: header longer than {MAX_HEADER} bytes")
-        try:
-            text = head.decode("utf-8").rstrip("\r\n")
-        except UnicodeDecodeError as exc:
-            raise LogError(f"{path}: line 1: not UTF-8 text (byte {exc.start})") from None
+        text = userfile.decode(head, f"{path}: line 1", LogError).rstrip("\r\n")
         header = [h.strip() for h in next(csv.reader([text]), [])]
         if not any(header):
             raise LogError(f"{path}: line 1: empty file; expected a header row with {', '.join(columns)}")

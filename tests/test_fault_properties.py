@@ -1,8 +1,9 @@
 """Fault handling of every generated controller, from its block metadata (hypothesis).
 
-For each controller the model builds (nine today, and any added), the guarded
-inputs and their bits are read from the block's `fault` output, the limits from
-its parameters (by unit: N -> F_max, m/s -> v_max, m -> x_max, m/s^2 -> a_max).
+For each controller the model builds (eleven today, and any added), the guarded
+inputs and their bits are read from the block's metadata (Block.guarded: bit i is
+guarded[i]), each input's limit from its spec (codegen.spec: Measured.limit) and
+the block's parameters.
 For any sequence of rows, each input good (within half its limit, so other inputs
 keep the law's output away from 0) or bad (NaN, +-inf, beyond the limit):
   * on a row with a bad input: fault = the bits of exactly those inputs, and every
@@ -14,7 +15,6 @@ keep the law's output away from 0) or bad (NaN, +-inf, beyond the limit):
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 import pytest
@@ -23,20 +23,17 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from codegen import binding, config, generate
 
 MODEL = generate.build_model(config.load())
-LIMIT_BY_UNIT = {"N": "F_max", "m/s": "v_max", "m": "x_max", "m/s^2": "a_max"}
 SPOOL = ("x_sp", "i_sv")
 
 
 def guarded(block) -> list[tuple[str, int]]:
-    """(input, bit) from the fault output's documentation, e.g. '(1=F_d, 2=F, 4=v_rel)'."""
-    doc = next(s.doc for s in block.outputs if s.name == "fault")
-    pairs = re.search(r"\(([^)]*)\)", doc).group(1)
-    return [(n.strip(), int(b)) for b, n in (p.split("=") for p in pairs.split(","))]
+    """(input, bit of the `fault` output)."""
+    return [(n, 2 ** i) for i, n in enumerate(block.guarded)]
 
 
 def limits(block) -> dict[str, float]:
     d = block.defaults()
-    return {s.name: d[LIMIT_BY_UNIT[s.unit]] for s in block.inputs}
+    return {m.name: d[m.limit] for m in block.spec.inputs}
 
 
 CONTROLLERS = [c.name for c in MODEL.controllers]
@@ -52,7 +49,8 @@ def test_every_controller_declares_its_guards_and_spool_rule():
     for c in MODEL.controllers:
         g = guarded(c)
         assert [n for n, _ in g] == c.names("inputs"), c.name
-        assert [b for _, b in g] == [2 ** i for i in range(len(g))], c.name
+        doc = next(s.doc for s in c.outputs if s.name == "fault")     # what the C header says
+        assert all(f"{b}={n}" in doc for n, b in g) and f"{c.param_fault_bit}=parameters" in doc, doc
         assert {"x_sp", "fault"} <= set(c.names("outputs")), c.name
 
 

@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from codegen import cli
+from codegen import cli, config
 from conftest import ROOT
 
 K_PUB = [7.074e4, -1.192e3, 4.876e3, 4.854e4]
@@ -209,3 +209,21 @@ def test_bad_pil_arguments(capsys, args, key):
     assert pil.main(args) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and err.startswith("marc-codegen: error: " + key), err
+
+
+@pytest.mark.parametrize("raw, rule", [
+    ("[study]\n".encode("utf-16"), "UTF-16"),
+    (b"[study]\n# caf\xe9\n", "not UTF-8"),
+    (b"# " + b"x" * (2 << 20) + b"\n", "larger than"),
+])
+def test_a_study_file_gets_the_configuration_file_checks(tmp_path, raw, rule):
+    """The study file is read by the same helper as --config (codegen.userfile)."""
+    from codegen.study import spec as study_spec
+    f = tmp_path / "s.toml"
+    f.write_bytes(raw)
+    with pytest.raises(config.ConfigError, match=f"^--config: .*: {rule}"):
+        study_spec.load(f)
+    with pytest.raises(config.ConfigError, match="is a folder, not a study file"):
+        study_spec.load(tmp_path)
+    with pytest.raises(config.ConfigError, match="no such study file"):
+        study_spec.load(tmp_path / "missing.toml")

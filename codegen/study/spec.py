@@ -315,10 +315,9 @@ def load(path: str | Path | None = None) -> Study:
         from importlib import resources
         res = resources.files("codegen").joinpath("studies/rig_robustness.toml")
         return parse(res.read_text(encoding="utf-8"), "rig_robustness.toml (packaged)")
+    from ..userfile import read_text
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such study file") from None
+    text = read_text(path, "--config", "study file", config.MAX_FILE, ConfigError,
+                     config.show(str(path))[1:-1], why=" (TOML is UTF-8)")
     return parse(text, str(path))
 
