@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import baremetal, binding, config, generate, simulate, verify
+from . import baremetal, binding, config, generate, simulate, spec, verify
 
 NM = "arm-none-eabi-nm"
 MAX_STEPS = 20000
@@ -158,7 +158,7 @@ def command(a, cfg: config.Config | None = None) -> int:
     if a.keep and Path(a.keep).exists() and not Path(a.keep).is_dir():
         raise config.ConfigError(f"--keep: {a.keep} exists and is not a folder")
     cfg = cfg or config.load()
-    known = [c.name for c in generate.build_model(cfg).controllers]
+    known = [s.name for s in spec.SYSTEMS]
     if a.controller not in known:
         raise config.ConfigError(f"--controller: unknown controller {config.show(a.controller)} "
                                  f"(known: {', '.join(known)})")

@@ -75,7 +75,7 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -
     started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
     xf = b.state("x_f", 0.0, "N", "command filter state, Eq. (18)")
     theta_hat = b.state("theta_hat", theta_hat0, "1", "estimate of theta_1 = beta / beta_nom")
-    xf_now = ca.if_else(started > 0.5, xf, F_d)
+    xf_now = command_filter.started_state(started, xf, F_d)
     F_df, dF_df = command_filter.outputs(p["a_f"], p["T"], xf_now, F_d)
 
     theta_pi = projection.pi_smooth(theta_hat, p["theta_1m"], p["theta_1M"], p["pi_delta"])

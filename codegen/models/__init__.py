@@ -10,7 +10,12 @@ Index, paper equation -> function (Chantranuwathana & Peng 2004):
 - Eq. (3) state space, A B G C D ...... suspension.state_derivative, .measured, .linear_matrices
 - Eq. (4) hydraulic actuator .......... actuator.coefficients, .force_rate, .orifice_drop;
                                         valve lag (the rig) actuator.spool_rate
-- Eq. (5) LQ main loop ................ codegen/mainloop/lq.py (design, not a model)
+- Eq. (5) LQ main loop ................ design: codegen/mainloop/lq.py; the law F_d = -K X:
+                                        main_loop.force_demand
+- Section 3.1 LQG observer ............ design: codegen/mainloop/kalman.py; the sampled
+                                        observer X+ = Phi X + Gam_F F + L_d Y: main_loop.observer_step
+- Section 4.1 PD force loop ........... pd.step; the valve current i_sv = x_sp / K_sv:
+                                        actuator.valve_current
 - Eq. (6) normalised force dynamics ... arc.plant_terms
 - Eq. (7) inversion to the spool ...... arc.spool
 - Eq. (8) u = u_1a + u_1s, pi(.) ...... arc.control, projection.pi_smooth
@@ -22,7 +27,11 @@ Index, paper equation -> function (Chantranuwathana & Peng 2004):
 - Eq. (17) phi(.) ..................... projection.phi
 - Eq. (18) command filter ............. command_filter.zoh_step, .outputs
 - Eq. (20)-(23) least-squares update .. marc.update
+- Eq. (11)-(23) the whole identifier,
+  one sample (wiring of the above) .... marc.identify
 - not in the paper (docs/identifier.md): friction regressor marc.friction_filter_step,
   orifice friction path marc.orifice_friction_step, known valve lag marc.valve_step,
   marc.valve_mean; non-finite guard marc.all_finite
+- not in the paper, the rig (simulation only): valve lag, friction F_m = F_a + k_f v_rel,
+  disturbance, true bulk modulus: rig.state_derivative, rig.load_cell, rig.measured
 """

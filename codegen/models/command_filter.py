@@ -24,3 +24,9 @@ def outputs(a_f, T, x, F_d):
 def zoh_step(a_f, T, x, F_d):
     """x at the next sample."""
     return x + zoh_increment(a_f, T, x, F_d)
+
+
+def started_state(started, x, F_d):
+    """The filter state to use: F_d itself before the first step (started = 0), so the
+    filter starts at F_d(t0) without a start-up transient."""
+    return ca.if_else(started > 0.5, x, F_d)
