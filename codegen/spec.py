@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .block import Signal
 
@@ -81,11 +82,10 @@ class Exo(Signal):
     check: float | None = None
 
     def nominal_std(self, cfg=None) -> float | None:
+        """cfg: the configuration whose R applies (default: the packaged one)."""
         if self.r_index is not None:
-            if cfg is None:
-                from .config import load
-                cfg = load()
-            return math.sqrt(cfg["mainloop"]["R"][self.r_index][self.r_index])
+            R = _packaged_R() if cfg is None else cfg["mainloop"]["R"]
+            return math.sqrt(R[self.r_index][self.r_index])
         return self.std
 
     def check_std(self, cfg=None) -> float:
@@ -93,6 +93,12 @@ class Exo(Signal):
             return self.check
         s = self.nominal_std(cfg)
         return 0.0 if s is None else s
+
+
+@lru_cache(maxsize=1)
+def _packaged_R():
+    from .config import load
+    return load()["mainloop"]["R"]
 
 
 # Force-loop noise levels are not given in the paper: plausible values for the rig's
