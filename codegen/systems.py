@@ -337,9 +337,7 @@ def full_system_block(cfg: Config, name: str | SystemSpec, lq_design: dict | Non
     _guard_inputs(b, system, lim)
     b.on_fault("x_sp", 0.0)
     b.on_fault("i_sv", 0.0)
-    # NOTE: the two-sensor full systems have never had the projection's rules (their
-    # law was named "marc_pf", not in LAWS); kept so that generated/ stays as it is.
-    add_param_rules(b, law in LAWS and not system.two_sensors)
+    add_param_rules(b, law in LAWS)
     for n in ("F_max", "v_max", "x_max", "a_max"):
         b.require(n, ">", 0.0, f"limit {n} > 0")
     return _built(b, system)

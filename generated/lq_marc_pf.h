@@ -135,10 +135,12 @@ typedef struct {
  * 2 = sample period T > 0
  * 4 = spool limit x_sp_max > 0
  * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
- * 16 = limit F_max > 0
- * 32 = limit v_max > 0
- * 64 = limit x_max > 0
- * 128 = limit a_max > 0 */
+ * 16 = bound order theta_1m < theta_1M
+ * 32 = projection width pi_delta > 0
+ * 64 = limit F_max > 0
+ * 128 = limit v_max > 0
+ * 256 = limit x_max > 0
+ * 512 = limit a_max > 0 */
 unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lq_marc_pf_check_params(p).
  * While the mask is not 0 (or p was never prepared), lq_marc_pf_step outputs

@@ -94,17 +94,23 @@ unsigned int lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p)
     if (!(p->K_sv != 0.0)) {
         bad |= 8U;
     }
-    if (!(p->F_max > 0.0)) {
+    if (!(p->theta_1m < p->theta_1M)) {
         bad |= 16U;
     }
-    if (!(p->v_max > 0.0)) {
+    if (!(p->pi_delta > 0.0)) {
         bad |= 32U;
     }
-    if (!(p->x_max > 0.0)) {
+    if (!(p->F_max > 0.0)) {
         bad |= 64U;
     }
-    if (!(p->a_max > 0.0)) {
+    if (!(p->v_max > 0.0)) {
         bad |= 128U;
+    }
+    if (!(p->x_max > 0.0)) {
+        bad |= 256U;
+    }
+    if (!(p->a_max > 0.0)) {
+        bad |= 512U;
     }
     return bad;
 }

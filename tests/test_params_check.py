@@ -59,7 +59,11 @@ def test_bad_sample_period_is_a_parameter_fault(ext, model, value, bits):
 
 
 def test_bound_order_and_recovery(ext, model):
-    for name in ("arc", "marc"):
+    # every controller with the projection's bounds checks their order (the two-sensor
+    # full systems once lacked the rule)
+    with_bounds = [c.name for c in model.controllers if "theta_1m" in c.names("params")]
+    assert len(with_bounds) == 9
+    for name in with_bounds:
         c = binding.Controller(ext, name)
         b = c.block
         lo, hi = c.params["theta_1m"], c.params["theta_1M"]
