@@ -131,6 +131,7 @@ def cmd_bench(args) -> int:
         print(f"updated the benchmark table in {args.readme}")
     errors = [f"{c}.{k}" for c, r in res["controllers"].items() for k, v in r.items()
               if isinstance(v, dict) and "error" in v]
+    errors += ["study_speedup"] if "error" in res.get("study_speedup", {}) else []
     if errors:
         print(f"marc-codegen: bench: failed sections: {', '.join(errors)}", file=sys.stderr)
     # A section a missing tool kept from running: one line per reason (it names the tool

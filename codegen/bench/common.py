@@ -1,0 +1,112 @@
+"""What every benchmark job shares: sizes, subprocess and timing helpers, the machine."""
+from __future__ import annotations
+
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from importlib import resources
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from .. import __version__
+from .results import Failed
+
+# bench/ and bench/target/ of the source tree, installed as codegen.harness(.target).
+BENCH_DIR = Path(str(resources.files("codegen.harness")))
+
+SIZES = {
+    # rows of the input record, host passes, Python per-call steps,
+    # closed-loop steps, callgrind rows, Cortex-M4F rows, long closed-loop steps,
+    # study cases (serial and on 2 workers)
+    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
+               cl_long=20000, study_cases=8),
+    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
+                cl_long=300000, study_cases=40),
+}
+STUDY_WORKERS = 2
+
+
+def run_cmd(cmd, **kw) -> subprocess.CompletedProcess:
+    kw.setdefault("timeout", 600)
+    return subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          universal_newlines=True, **kw)
+
+
+def _version(cmd: list[str]) -> str | None:
+    if shutil.which(cmd[0]) is None:
+        return None
+    try:
+        out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             universal_newlines=True, timeout=30).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.strip().splitlines()[0] if out.strip() else None
+
+
+def machine_info() -> dict:
+    info = {"platform": platform.platform(), "python": sys.version.split()[0],
+            "casadi": ca.__version__, "numpy": np.__version__, "marc_codegen": __version__,
+            "libc": " ".join(platform.libc_ver()), "cpus": os.cpu_count()}
+    try:
+        lscpu = subprocess.run(["lscpu"], stdout=subprocess.PIPE, universal_newlines=True,
+                               timeout=30).stdout
+        for key in ("Model name", "Hypervisor vendor", "L1d cache", "L2 cache", "L3 cache"):
+            m = re.search(rf"^{key}:\s*(.+)$", lscpu, re.M)
+            if m:
+                info[key.lower().replace(" ", "_")] = m.group(1).strip()
+    except (OSError, subprocess.SubprocessError):
+        info["model_name"] = platform.processor() or "unknown"
+    for name, cmd in (("gcc", ["gcc", "--version"]), ("valgrind", ["valgrind", "--version"]),
+                      ("qemu", ["qemu-system-arm", "--version"]),
+                      ("arm_gcc", ["arm-none-eabi-gcc", "--version"])):
+        info[name] = _version(cmd) or "not found"
+    return info
+
+
+def median_time(fn, repeats: int) -> float:
+    ts = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def chunked(step, n: int, chunk: int = 20) -> float:
+    """ns per call of step(k) for k in range(n): the median over chunks of `chunk`
+    consecutive calls, so that a chunk hit by preemption does not count."""
+    per = []
+    for k0 in range(0, n - chunk + 1, chunk):
+        t0 = time.perf_counter()
+        for k in range(k0, k0 + chunk):
+            step(k)
+        per.append((time.perf_counter() - t0) / chunk * 1e9)
+    return statistics.median(per)
+
+
+class Sections:
+    """Runs the jobs: a job that raises becomes a `Failed` section (recorded, reported,
+    visible in the table), and its time is added to `seconds[job name]`, which travels
+    in the result (bench.json's section_s)."""
+
+    def __init__(self) -> None:
+        self.seconds: dict[str, float] = {}
+
+    def __call__(self, fn, *args, **kw):
+        t0 = time.perf_counter()
+        try:
+            return fn(*args, **kw)
+        except subprocess.CalledProcessError as exc:
+            return Failed(f"{' '.join(map(str, exc.cmd))[:300]} failed ({exc.returncode}): "
+                          f"{(exc.stderr or '')[-800:]}")
+        except Exception as exc:
+            return Failed(f"{type(exc).__name__}: {exc}")
+        finally:
+            self.seconds[fn.__name__] = self.seconds.get(fn.__name__, 0.0) + time.perf_counter() - t0

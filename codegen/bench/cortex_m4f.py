@@ -1,0 +1,72 @@
+"""Cortex-M4F counts: the float step under qemu-system-arm with the insn_count plugin."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from .. import baremetal, toolchain
+from .common import run_cmd
+from .results import CortexM4F, StackUse
+
+M4_FLAGS = toolchain.join(toolchain.M4F)
+M4_CLOCK_HZ = 168e6
+# Cycles per instruction assumed to turn instruction counts into CPU load.
+# Most Cortex-M4 integer and single-precision FPU instructions issue in one
+# cycle; loads take 2 (pipelined back-to-back), taken branches 1-3, vdiv.f32 and
+# vsqrt.f32 14.  1.0 is the floor; 1.5 is the planning figure we state (it
+# leaves room for loads, branches and a few divides/square roots per step;
+# flash wait states at 168 MHz are assumed hidden by the ART accelerator).
+CPI_FLOOR = 1.0
+CPI_ASSUMED = 1.5
+
+
+def missing_tools() -> str | None:
+    return baremetal.missing()
+
+
+def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
+             work: Path, theta: np.ndarray | None = None, tag: str = "") -> CortexM4F:
+    """Instruction counts of the float step on the Cortex-M4F; `theta` (the stress
+    record) is the theta_hat the harness sets into the state before each step."""
+    from ..harness.target.run_count import count_instructions
+    rows = U.shape[0]
+    m4 = work / f"m4_{name}{tag}"
+    elf = baremetal.controller_elf(files_f, name, m4, rows, ("-fstack-usage",),
+                                   theta_record=theta is not None)
+    (m4 / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
+    if theta is not None:
+        (m4 / baremetal.THETA_FILE).write_bytes(np.ascontiguousarray(theta, dtype="<f4").tobytes())
+    obj = baremetal.object_of(m4, name)
+    # .text of the controller object, and which helper calls it makes
+    size_out = run_cmd(["arm-none-eabi-size", "-A", str(obj)]).stdout
+    text = sum(int(m.group(1)) for m in re.finditer(r"^\.text\S*\s+(\d+)", size_out, re.M))
+    undef = run_cmd(["arm-none-eabi-nm", "-u", str(obj)]).stdout.split()
+    undef = sorted(s for s in undef if s != "U")
+    stack = {}
+    for line in obj.with_suffix(".su").read_text().splitlines():
+        parts = line.split("\t")
+        if len(parts) >= 3:
+            stack[parts[0].split(":")[-1]] = StackUse(bytes=int(parts[1]), kind=parts[2])
+    r = count_instructions(str(elf), str(baremetal.plugin(m4 / "build")), n_windows_expected=rows,
+                           per_window=True, timeout=300, cwd=str(m4))
+    if r["returncode"] != 0 or f"{name}: steps={rows}" not in r["stdout"]:
+        raise RuntimeError(f"{elf.name} exited with {r['returncode']}: {r['stdout']}")
+    per = np.array(r["window_insns"], dtype=float) - 2.0   # the window's fixed 2 instructions
+    worst = float(per.max())
+
+    def load(insns, cpi):
+        return insns * cpi / (M4_CLOCK_HZ * T)
+    step_stack = stack.get(f"{name}_step")
+    return CortexM4F(
+        steps=rows, flags=M4_FLAGS + " (bench/target Makefile, newlib-nano, -g -fstack-usage)",
+        harness="templates/m4_main.c.jinja (the PIL harness; inputs read through semihosting)",
+        insns_per_step_mean=float(per.mean()), insns_per_step_median=float(np.median(per)),
+        insns_per_step_min=float(per.min()), insns_per_step_max=worst,
+        insns_total=int(r["insns"]), text_bytes=text, undefined_symbols=undef,
+        double_helpers=[s for s in undef if re.match(r"__aeabi_(d|[fil]2d|d2)", s)],
+        stack=stack, step_stack_bytes=step_stack.bytes if step_stack else None,
+        sample_period_s=T, clock_hz=M4_CLOCK_HZ, cpi_floor=CPI_FLOOR, cpi_assumed=CPI_ASSUMED,
+        load_worst_cpi_floor=load(worst, CPI_FLOOR), load_worst_cpi_assumed=load(worst, CPI_ASSUMED),
+        load_mean_cpi_assumed=load(float(per.mean()), CPI_ASSUMED), console=r["stdout"].strip())

@@ -1,0 +1,37 @@
+"""Host timing: the generated step in the C harness bench/host_step.c."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .. import toolchain
+from .common import BENCH_DIR, run_cmd
+from .results import HarnessTiming
+
+# The C harness is compiled exactly as the cffi binding is.
+HOST_CFLAGS = list(toolchain.HOST)
+
+
+def build_host_harness(files: dict[str, str], name: str, work: Path) -> Path:
+    gen = work / "gen_double"
+    gen.mkdir(parents=True, exist_ok=True)
+    for f, text in files.items():
+        (gen / f).write_text(text, encoding="utf-8")
+    exe = work / f"host_step_{name}"
+    run_cmd(["gcc", *HOST_CFLAGS, "-g", f"-DCTRL={name}", f"-I{gen}", "-o", str(exe),
+             str(BENCH_DIR / "host_step.c"), str(gen / f"{name}.c"), "-lm"])
+    return exe
+
+
+def host_c_timing(exe: Path, inputs: Path, rows: int, passes: int,
+                  cffi_output=None) -> HarnessTiming:
+    """Median and p99 ns per step, and the median pass; with `cffi_output` (the binding's
+    outputs on the same record) the harness's checksum is compared with it, summed in
+    the harness's order: the harness must compute what the binding computes."""
+    d = json.loads(run_cmd([str(exe), "time", str(inputs), str(rows), str(passes)]).stdout)
+    if cffi_output is not None:
+        s = 0.0
+        for v in cffi_output.ravel().tolist():
+            s += v
+        d["checksum_matches_cffi"] = s == d["checksum"]
+    return HarnessTiming(**d)

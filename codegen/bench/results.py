@@ -1,0 +1,211 @@
+"""The benchmark's results as frozen dataclasses, and their JSON form.
+
+Every section is its measurement dataclass, or `Skipped` (a tool is missing: the
+reason names it and its Debian package) or `Failed` (the error).  Field names are
+the JSON keys of bench.json; optional fields a section did not measure are left
+out of the JSON rather than written as null.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Skipped:
+    skipped: str
+
+
+@dataclass(frozen=True)
+class Failed:
+    error: str
+
+
+def _omit(default=None):
+    """An optional field: left out of the JSON when it is None."""
+    return field(default=default, metadata={"omit_none": True})
+
+
+@dataclass(frozen=True)
+class HarnessTiming:
+    """bench/host_step.c's JSON ('time' mode), plus the cross-check with the binding."""
+    controller: str
+    mode: str
+    steps: int
+    median_ns: float
+    p99_ns: float
+    min_ns: float
+    max_ns: float
+    batch_ns: float
+    timer_overhead_ns: float
+    checksum: float
+    checksum_matches_cffi: bool | None = _omit()
+
+
+@dataclass(frozen=True)
+class PathTiming:
+    """One Python-side path (cffi or CasADi): ns per step over `steps` steps."""
+    ns_per_step: float
+    steps: int
+    what: str
+    compile_s: float | None = _omit()
+    max_abs_diff_vs_c: float | None = _omit()
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    steps: int
+    c_steps_per_s: float
+    casadi_steps_per_s: float
+    speedup: float
+    casadi_build_s: float
+    what: str
+
+
+@dataclass(frozen=True)
+class ClosedLoopLong:
+    steps: int
+    fresh_log_steps_per_s: float
+    reused_log_steps_per_s: float
+    what: str
+
+
+@dataclass(frozen=True)
+class Callgrind:
+    instructions_total: int
+    steps: int
+    instructions_per_step: float
+    collect: str
+    env: dict
+
+
+@dataclass(frozen=True)
+class StackUse:
+    bytes: int
+    kind: str
+
+
+@dataclass(frozen=True)
+class CortexM4F:
+    steps: int
+    flags: str
+    harness: str
+    insns_per_step_mean: float
+    insns_per_step_median: float
+    insns_per_step_min: float
+    insns_per_step_max: float
+    insns_total: int
+    text_bytes: int
+    undefined_symbols: list
+    double_helpers: list
+    stack: dict          # function -> StackUse
+    step_stack_bytes: int | None
+    sample_period_s: float
+    clock_hz: float
+    cpi_floor: float
+    cpi_assumed: float
+    load_worst_cpi_floor: float
+    load_worst_cpi_assumed: float
+    load_mean_cpi_assumed: float
+    console: str
+
+    def step_stack(self) -> StackUse | None:
+        return next((v for k, v in self.stack.items() if k.endswith("_step")), None)
+
+
+@dataclass(frozen=True)
+class StudySpeedup:
+    """The study engine on the same cases serially and on `workers` processes."""
+    study: str
+    cases: int
+    controllers: list
+    duration_s: float
+    extension: str
+    cpu_ms_per_case: float
+    c_ms_per_case: float
+    serial_s: float
+    parallel_s: float
+    workers: int
+    scheduler: str
+    speedup: float
+    rows_identical: bool
+    cpus: int
+    load_average: float
+
+
+# the sections of a controller, in the JSON, and their measurement type
+TIMED_PATHS = ("cffi_step", "cffi_raw_step", "cffi_run", "casadi_call", "casadi_mapaccum",
+               "casadi_jit_call", "casadi_jit_mapaccum")
+SECTION_TYPES = {"c_harness": HarnessTiming, **{k: PathTiming for k in TIMED_PATHS},
+                 "closed_loop": ClosedLoop, "closed_loop_long": ClosedLoopLong,
+                 "callgrind": Callgrind, "cortex_m4f": CortexM4F, "cortex_m4f_stress": CortexM4F}
+
+
+@dataclass(frozen=True)
+class ControllerResult:
+    sample_period_s: float
+    c_harness: object
+    cffi_step: object
+    cffi_raw_step: object
+    cffi_run: object
+    casadi_call: object
+    casadi_mapaccum: object
+    casadi_jit_call: object
+    casadi_jit_mapaccum: object
+    ratios_to_c: dict       # path -> its ns per step / the harness's batch ns
+    closed_loop: object
+    closed_loop_long: object
+    callgrind: object
+    cortex_m4f: object
+    cortex_m4f_stress: object
+
+    def sections(self):
+        """(key, section) for every measured section."""
+        return [(k, getattr(self, k)) for k in SECTION_TYPES]
+
+
+@dataclass(frozen=True)
+class BenchResult:
+    command: str
+    quick: bool
+    sizes: dict
+    machine: dict
+    host_cflags: str
+    controllers: dict       # name -> ControllerResult, in the model's order
+    elapsed_s: float
+    section_s: dict         # job -> seconds spent in it (summed over controllers)
+    study_speedup: object = _omit()   # StudySpeedup | Skipped | Failed; absent before it existed
+
+    def to_json(self) -> dict:
+        return to_json(self)
+
+    @classmethod
+    def from_json(cls, d: dict) -> "BenchResult":
+        ctrl = {name: ControllerResult(**{
+            k: (section_from_json(SECTION_TYPES[k], v) if k in SECTION_TYPES else v)
+            for k, v in r.items()}) for name, r in d["controllers"].items()}
+        ss = d.get("study_speedup")
+        return cls(**{**d, "controllers": ctrl,
+                      "study_speedup": None if ss is None else section_from_json(StudySpeedup, ss)})
+
+
+def section_from_json(cls, d: dict):
+    if "skipped" in d:
+        return Skipped(d["skipped"])
+    if "error" in d:
+        return Failed(d["error"])
+    if cls is CortexM4F:
+        d = {**d, "stack": {k: StackUse(**v) for k, v in d["stack"].items()}}
+    return cls(**d)
+
+
+def to_json(x):
+    """The JSON form: dataclasses as objects of their fields (optional ones left out when None)."""
+    if dataclasses.is_dataclass(x):
+        return {f.name: to_json(getattr(x, f.name)) for f in dataclasses.fields(x)
+                if not (f.metadata.get("omit_none") and getattr(x, f.name) is None)}
+    if isinstance(x, dict):
+        return {k: to_json(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [to_json(v) for v in x]
+    return x

@@ -1,0 +1,111 @@
+"""`marc-codegen bench`: every job for every controller, then the study, then the report."""
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from .. import binding, config, generate, progress, toolchain
+from . import report
+from .callgrind import callgrind_count
+from .casadi_paths import casadi_paths
+from .cffi_paths import cffi_paths
+from .closed_loop import closed_loop, closed_loop_long
+from .common import BENCH_DIR, SIZES, STUDY_WORKERS, Sections, machine_info
+from .cortex_m4f import m4_count, missing_tools
+from .host import HOST_CFLAGS, build_host_harness, host_c_timing
+from .records import controller_record, stress_record, write_inputs
+from .results import BenchResult, ControllerResult, Failed, HarnessTiming, PathTiming, Skipped
+from .study import study_speedup
+
+
+CFFI_PATHS = ("cffi_step", "cffi_raw_step", "cffi_run")
+CASADI_PATHS = ("casadi_call", "casadi_mapaccum", "casadi_jit_call", "casadi_jit_mapaccum")
+
+
+def _each(result, keys) -> dict:
+    """A job's paths, or its one Failed section for each of them."""
+    return result if isinstance(result, dict) else {k: result for k in keys}
+
+
+def _controller(sec: Sections, ext, files_d, files_f, block, sz, work: Path,
+                harness_missing: str | None, m4_missing: str | None) -> ControllerResult:
+    name = block.name
+    T = block.defaults()["T"]
+    E, U = controller_record(ext, name, sz["rows"])
+    inputs = work / f"inputs_{name}.bin"
+    write_inputs(U, ext.dtype, inputs)
+    exe = None
+    if harness_missing:
+        harness = Skipped(harness_missing)
+    else:
+        exe = sec(build_host_harness, files_d, name, work)
+        if isinstance(exe, Failed):
+            harness, exe = exe, None
+        else:
+            c = binding.Controller(ext, name)
+            c.reset()
+            harness = sec(host_c_timing, exe, inputs, sz["rows"], sz["passes"], c.run(U))
+    paths = {**_each(sec(cffi_paths, ext, name, U, sz["py_steps"]), CFFI_PATHS),
+             **_each(sec(casadi_paths, ext, name, U, sz["py_steps"], work), CASADI_PATHS)}
+    # Ratios against the harness's throughput (median pass, ns/step), which is
+    # what the other paths measure (time over a record / steps).
+    base = harness.batch_ns if isinstance(harness, HarnessTiming) else None
+    ratios = {k: v.ns_per_step / base for k, v in paths.items()
+              if isinstance(v, PathTiming) and base}
+    if exe is None:
+        cg = Skipped("host harness not built (gcc not found or failed)")
+    else:
+        cg_in = work / f"inputs_{name}_cg.bin"
+        write_inputs(U[:sz["cg_rows"]], ext.dtype, cg_in)
+        cg = sec(callgrind_count, exe, name, cg_in, sz["cg_rows"], work)
+    # the worst cases: projection tails and fault samples (stress_record)
+    Us, theta = stress_record(block, U[:sz["m4_rows"]])
+    return ControllerResult(
+        sample_period_s=T, c_harness=harness, **paths, ratios_to_c=ratios,
+        closed_loop=sec(closed_loop, ext, name, sz["cl_steps"]),
+        closed_loop_long=sec(closed_loop_long, ext, name, sz["cl_long"]),
+        callgrind=cg,
+        cortex_m4f=(Skipped(m4_missing) if m4_missing else
+                    sec(m4_count, files_f, name, U[:sz["m4_rows"]], T, work)),
+        cortex_m4f_stress=(Skipped(m4_missing) if m4_missing else
+                           sec(m4_count, files_f, name, Us, T, work, theta=theta, tag="_stress")))
+
+
+def measure(quick: bool = False, cfg: config.Config | None = None) -> BenchResult:
+    sz = SIZES[bool(quick)]
+    t_start = time.perf_counter()
+    cfg = cfg or config.load()
+    model = generate.build_model(cfg)
+    files_d = generate.render_files(model)
+    files_f = generate.render_files(model, generate.CBackend(precision="float"))
+    ext = binding.load(model, files=files_d)
+    harness_missing = (f"{BENCH_DIR / 'host_step.c'} not found (a broken install: reinstall marc-codegen)"
+                       if not (BENCH_DIR / "host_step.c").is_file() else
+                       None if shutil.which("gcc") else toolchain.missing_tool("gcc"))
+    m4_missing = missing_tools()
+    sec = Sections()
+    controllers = {}
+    with tempfile.TemporaryDirectory(prefix="marc-bench.") as tmp:
+        for block in progress.steps(model.controllers, "bench"):
+            controllers[block.name] = _controller(sec, ext, files_d, files_f, block, sz, Path(tmp),
+                                                  harness_missing, m4_missing)
+    progress.note(f"bench: study speed-up, {sz['study_cases']} cases, 1 and {STUDY_WORKERS} workers")
+    study = sec(study_speedup, sz["study_cases"], STUDY_WORKERS)
+    return BenchResult(command="marc-codegen bench" + (" --quick" if quick else ""), quick=bool(quick),
+                       sizes=sz, machine=machine_info(), host_cflags=" ".join(HOST_CFLAGS),
+                       controllers=controllers, elapsed_s=time.perf_counter() - t_start,
+                       section_s=dict(sec.seconds), study_speedup=study)
+
+
+def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dict:
+    """Measure, write OUT/bench.json and OUT/bench.md; returns the JSON form."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    res = measure(quick, cfg)
+    data = res.to_json()
+    (out / "bench.json").write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    (out / "bench.md").write_text(report.markdown(res))
+    return data
