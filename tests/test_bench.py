@@ -95,3 +95,64 @@ def test_counts_repeatable(runs):
     if not counted:
         pytest.skip("no deterministic counts: " + "; ".join(
             f"{k}: {v['skipped']}" for _, k, v in _sections(a) if "skipped" in v))
+
+
+def test_study_speedup_section(runs):
+    """1 and 2 workers on the same cases, as a ratio; no timing threshold."""
+    for res in runs[0]:
+        s = res["study_speedup"]
+        assert "error" not in s, s
+        assert s["workers"] == 2 and s["cases"] == bench.SIZES[True]["study_cases"]
+        assert _positive(s["serial_s"]) and _positive(s["parallel_s"])
+        assert s["speedup"] == s["serial_s"] / s["parallel_s"]
+        assert s["rows_identical"] is True
+    md = (runs[1] / "bench.md").read_text()
+    assert f"| serial, 1 worker | {runs[0][0]['study_speedup']['serial_s']:.2f} | 1.00 |" in md
+
+
+def test_section_times_travel_in_the_result(runs):
+    (a, b), _ = runs
+    jobs = {"build_host_harness", "host_c_timing", "cffi_paths", "casadi_paths", "closed_loop",
+            "closed_loop_long", "callgrind_count", "m4_count", "study_speedup"}
+    for res in (a, b):
+        assert all(_positive(v) for v in res["section_s"].values())
+        skipped = {k for _, k, v in _sections(res) if "skipped" in v}
+        left_out = ({"callgrind_count"} if "callgrind" in skipped else set()) | \
+                   ({"m4_count"} if "cortex_m4f" in skipped else set())
+        assert jobs - left_out <= set(res["section_s"])
+
+
+def test_bench_md_renders_again_from_bench_json(runs):
+    """bench.json keeps the model's controller order: the saved JSON renders bench.md again."""
+    (res, _), out = runs
+    again = bench.markdown(bench.BenchResult.from_json(json.loads((out / "bench.json").read_text())))
+    assert again == (out / "bench.md").read_text()
+
+
+def test_each_job_runs_alone(ext, tmp_path):
+    """The jobs are independent modules: each one runs on its own inputs."""
+    from codegen.bench import cffi_paths, closed_loop, common, records, results
+    name = ext.model.controllers[0].name
+    _, U = records.controller_record(ext, name, 100)
+    sec = common.Sections()
+    paths = sec(cffi_paths.cffi_paths, ext, name, U, 40)
+    cl = sec(closed_loop.closed_loop, ext, name, 200)
+    assert set(paths) == {"cffi_step", "cffi_raw_step", "cffi_run"}
+    assert all(isinstance(p, results.PathTiming) and _positive(p.ns_per_step) for p in paths.values())
+    assert isinstance(cl, results.ClosedLoop) and _positive(cl.c_steps_per_s)
+    assert set(sec.seconds) == {"cffi_paths", "closed_loop"}
+    failed = sec(closed_loop.closed_loop, ext, "no_such_controller", 10)
+    assert isinstance(failed, results.Failed) and failed.error
+
+
+def test_no_module_global_mutable_state():
+    import importlib
+    import pkgutil
+    import types
+    import codegen.bench as pkg
+    for m in pkgutil.iter_modules(pkg.__path__):
+        mod = importlib.import_module(f"codegen.bench.{m.name}")
+        for k, v in vars(mod).items():
+            if not k.startswith("__"):
+                assert not isinstance(v, (dict, list, set, bytearray)) or isinstance(v, types.MappingProxyType), \
+                    f"codegen.bench.{m.name}.{k}"

@@ -13,7 +13,11 @@ from .. import binding, simulate, toolchain
 from .common import chunked, median_time
 from .results import PathTiming, Skipped
 
-JIT_OPTS = {"jit": True, "compiler": "shell",
+
+
+def jit_opts() -> dict:
+    """CasADi's JIT options (a fresh dict: CasADi takes it as it is)."""
+    return {"jit": True, "compiler": "shell",
             "jit_options": {"compiler": "gcc", "flags": ["-O2"], "verbose": False},
             "jit_temp_suffix": True, "jit_cleanup": True}
 
@@ -71,10 +75,10 @@ def casadi_paths(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> di
     os.chdir(work)   # the shell compiler writes its temporaries to the cwd
     try:
         t0 = time.perf_counter()
-        fj = ca.Function(f"{name}_step_jit", f.sx_in(), f.call(f.sx_in()), JIT_OPTS)
+        fj = ca.Function(f"{name}_step_jit", f.sx_in(), f.call(f.sx_in()), jit_opts())
         t_jit = time.perf_counter() - t0
         t0 = time.perf_counter()
-        Fj = ca.Function(f"{name}_xpu_jit", F.sx_in(), F.call(F.sx_in()), JIT_OPTS)
+        Fj = ca.Function(f"{name}_xpu_jit", F.sx_in(), F.call(F.sx_in()), jit_opts())
         accj = Fj.mapaccum(len(U))
         t_jit2 = time.perf_counter() - t0
     finally:

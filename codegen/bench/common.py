@@ -10,6 +10,7 @@ import subprocess
 import sys
 import time
 from importlib import resources
+from types import MappingProxyType
 from pathlib import Path
 
 import casadi as ca
@@ -21,15 +22,15 @@ from .results import Failed
 # bench/ and bench/target/ of the source tree, installed as codegen.harness(.target).
 BENCH_DIR = Path(str(resources.files("codegen.harness")))
 
-SIZES = {
+SIZES = MappingProxyType({
     # rows of the input record, host passes, Python per-call steps,
     # closed-loop steps, callgrind rows, Cortex-M4F rows, long closed-loop steps,
     # study cases (serial and on 2 workers)
-    True: dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
-               cl_long=20000, study_cases=8),
-    False: dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
-                cl_long=300000, study_cases=40),
-}
+    True: MappingProxyType(dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
+               cl_long=20000, study_cases=8)),
+    False: MappingProxyType(dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
+                cl_long=300000, study_cases=40)),
+})
 STUDY_WORKERS = 2
 
 

@@ -9,7 +9,7 @@ from .common import BENCH_DIR, run_cmd
 from .results import HarnessTiming
 
 # The C harness is compiled exactly as the cffi binding is.
-HOST_CFLAGS = list(toolchain.HOST)
+HOST_CFLAGS = tuple(toolchain.HOST)
 
 
 def build_host_harness(files: dict[str, str], name: str, work: Path) -> Path:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 
 @dataclass(frozen=True)
@@ -136,9 +137,10 @@ class StudySpeedup:
 # the sections of a controller, in the JSON, and their measurement type
 TIMED_PATHS = ("cffi_step", "cffi_raw_step", "cffi_run", "casadi_call", "casadi_mapaccum",
                "casadi_jit_call", "casadi_jit_mapaccum")
-SECTION_TYPES = {"c_harness": HarnessTiming, **{k: PathTiming for k in TIMED_PATHS},
-                 "closed_loop": ClosedLoop, "closed_loop_long": ClosedLoopLong,
-                 "callgrind": Callgrind, "cortex_m4f": CortexM4F, "cortex_m4f_stress": CortexM4F}
+SECTION_TYPES = MappingProxyType({
+    "c_harness": HarnessTiming, **{k: PathTiming for k in TIMED_PATHS},
+    "closed_loop": ClosedLoop, "closed_loop_long": ClosedLoopLong,
+    "callgrind": Callgrind, "cortex_m4f": CortexM4F, "cortex_m4f_stress": CortexM4F})
 
 
 @dataclass(frozen=True)

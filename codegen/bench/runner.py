@@ -95,7 +95,7 @@ def measure(quick: bool = False, cfg: config.Config | None = None) -> BenchResul
     progress.note(f"bench: study speed-up, {sz['study_cases']} cases, 1 and {STUDY_WORKERS} workers")
     study = sec(study_speedup, sz["study_cases"], STUDY_WORKERS)
     return BenchResult(command="marc-codegen bench" + (" --quick" if quick else ""), quick=bool(quick),
-                       sizes=sz, machine=machine_info(), host_cflags=" ".join(HOST_CFLAGS),
+                       sizes=dict(sz), machine=machine_info(), host_cflags=" ".join(HOST_CFLAGS),
                        controllers=controllers, elapsed_s=time.perf_counter() - t_start,
                        section_s=dict(sec.seconds), study_speedup=study)
 
@@ -106,6 +106,7 @@ def run(out: Path, quick: bool = False, cfg: config.Config | None = None) -> dic
     out.mkdir(parents=True, exist_ok=True)
     res = measure(quick, cfg)
     data = res.to_json()
-    (out / "bench.json").write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    # in the dataclasses' order, controllers in the model's: bench.md renders again from it
+    (out / "bench.json").write_text(json.dumps(data, indent=2) + "\n")
     (out / "bench.md").write_text(report.markdown(res))
     return data
