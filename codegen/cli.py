@@ -170,11 +170,11 @@ def cmd_experiments(args) -> int:
         raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
-    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
-            progress=progress.note)
+    res = run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
+                  progress=progress.note)
     if args.readme:
-        summary = readme.report_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
-        readme.replace_section(Path(args.readme), "experiments", summary)
+        from .experiments import report
+        readme.replace_section(Path(args.readme), "experiments", report.summary(res))
         print(f"updated the experiments summary in {args.readme}")
     return 0
 

@@ -39,24 +39,3 @@ def replace_section(path: Path, name: str, body: str) -> None:
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(new, encoding="utf-8")
     os.replace(tmp, path)
-
-
-def report_tables(report: str) -> str:
-    """Every table of a Markdown report, under the heading of its section."""
-    out, heading, in_table = [], None, False
-    for line in report.splitlines():
-        if line.startswith("## "):
-            heading = line
-        starts = line.startswith("|") and not in_table
-        if starts:
-            in_table = True
-            if heading:
-                out += ["", "#" + heading]
-                heading = None
-            out.append("")
-        if in_table:
-            if not line.startswith("|"):
-                in_table = False
-                continue
-            out.append(line)
-    return "\n".join(out).strip("\n")

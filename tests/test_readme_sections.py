@@ -21,13 +21,6 @@ def test_missing_or_swapped_markers_are_refused_before_any_work(tmp_path, capsys
     assert not (tmp_path / "b").exists() and f.read_text() == text
 
 
-def test_report_tables_keeps_headings_and_tables():
-    rep = ("# T\n\n## 1. Force loop\n\ntext\n| paper | reproduced |\n|---|---|\n| a | b |\n\nmore\n"
-           "| run | x |\n|---|---|\n| r | 1 |\n\n## 2. Other\nno table\n")
-    assert readme.report_tables(rep) == ("### 1. Force loop\n\n| paper | reproduced |\n|---|---|\n| a | b |"
-                                         "\n\n| run | x |\n|---|---|\n| r | 1 |")
-
-
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
 
 

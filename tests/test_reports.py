@@ -181,3 +181,27 @@ def test_a_missing_number_is_named():
     del d["estimation"]["runs"][next(iter(d["estimation"]["runs"]))]["rms_z1_N"]
     with pytest.raises(TypeError, match="rms_z1_N"):
         Experiments.from_json(d)
+
+
+def _section(text: str, name: str) -> str:
+    begin, end = f"<!-- marc-codegen:{name} -->", f"<!-- /marc-codegen:{name} -->"
+    return text[text.index(begin) + len(begin):text.index(end)].strip("\n")
+
+
+def test_results_md_experiments_section_from_the_saved_json():
+    """docs/results.md's section: REPORT.md's tables under their headings, the same rows."""
+    d = json.loads((EXP / "experiments.json").read_text())
+    body = report.summary(d).strip("\n")
+    assert body == _section((ROOT / "docs" / "results.md").read_text(), "experiments")
+    full = report.markdown(d)
+    heads = [ln for ln in body.splitlines() if ln.startswith("#")]
+    assert heads == ["#" + ln for ln in full.splitlines()
+                     if ln.startswith("## ") and not ln.startswith("## Where")]
+    rows = [ln for ln in full.splitlines() if ln.startswith("|")]
+    assert [ln for ln in body.splitlines() if ln.startswith("|")] == rows
+    assert sum(ln.startswith("| C") for ln in rows) == len(d["claims"])
+
+
+def test_results_md_bench_section_is_the_saved_bench_md():
+    assert _section((ROOT / "docs" / "results.md").read_text(), "bench") == \
+        (ROOT / "bench" / "results" / "bench.md").read_text().strip("\n")

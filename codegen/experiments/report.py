@@ -27,10 +27,20 @@ def _n(x, fmt=".3g") -> str:
     return "n/a" if x is None else format(x, fmt)
 
 
-def markdown(r: dict | Experiments) -> str:
+def _render(template: str, r: dict | Experiments) -> str:
     x = r if isinstance(r, Experiments) else Experiments.from_json(r)
     e = x.estimation
     # the C7/C8 systems on the report's seed, then the other runs
     other = {k: e.at(k, e.seed) for k in e.per_seed} | e.runs
-    return render.render("REPORT.md.jinja", r=x, other_runs=list(other.items()), f=format, hz=_hz, bands=_bands,
+    return render.render(template, r=x, other_runs=list(other.items()), f=format, hz=_hz, bands=_bands,
                          pct=_pct, n=_n, rounded=lambda xs, d: [round(v, d) for v in xs])
+
+
+def markdown(r: dict | Experiments) -> str:
+    """REPORT.md."""
+    return _render("REPORT.md.jinja", r)
+
+
+def summary(r: dict | Experiments) -> str:
+    """The experiments section of docs/results.md: the report's tables under their headings."""
+    return _render("results_experiments.md.jinja", r)
