@@ -34,7 +34,7 @@ def _controller(sec: Sections, ext, files_d, files_f, block, sz, work: Path,
                 harness_missing: str | None, m4_missing: str | None) -> ControllerResult:
     name = block.name
     T = block.defaults()["T"]
-    E, U = controller_record(ext, name, sz["rows"])
+    _, U = controller_record(ext, name, sz["rows"])
     inputs = work / f"inputs_{name}.bin"
     write_inputs(U, ext.dtype, inputs)
     exe = None
