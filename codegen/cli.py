@@ -131,6 +131,7 @@ def cmd_bench(args) -> int:
         print(f"updated the benchmark table in {args.readme}")
     errors = [f"{c}.{k}" for c, r in res["controllers"].items() for k, v in r.items()
               if isinstance(v, dict) and "error" in v]
+    errors += ["study_speedup"] if "error" in res.get("study_speedup", {}) else []
     if errors:
         print(f"marc-codegen: bench: failed sections: {', '.join(errors)}", file=sys.stderr)
     # A section a missing tool kept from running: one line per reason (it names the tool
@@ -169,11 +170,11 @@ def cmd_experiments(args) -> int:
         raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
-    run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
-            progress=progress.note)
+    res = run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
+                  progress=progress.note)
     if args.readme:
-        summary = readme.report_tables((Path(args.out) / "REPORT.md").read_text(encoding="utf-8"))
-        readme.replace_section(Path(args.readme), "experiments", summary)
+        from .experiments import report
+        readme.replace_section(Path(args.readme), "experiments", report.summary(res))
         print(f"updated the experiments summary in {args.readme}")
     return 0
 
