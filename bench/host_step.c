@@ -1,7 +1,7 @@
 /*
  * host_step.c - host timing / counting harness for one generated controller.
  *
- * Built once per controller by codegen/bench.py (bench/harness.py):
+ * Built once per controller by codegen/bench/host.py (flags from codegen/toolchain.py):
  *   gcc -std=c99 -O2 -ffp-contract=off -fno-fast-math -DCTRL=marc \
  *       -I<generated dir> host_step.c marc.c -lm
  *
