@@ -24,9 +24,9 @@ def cpu_per_case(study, job, k: int = 10) -> dict:
     c_time = [0.0]
     real = kernel.Loop.run
 
-    def timed(self, E):
+    def timed(self, m):
         t = time.process_time()
-        out = real(self, E)
+        out = real(self, m)
         c_time[0] += time.process_time() - t
         return out
     kernel.Loop.run = timed

@@ -395,6 +395,30 @@ class _FieldView:
         return {n: self[n] for n in self._names}
 
 
+def exogenous_matrix(names, signals, n: int, out: np.ndarray | None = None,
+                     dtype=np.float64) -> np.ndarray:
+    """The (n, len(names)) exogenous record of a closed loop: column j is
+    signals[names[j]] (n samples or a scalar), zero for a name not given; signals
+    of other names are ignored.  out: an array of that shape to fill (reused)."""
+    E = np.empty((n, len(names)), dtype=dtype) if out is None else out
+    if E.shape != (n, len(names)):
+        raise ValueError(f"out must be ({n}, {len(names)})")
+    for j, name in enumerate(names):
+        E[:, j] = signals.get(name, 0.0)
+    return E
+
+
+def configure(lib, blocks) -> None:
+    """Set parameters, then reset: blocks is [(block name, params ptr, state ptr,
+    {param: value})].  Every block is reset (its prepare recomputes the derived
+    terms) only after all its parameters are written, so nothing derived is stale."""
+    for name, p, _x, values in blocks:
+        for k, v in values.items():
+            setattr(p, k, float(v))
+    for name, p, x, _values in blocks:
+        getattr(lib, f"{name}_reset")(p, x)
+
+
 class ClosedLoop:
     """The generated closed-loop simulator of one controller on the rig, in C."""
 
@@ -416,6 +440,24 @@ class ClosedLoop:
     def reset(self) -> None:
         self.plant.reset()
         self.controller.reset()
+
+    def configure(self, controller: dict | None = None, plant: dict | None = None,
+                  defaults: bool = True) -> None:
+        """Set the parameters (the blocks' configured defaults first unless
+        defaults=False, then the given ones) and reset both blocks: a run after
+        this depends on nothing a previous run set."""
+        blocks = []
+        for c, given in ((self.plant, plant), (self.controller, controller)):
+            values = dict(c.block.defaults()) if defaults else {}
+            for k, v in (given or {}).items():
+                c.params._check(k)
+                values[k] = v
+            blocks.append((c.block.name, c._p, c._x, values))
+        configure(self.ext.lib, blocks)
+
+    def exogenous(self, signals, n: int, out: np.ndarray | None = None) -> np.ndarray:
+        """The exogenous record E for run(): {name: samples or scalar}, absent names 0."""
+        return exogenous_matrix(self.exo_names, signals, n, out, self.ext.dtype)
 
     def run(self, E, out: np.ndarray | None = None) -> np.ndarray:
         """Simulate len(E) samples; E has columns exo_names; returns rows of log_names.

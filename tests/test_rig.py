@@ -57,3 +57,22 @@ def test_rig_outputs_are_finite_beyond_stall(model):
     for _ in range(50):
         x = [float(v) for v in P.update(*p, *x, 1e-3, 0.0, 0.0)]
     assert all(np.isfinite(x))
+
+
+def test_closed_loop_configure_sets_defaults_then_given_and_resets():
+    from codegen import binding, config, generate
+    ext = binding.load(generate.build_model(config.load()))
+    sim = binding.ClosedLoop(ext, "lqg_marc")
+    E = sim.exogenous({"xr_dot": 0.1, "n_F": np.arange(5.0)}, 5)
+    assert E.shape == (5, len(sim.exo_names))
+    assert list(E[:, sim.exo_names.index("n_F")]) == [0, 1, 2, 3, 4]
+    assert not E[:, sim.exo_names.index("d")].any() and (E[:, sim.exo_names.index("xr_dot")] == 0.1).all()
+    first = sim.run(E).copy()
+    sim.configure(controller={"c1": 2.0 * sim.controller.params["c1"]}, plant={"k_f": 0.0})
+    assert sim.plant.params["k_f"] == 0.0
+    sim.run(E)
+    sim.configure()                        # back to the defaults, state reset
+    assert sim.plant.params["k_f"] == sim.loop.plant.defaults()["k_f"]
+    assert sim.run(E).tobytes() == first.tobytes()
+    with pytest.raises(KeyError):
+        sim.configure(plant={"no_such": 1.0})

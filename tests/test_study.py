@@ -254,3 +254,36 @@ def test_sample_study_compiles_once_for_all_periods(monkeypatch):
     rows = sample_study.study(periods=(2e-4, 1e-3), freqs=(10.0,), duration=1.0)
     assert len(loads) == 1
     assert rows[0]["T"] == 2e-4 and rows[1]["T"] == 1e-3 and rows[1]["rms_error"] > rows[0]["rms_error"]
+
+
+def test_chunked_exogenous_equals_the_records_drawn_whole(small, monkeypatch):
+    """A case's noise drawn chunk by chunk continues each sensor's stream: the same
+    samples as one draw of the whole record; the road and disturbance are slices."""
+    job, _ = engine.prepare(small)
+    names = kernel._noise_names(job)
+    n = 3 * kernel.CHUNK + 17
+    monkeypatch.setattr(kernel, "DIST_CACHE", n - 1)          # the uncached path too
+    chunked = kernel.exogenous(small, 5, 2e-4, n, names)
+    ss = cases.streams(small, 5)
+    for name in names:
+        k = kernel.NOISE_NAMES.index(name)
+        rng = np.random.default_rng(np.random.SeedSequence(small.seed, spawn_key=ss["noise"].spawn_key + (k,)))
+        whole = kernel.signals.noise_for(name) * rng.standard_normal(n)
+        assert chunked[name].tobytes() == whole.tobytes(), name
+    assert chunked["d"].tobytes() == kernel.disturbance(np.arange(n) * 2e-4).tobytes()
+    assert len(chunked["xr_dot"]) == n
+
+
+def test_metric_sums_do_not_depend_on_the_buffers_address():
+    """The kernel sums squares with numpy's pairwise add.reduce: the same bits at
+    every alignment (what lets a worker's row equal the serial one)."""
+    rng = np.random.default_rng(1)
+    for n in (1, 7, 129, 4096):
+        x = rng.standard_normal(n) * 10.0 ** rng.integers(-6, 6, n)
+        big = np.empty((3, n + 9))
+        got = set()
+        for off in range(9):
+            v = big[:, off:off + n]
+            v[1] = x
+            got.add(np.add.reduce(v[1:2], axis=1)[0].tobytes())
+        assert len(got) == 1

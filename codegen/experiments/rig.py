@@ -59,19 +59,8 @@ class Rig:
         Parameters not given take the block's configured defaults; exogenous
         inputs not given are zero."""
         sim = self.sim(name)
-        for k, v in self.ext.model.loop(name).controller.defaults().items():
-            sim.controller.params[k] = v
-        for k, v in self.ext.model.loop(name).plant.defaults().items():
-            sim.plant.params[k] = v
-        for k, v in (ctrl_params or {}).items():
-            sim.controller.params[k] = v
-        for k, v in (plant_params or {}).items():
-            sim.plant.params[k] = v
-        sim.reset()
-        E = np.zeros((n, len(sim.exo_names)))
-        for j, en in enumerate(sim.exo_names):
-            if en in exo:
-                E[:, j] = exo[en]
+        sim.configure(ctrl_params, plant_params)
+        E = sim.exogenous(exo, n)
         log = sim.run(E)
         return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
                 for i, ln in reversed(list(enumerate(sim.log_names)))} | \

@@ -139,7 +139,10 @@ def spectral_synthesis(psd: Callable[[np.ndarray], np.ndarray], n: int, T: float
     amp[0] = 0.0
     if n % 2 == 0:
         amp[-1] = 0.0
-    X = 0.5 * n * amp * np.exp(2j * np.pi * rng.random(f.size))
+    phase = rng.random(f.size)
+    X = np.zeros(f.size, dtype=complex)
+    on = np.flatnonzero(amp)          # a band-limited PSD: the phasor only where it counts
+    X[on] = 0.5 * n * amp[on] * np.exp(2j * np.pi * phase[on])
     return np.fft.irfft(X, n)
 
 

@@ -5,7 +5,8 @@ path in the extension cache (no CasADi model, no compiler); only when that file
 is missing (a worker on another file system) does it build it from the
 configuration, and it checks the digest matches.  The closed loop is driven through
 the extension's own init/reset/run; long cases run in chunks of CHUNK samples
-with the metrics accumulated, so memory per case is bounded by the exogenous record.
+with the metrics accumulated and buffers reused, so memory per case is bounded
+but for the road record (8 bytes a sample).
 """
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ from ..experiments.rig import disturbance
 from . import cases
 from .spec import Study
 
-CHUNK = 1 << 15        # samples per call into C
+CHUNK = 4096           # samples per call into C: a chunk's exo and log stay in cache
 SAT = 0.999            # |x_sp| >= SAT x_sp_max counts as saturated
 
 
@@ -68,7 +69,9 @@ def _module(spec: LoopSpec, study: Study):
 
 
 class Loop:
-    """The generated <loop>_run with its four structs, filled from dicts."""
+    """The generated <loop>_run with its four structs, and one chunk's exogenous
+    record and log, reused for every chunk of every case (no fresh pages to touch;
+    a chunk's rows stay in cache between the C loop and the metrics)."""
 
     def __init__(self, spec: LoopSpec, study: Study):
         mod = _module(spec, study)
@@ -79,26 +82,27 @@ class Loop:
         getattr(self.lib, f"{spec.plant}_init")(self.pp, self.px)
         getattr(self.lib, f"{spec.controller}_init")(self.cp, self.cx)
         self._run = getattr(self.lib, f"{spec.loop}_run")
+        self.E = np.zeros((CHUNK, len(spec.exo)))
+        self.log = np.empty((CHUNK, len(spec.log)))
+        self._e = f.cast(f"{spec.loop}_exo_t *", f.from_buffer(self.E))
+        self._l = f.cast(f"{spec.loop}_log_t *", f.from_buffer(self.log, require_writable=True))
+        self.col = {nm: j for j, nm in enumerate(spec.log)}
+        # the columns the metrics read; the rig's state, where a diverging loop shows first
+        self.metric_cols = [self.col[c] for c in METRIC_COLUMNS]
+        xs = [j for j, c in enumerate(spec.log) if c.startswith("x.")]
+        self.state_cols = slice(xs[0], xs[-1] + 1) if xs == list(range(xs[0], xs[-1] + 1)) else xs
+        self.G = np.empty((len(METRIC_COLUMNS), CHUNK))    # metric columns gathered, a row each
 
     def start(self, plant: dict, ctrl: dict) -> None:
         """Every parameter set (nothing left from a previous case), then reset."""
-        for k, v in plant.items():
-            setattr(self.pp, k, v)
-        for k, v in ctrl.items():
-            setattr(self.cp, k, v)
-        getattr(self.lib, f"{self.spec.plant}_reset")(self.pp, self.px)
-        getattr(self.lib, f"{self.spec.controller}_reset")(self.cp, self.cx)
+        binding.configure(self.lib, [(self.spec.plant, self.pp, self.px, plant),
+                                     (self.spec.controller, self.cp, self.cx, ctrl)])
 
-    def run(self, E: np.ndarray) -> np.ndarray:
-        """The log of len(E) samples (a buffer reused by the next call: copy to keep it)."""
-        E = np.ascontiguousarray(E, dtype=np.float64)
-        if getattr(self, "_buf", None) is None or self._buf.shape[0] < E.shape[0]:
-            self._buf = np.empty((E.shape[0], len(self.spec.log)))
-        log = self._buf[:E.shape[0]]                   # C writes every field of every row
-        f, n = self.ffi, self.spec.loop
-        self._run(self.pp, self.px, self.cp, self.cx, f.cast(f"{n}_exo_t *", f.from_buffer(E)),
-                  f.cast(f"{n}_log_t *", f.from_buffer(log, require_writable=True)), E.shape[0])
-        return log
+    def run(self, m: int) -> np.ndarray:
+        """The log of the first m rows of self.E (a view of self.log, overwritten by
+        the next call: copy to keep it)."""
+        self._run(self.pp, self.px, self.cp, self.cx, self._e, self._l, m)
+        return self.log[:m]
 
 
 _LOOPS: dict = {}
@@ -112,136 +116,173 @@ def _loop(job: Job, controller: str) -> Loop:
     return _LOOPS[key]
 
 
+
+
 _DIST: dict = {}       # per process: the disturbance record, the same for every case of a T
+DIST_CACHE = 1 << 20   # samples: longer records are computed chunk by chunk (memory bounded)
 
 
-def _disturbance(T: float, n: int) -> np.ndarray:
+def _disturbance(T: float, n: int, a: int, m: int) -> np.ndarray:
+    """Samples a..a+m of the disturbance (the same values whether cached or not)."""
+    if n > DIST_CACHE:
+        return disturbance(np.arange(a, a + m) * T)
     if (T, n) not in _DIST:
         if len(_DIST) > 8:
             _DIST.clear()
         _DIST[(T, n)] = disturbance(np.arange(n) * T)
         _DIST[(T, n)].flags.writeable = False
-    return _DIST[(T, n)]
-
-
-def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.ndarray]:
-    """Road, disturbance and sensor noise of case i (the same for every controller)."""
-    ss = cases.streams(study, i)
-    out = {}
-    if study.road["kind"] == "iso8608":
-        level = signals.iso8608_velocity_psd(study.road["class"], study.road["speed"])
-        lo, hi = (b * study.road["speed"] for b in signals.ISO8608_BAND)
-        out["xr_dot"] = signals.spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0),
-                                                   n, T, np.random.default_rng(ss["road"]))
-    if study.disturbance:
-        out["d"] = _disturbance(T, n)
-    if study.noise:
-        for name in names:
-            s = signals.noise_for(name)
-            if s is not None:
-                # child k of the noise stream for NOISE_NAMES[k]: the same noise on a
-                # sensor whichever controllers the study runs, drawn only when needed
-                k = NOISE_NAMES.index(name)
-                seq = np.random.SeedSequence(study.seed, spawn_key=ss["noise"].spawn_key + (k,))
-                out[name] = s * np.random.default_rng(seq).standard_normal(n)
-    return out
+    return _DIST[(T, n)][a:a + m]
 
 
 NOISE_NAMES = ("n_stroke", "n_acc_w", "n_acc_c", "n_F", "n_v", "n_X1", "n_X2", "n_X3", "n_X4")
 
 
-class _Acc:
-    """Running sums over the measured window [skip, n) and the whole run."""
+class Exogenous:
+    """Road, disturbance and sensor noise of case i (the same for every controller),
+    chunk by chunk: the noise is drawn as it is used (one generator per sensor, so a
+    chunk's draw continues the sensor's stream); the road is synthesised whole
+    (one FFT: 8 bytes a sample, the one record whose size grows with the case)."""
 
-    def __init__(self):
-        self.ss = {"acc_c": 0.0, "tyre": 0.0, "ferr": 0.0}
+    def __init__(self, study: Study, i: int, T: float, n: int, names):
+        ss = cases.streams(study, i)
+        self.study, self.T, self.n = study, T, n
+        self.road = None
+        if study.road["kind"] == "iso8608":
+            level = signals.iso8608_velocity_psd(study.road["class"], study.road["speed"])
+            lo, hi = (b * study.road["speed"] for b in signals.ISO8608_BAND)
+            self.road = signals.spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0),
+                                                   n, T, np.random.default_rng(ss["road"]))
+        self.noise = []
+        if study.noise:
+            for name in names:
+                s = signals.noise_for(name)
+                if s is not None:
+                    # child k of the noise stream for NOISE_NAMES[k]: the same noise on a
+                    # sensor whichever controllers the study runs, drawn only when needed
+                    k = NOISE_NAMES.index(name)
+                    seq = np.random.SeedSequence(study.seed, spawn_key=ss["noise"].spawn_key + (k,))
+                    self.noise.append((name, s, np.random.default_rng(seq), np.empty(CHUNK)))
+
+    def chunk(self, a: int, m: int) -> dict[str, np.ndarray]:
+        """Samples a..a+m (chunks in order: the noise streams advance)."""
+        out = {}
+        if self.road is not None:
+            out["xr_dot"] = self.road[a:a + m]
+        if self.study.disturbance:
+            out["d"] = _disturbance(self.T, self.n, a, m)
+        for name, s, rng, buf in self.noise:
+            x = rng.standard_normal(m, out=buf[:m])
+            x *= s
+            out[name] = x
+        return out
+
+
+def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.ndarray]:
+    """The whole exogenous records of case i (what the chunks are slices of)."""
+    ex = Exogenous(study, i, T, n, names)
+    # (a chunk's noise lies in a buffer the next chunk overwrites: copied)
+    parts = [{k: v.copy() for k, v in ex.chunk(a, min(CHUNK, n - a)).items()} for a in range(0, n, CHUNK)]
+    return {k: np.concatenate([p[k] for p in parts]) for k in (parts[0] if parts else {})}
+
+
+METRIC_COLUMNS = ("plant.acc_c", "plant.tyre", "plant.F_m", "ctrl.F_d", "ctrl.x_sp", "ctrl.fault")
+
+
+class _Acc:
+    """Running sums of one controller's run over the measured window [skip, n)."""
+
+    def __init__(self, loop: Loop, skip: int, x_lim: float):
+        self.loop, self.skip, self.x_lim = loop, skip, x_lim
+        self.ss = [0.0, 0.0, 0.0]          # acc_c, tyre, F_m - F_d
         self.m = 0
         self.sat = 0
         self.faults = 0
         self.finite = True
 
+    def add(self, log: np.ndarray, a: int) -> None:
+        """A chunk's log (rows a.. of the run)."""
+        L, m = self.loop, len(log)
+        G = L.G[:, :m]
+        for r, c in enumerate(L.metric_cols):
+            G[r] = log[:, c]
+        # the rig's state cannot come back from inf or NaN (every RK4 stage adds the
+        # state to itself), so its last row tells for the whole chunk
+        self.finite &= bool(np.isfinite(G).all()) and bool(np.isfinite(log[-1, L.state_cols]).all())
+        self.faults += int(np.count_nonzero(G[5]))
+        w0 = max(self.skip - a, 0)
+        if w0 >= m:
+            return
+        W = G[:, w0:]
+        np.subtract(W[2], W[3], out=W[2])
+        np.square(W[:3], out=W[:3])
+        # numpy's pairwise sum: a fixed order whatever the buffer's address (tested);
+        # not np.dot, whose BLAS kernel depends on the alignment and the thread count
+        for r, s in enumerate(np.add.reduce(W[:3], axis=1)):
+            self.ss[r] += float(s)
+        np.abs(W[4], out=W[4])
+        self.sat += int(np.count_nonzero(W[4] >= self.x_lim))
+        self.m += m - w0
 
-def _sumsq(x: np.ndarray) -> float:
-    """Sum of squares in a fixed order.  Not np.dot: BLAS picks its kernel by the
-    array's alignment, so the last bit would depend on where the buffer lies."""
-    return float(np.cumsum(x * x)[-1])
 
-
-def run_case(job: Job, controller: str, i: int, keep_log: bool = False, exo: dict | None = None):
-    """One case under one controller: (row, full log or None).  exo: the case's
-    exogenous records if already drawn (they are the same for every controller)."""
+def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
+    """Case i under each controller, chunk by chunk (a chunk's exogenous record is
+    drawn once and run by every controller): [(row, full log or None)].  A
+    controller's row depends only on the case, not on the others run beside it."""
     plan = job.plan
     study = plan.study
     vals = cases.values(study, i)
-    plant_p, ctrl_p = cases.params(plan, controller, vals)
-    T = plant_p["T"]
+    setup = [(c, *cases.params(plan, c, vals)) for c in controllers]
+    T = setup[0][1]["T"]
+    if any(p["T"] != T for _, p, _ in setup):
+        raise ValueError("the controllers of a case share the sample period")
     n = int(round(study.duration / T))
     skip = int(round(study.skip / T))
-    loop = _loop(job, controller)
-    spec = loop.spec
-    if exo is None:
-        exo = case_exogenous(job, i, T, n)
-    E = np.zeros((n, len(spec.exo)))
-    for j, name in enumerate(spec.exo):
-        if name in exo:
-            E[:, j] = exo[name]
-    col = {nm: j for j, nm in enumerate(spec.log)}
-    # the columns the metrics read, gathered once per chunk into contiguous rows;
-    # the rig's state: a diverging loop shows there first (NaN or inf)
-    want = ["plant.acc_c", "plant.tyre", "plant.F_m", "ctrl.F_d", "ctrl.x_sp", "ctrl.fault"]
-    idx = [col[c] for c in want] + [j for j, c in enumerate(spec.log) if c.startswith("x.")]
-    x_lim = SAT * plant_p["x_sp_max"]
-    loop.start(plant_p, ctrl_p)
-    acc = _Acc()
-    logs = []
-    last = None
+    ex = Exogenous(study, i, T, n, _noise_names(job))
+    runs = []
+    for c, plant_p, ctrl_p in setup:
+        loop = _loop(job, c)
+        loop.start(plant_p, ctrl_p)
+        runs.append((loop, _Acc(loop, skip, SAT * plant_p["x_sp_max"]), [] if keep_log else None))
+    last = {}
     for a in range(0, n, CHUNK):
-        log = loop.run(E[a:a + CHUNK])
-        if keep_log:
-            logs.append(log.copy())
-        g = np.ascontiguousarray(log[:, idx].T)
-        acc_c, tyre, F_m, F_d, x_sp, fault = g[:6]
-        acc.finite &= bool(np.isfinite(g).all())
-        acc.faults += int(np.count_nonzero(fault))
-        w = slice(max(skip - a, 0), None)
-        if len(acc_c[w]):
-            fe = F_m[w] - F_d[w]
-            acc.ss["acc_c"] += _sumsq(acc_c[w])
-            acc.ss["tyre"] += _sumsq(tyre[w])
-            acc.ss["ferr"] += _sumsq(fe)
-            acc.sat += int(np.count_nonzero(np.abs(x_sp[w]) >= x_lim))
-            acc.m += len(acc_c[w])
-        last = log[-1].copy()
-    row = {"case": i, "controller": controller, **vals}
-    m = max(acc.m, 1)
-    row["rms_acc_c"] = (acc.ss["acc_c"] / m) ** 0.5
-    row["rms_tyre"] = (acc.ss["tyre"] / m) ** 0.5
-    row["rms_force_err"] = (acc.ss["ferr"] / m) ** 0.5
-    row["sat_frac"] = acc.sat / m
-    if controller.endswith("marc"):
-        # theta_1 = beta_true / beta_nom and k_f of the rig: what MARC estimates
-        theta_1 = plant_p["beta"] / ctrl_p["beta"]
-        row["est_err"] = abs(float(last[col["ctrl.theta_hat"]]) - theta_1)
-        row["est_kf_err"] = abs(float(last[col["ctrl.k_f_hat"]]) - plant_p["k_f"])
-    else:
-        row["est_err"] = row["est_kf_err"] = float("nan")
-    row["faults"] = acc.faults
-    row["stable"] = bool(acc.finite and acc.faults == 0)
-    row = {k: v for k, v in row.items() if k in ("case", "controller", *vals) or k in study.metrics}
-    return row, (np.concatenate(logs) if keep_log else None)
+        m = min(CHUNK, n - a)
+        sig = ex.chunk(a, m)
+        for loop, acc, logs in runs:
+            binding.exogenous_matrix(loop.spec.exo, sig, m, out=loop.E[:m])
+            log = loop.run(m)
+            acc.add(log, a)
+            if logs is not None:
+                logs.append(log.copy())
+            last[loop.spec.controller] = log[-1].copy()
+    out = []
+    for (c, plant_p, ctrl_p), (loop, acc, logs) in zip(setup, runs):
+        row = {"case": i, "controller": c, **vals}
+        m = max(acc.m, 1)
+        row["rms_acc_c"], row["rms_tyre"], row["rms_force_err"] = ((s / m) ** 0.5 for s in acc.ss)
+        row["sat_frac"] = acc.sat / m
+        if c.endswith("marc"):
+            # theta_1 = beta_true / beta_nom and k_f of the rig: what MARC estimates
+            theta_1 = plant_p["beta"] / ctrl_p["beta"]
+            row["est_err"] = abs(float(last[c][loop.col["ctrl.theta_hat"]]) - theta_1)
+            row["est_kf_err"] = abs(float(last[c][loop.col["ctrl.k_f_hat"]]) - plant_p["k_f"])
+        else:
+            row["est_err"] = row["est_kf_err"] = float("nan")
+        row["faults"] = acc.faults
+        row["stable"] = bool(acc.finite and acc.faults == 0)
+        row = {k: v for k, v in row.items() if k in ("case", "controller", *vals) or k in study.metrics}
+        out.append((row, np.concatenate(logs) if logs is not None else None))
+    return out
 
 
-def case_exogenous(job: Job, i: int, T: float, n: int) -> dict[str, np.ndarray]:
-    names = sorted({e for spec in job.loops.values() for e in spec.exo if e in NOISE_NAMES})
-    return exogenous(job.plan.study, i, T, n, names)
+def run_case(job: Job, controller: str, i: int, keep_log: bool = False):
+    """One case under one controller: (row, full log or None), the row run_batch gives."""
+    return run_cases(job, i, [controller], keep_log)[0]
+
+
+def _noise_names(job: Job) -> list[str]:
+    return sorted({e for spec in job.loops.values() for e in spec.exo if e in NOISE_NAMES})
 
 
 def run_batch(job: Job, batch: list[int]) -> list[dict]:
     """The task a worker runs: every controller on every case of the batch."""
-    study = job.plan.study
-    rows = []
-    for i in batch:
-        T = cases.params(job.plan, study.controllers[0], cases.values(study, i))[0]["T"]
-        exo = case_exogenous(job, i, T, int(round(study.duration / T)))
-        rows += [run_case(job, c, i, exo=exo)[0] for c in study.controllers]
-    return rows
+    return [row for i in batch for row, _ in run_cases(job, i, job.plan.study.controllers)]
