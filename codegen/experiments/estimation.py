@@ -103,6 +103,9 @@ def _summary(log, params, pp, theta_1, k_f, cfg, T, used) -> dict:
     return r
 
 
+FIGURE_COLUMNS = ("theta_hat", "k_f_hat", "x_sp", "z1")
+
+
 def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict:
     cfg, T = rig.cfg, rig.T
     dur = 4.0 if quick else 60.0
@@ -125,8 +128,9 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
         nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
         pp = base_plant | (plant or {})
-        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp)
-        return log, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
+        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True)
+        # the figures' columns copied out: the log's buffer is the next run's
+        return {k: log[k].copy() for k in FIGURE_COLUMNS if k in log}, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
                              {k: (v * noise_scale if v else v) for k, v in used.items()})
 
     marc_p = {"theta_hat0": 0.5 * theta_1}

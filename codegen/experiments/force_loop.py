@@ -37,11 +37,17 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
     x_max = rig.cfg["actuator"]["x_sp_max"]
     f_ideal = rig.cfg["mainloop"]["f_ideal"]
 
-    def exo_for(name, F_d, seed):
+    drawn = {}      # a search runs every grid point on the same noise: drawn once
+
+    def exo_for(name, F_d, seed, scale=1.0):
         n = len(F_d)
-        t = np.arange(n) * T
-        nz, used = noise(rig.sim(name).exo_names, n, seed)
-        return {"F_d": F_d, "d": disturbance(t), **nz}, used
+        key = (name, n, seed, scale)
+        if key not in drawn:
+            nz, used = noise(rig.sim(name).exo_names, n, seed, scale)
+            drawn.clear()
+            drawn[key] = {"d": disturbance(np.arange(n) * T), **nz}, used
+        exo, used = drawn[key]
+        return {"F_d": F_d, **exo}, used
 
     # --- PD gain search ---
     progress("  PD gain search: "
@@ -49,7 +55,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
 
     def run_pd(kp, kd, tau_d, F_d):
         exo, _ = exo_for("pd_force", F_d, 11)
-        return rig.run("pd_force", exo, len(F_d), ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d})
+        return rig.run("pd_force", exo, len(F_d), ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d},
+                       reuse=True)
 
     best = pd_force.search(run_pd, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
                            measure=s["search_measure"],
@@ -99,10 +106,9 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
             progress(f"  PD on a rig with {label}: search and sweep")
 
             def run_v(kp, kd, tau_d, F_d, plant=plant, scale=scale):
-                n = len(F_d)
-                nz, _ = noise(rig.sim("pd_force").exo_names, n, 11, scale)
-                return rig.run("pd_force", {"F_d": F_d, "d": disturbance(np.arange(n) * T), **nz}, n,
-                               ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d}, plant_params=plant)
+                exo, _ = exo_for("pd_force", F_d, 11, scale)
+                return rig.run("pd_force", exo, len(F_d), ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d},
+                               plant_params=plant, reuse=True)
 
             b = pd_force.search(run_v, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
                                 measure=s["search_measure"],

@@ -35,6 +35,7 @@ class Rig:
     cfg: Config
     ext: binding.Extension
     _sims: dict = field(default_factory=dict)
+    _bufs: dict = field(default_factory=dict)
 
     @classmethod
     def load(cls, cfg: Config) -> "Rig":
@@ -52,16 +53,29 @@ class Rig:
             self._sims[name] = binding.ClosedLoop(self.ext, name)
         return self._sims[name]
 
+    def _buffer(self, shape: tuple[int, int], kind: str = "exo") -> np.ndarray:
+        key = (kind, shape)
+        if key not in self._bufs:
+            while len(self._bufs) >= self.BUFFERS:     # the oldest goes: memory bounded
+                del self._bufs[next(iter(self._bufs))]
+            self._bufs[key] = np.empty(shape)
+        return self._bufs[key]
+
+    BUFFERS = 3
+
     def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
             ctrl_params: Mapping[str, float] | None = None,
-            plant_params: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+            plant_params: Mapping[str, float] | None = None,
+            reuse: bool = False) -> dict[str, np.ndarray]:
         """Reset the loop (with parameters set first) and run n samples.
         Parameters not given take the block's configured defaults; exogenous
-        inputs not given are zero."""
+        inputs not given are zero.  The exogenous record lies in a buffer reused by
+        the next run of its shape; reuse: the log too (overwritten by the next reuse
+        run of its shape: for runs read before the next, no fresh pages each run)."""
         sim = self.sim(name)
         sim.configure(ctrl_params, plant_params)
-        E = sim.exogenous(exo, n)
-        log = sim.run(E)
+        E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
+        log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
         return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
                 for i, ln in reversed(list(enumerate(sim.log_names)))} | \
                {ln: log[:, i] for i, ln in enumerate(sim.log_names)}

@@ -26,24 +26,33 @@ class SineFit:
         return self.amplitude * complex(math.cos(self.phase), math.sin(self.phase))
 
 
-def sine_fit(t: np.ndarray, y: np.ndarray, f: float) -> SineFit:
+def _design(t: np.ndarray, f: float) -> np.ndarray:
+    w = 2 * np.pi * f
+    return np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])
+
+
+def sine_fit(t: np.ndarray, y: np.ndarray, f: float, M: np.ndarray | None = None) -> SineFit:
     """The least-squares sinusoidal equivalent at frequency f of a response y(t):
-    y ~ a sin(w t) + b cos(w t) + c, amplitude sqrt(a^2 + b^2), phase atan2(b, a)."""
+    y ~ a sin(w t) + b cos(w t) + c, amplitude sqrt(a^2 + b^2), phase atan2(b, a).
+    M: the design matrix of (t, f), if already built (the same for every output)."""
     t = np.asarray(t, float)
     y = np.asarray(y, float)
-    w = 2 * np.pi * f
-    M = np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])
+    if M is None:
+        M = _design(t, f)
     (a, b, c), *_ = np.linalg.lstsq(M, y, rcond=None)
     res = y - M @ np.array([a, b, c])
     return SineFit(float(math.hypot(a, b)), float(math.atan2(b, a)), float(c),
                    float(np.sqrt(np.mean(res ** 2))))
 
 
-def gain_phase(t, u, y, f: float) -> tuple[float, float]:
-    """Gain |Y|/|U| and phase angle(Y/U) in degrees (-180, 180] of the fitted sinusoids."""
-    fu, fy = sine_fit(t, u, f), sine_fit(t, y, f)
+def _gain_phase(fu: SineFit, fy: SineFit) -> tuple[float, float]:
     ratio = fy.complex / fu.complex
     return abs(ratio), math.degrees(math.atan2(ratio.imag, ratio.real))
+
+
+def gain_phase(t, u, y, f: float) -> tuple[float, float]:
+    """Gain |Y|/|U| and phase angle(Y/U) in degrees (-180, 180] of the fitted sinusoids."""
+    return _gain_phase(sine_fit(t, u, f), sine_fit(t, y, f))
 
 
 # --- frequency sweep ----------------------------------------------------------------
@@ -84,12 +93,14 @@ def frequency_sweep(simulate: Callable[[np.ndarray, np.ndarray], Mapping[str, np
         t = np.arange(ns + nm) * T
         u = amplitude * np.sin(2 * np.pi * f * t)
         ys = simulate(t, u)
+        M = _design(t[ns:], f)          # built and u fitted once for all outputs
+        fu = sine_fit(t[ns:], u[ns:], f, M)
         for name, y in ys.items():
             y = np.asarray(y, float)
             if not np.all(np.isfinite(y[ns:])):
                 g, p = float("nan"), float("nan")
             else:
-                g, p = gain_phase(t[ns:], u[ns:], y[ns:], f)
+                g, p = _gain_phase(fu, sine_fit(t[ns:], y[ns:], f, M))
             gains.setdefault(name, []).append(g)
             phases.setdefault(name, []).append(p)
         if any(abs(f - k) < 1e-9 for k in keep):
