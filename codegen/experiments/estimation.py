@@ -121,6 +121,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
 
     def exo_for(s):
         if s not in roads:
+            for k in [k for k in roads if k != seed]:     # the first seed's is used again
+                del roads[k]
             road = signals.paper_road_velocity(dur, T, seed=s)
             roads[s] = {"xr_dot": road, "d": disturbance(t), "F_d": lq_ideal.simulate(road, T)["F"]}
         return roads[s]

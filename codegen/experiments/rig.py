@@ -54,14 +54,12 @@ class Rig:
         return self._sims[name]
 
     def _buffer(self, shape: tuple[int, int], kind: str = "exo") -> np.ndarray:
-        key = (kind, shape)
-        if key not in self._bufs:
-            while len(self._bufs) >= self.BUFFERS:     # the oldest goes: memory bounded
-                del self._bufs[next(iter(self._bufs))]
-            self._bufs[key] = np.empty(shape)
-        return self._bufs[key]
-
-    BUFFERS = 3
+        """One buffer per kind, replaced when the shape changes: memory bounded."""
+        b = self._bufs.get(kind)
+        if b is None or b.shape != shape:
+            self._bufs[kind] = None          # freed before the next is allocated
+            b = self._bufs[kind] = np.empty(shape)
+        return b
 
     def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
             ctrl_params: Mapping[str, float] | None = None,
