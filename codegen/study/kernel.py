@@ -68,6 +68,9 @@ def _module(spec: LoopSpec, study: Study):
     return _MODULES[spec.module]
 
 
+_EXO: dict = {}        # per process: (module, exogenous names) -> the chunk record
+
+
 class Loop:
     """The generated <loop>_run with its four structs, and one chunk's exogenous
     record and log, reused for every chunk of every case (no fresh pages to touch;
@@ -82,7 +85,11 @@ class Loop:
         getattr(self.lib, f"{spec.plant}_init")(self.pp, self.px)
         getattr(self.lib, f"{spec.controller}_init")(self.cp, self.cx)
         self._run = getattr(self.lib, f"{spec.loop}_run")
-        self.E = np.zeros((CHUNK, len(spec.exo)))
+        # loops with the same exogenous inputs share one record: filled once a chunk
+        key = (spec.module, spec.exo)
+        if key not in _EXO:
+            _EXO[key] = np.zeros((CHUNK, len(spec.exo)))
+        self.E = _EXO[key]
         self.log = np.empty((CHUNK, len(spec.log)))
         self._e = f.cast(f"{spec.loop}_exo_t *", f.from_buffer(self.E))
         self._l = f.cast(f"{spec.loop}_log_t *", f.from_buffer(self.log, require_writable=True))
@@ -247,8 +254,11 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
     for a in range(0, n, CHUNK):
         m = min(CHUNK, n - a)
         sig = ex.chunk(a, m)
+        filled = set()
         for loop, acc, logs in runs:
-            binding.exogenous_matrix(loop.spec.exo, sig, m, out=loop.E[:m])
+            if id(loop.E) not in filled:
+                binding.exogenous_matrix(loop.spec.exo, sig, m, out=loop.E[:m])
+                filled.add(id(loop.E))
             log = loop.run(m)
             acc.add(log, a)
             if logs is not None:
