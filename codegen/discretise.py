@@ -36,16 +36,16 @@ def rk4(rhs: Callable[[list], list], x: Sequence, T, substeps: int) -> list:
 
 
 def reciprocal_divisions(exprs: list, varying: Sequence) -> list:
-    """exprs with each a / b, a depending on `varying` and b not, written
-    (0.5 a) (2 / b): one reciprocal per distinct b, then a multiplication.
+    """exprs with each a / b, a depending on `varying` and b not, written a r with
+    r = 0.5 (2 / b) = 1 / b: one reciprocal per distinct b, then a multiplication.
 
     A division costs several multiplications (latency 13-20 cycles on x86, 14 on
     the M4F), and the rig divides by the masses, A_p and tau in every stage.  The
     result differs from a / b by at most one rounding (the reciprocal's); the C and
     the CasADi reference are both printed from this graph, so they stay bit-identical.
-    Why 2 / b and 0.5 a: CasADi folds a * (1 / b) back into a / b whenever a graph
-    is rebuilt (ca.substitute); scaling by powers of two is exact, so the value is
-    that of a * (1 / b) (outside the subnormal range).
+    Why 0.5 (2 / b): CasADi folds a * (1 / b) back into a / b whenever a graph is
+    rebuilt (ca.substitute), but not a product with 0.5 (2 / b); scaling by powers
+    of two is exact, so r is 1 / b rounded (outside the subnormal range).
     """
     out = ca.vertcat(*exprs)
     syms = ca.symvar(out)
@@ -56,7 +56,7 @@ def reciprocal_divisions(exprs: list, varying: Sequence) -> list:
     f = ca.Function("f", [arg], [out])
     work: dict[int, ca.SX] = {}
     res = [None] * out.numel()
-    recip: dict[int, ca.SX] = {}           # instruction that defined b -> 2 / b
+    recip: dict[int, ca.SX] = {}           # instruction that defined b -> 1 / b
     born: dict[int, int] = {}              # work slot -> instruction that last wrote it
     for k in range(f.n_instructions()):
         op, i, o = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
@@ -72,8 +72,8 @@ def reciprocal_divisions(exprs: list, varying: Sequence) -> list:
             if ca.depends_on(a, var) and not ca.depends_on(b, var):
                 key = born[i[1]]
                 if key not in recip:
-                    recip[key] = 2.0 / b
-                work[o[0]] = (0.5 * a) * recip[key]
+                    recip[key] = 0.5 * (2.0 / b)
+                work[o[0]] = a * recip[key]
             else:
                 work[o[0]] = a / b
         elif len(i) == 1:
