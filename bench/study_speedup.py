@@ -19,8 +19,10 @@ import numpy as np
 from codegen.study import cases, engine, kernel, spec
 
 
-def cpu_per_case(study, job, k: int = 10) -> dict:
-    """CPU ms per case and controller, and the part spent inside the C loop."""
+def cpu_per_case(study, job, k: int = 10, rounds: int = 3) -> dict:
+    """CPU ms per case and controller, and the part spent inside the C loop: the
+    round of k cases with the least CPU of `rounds` (other jobs on the machine
+    only ever add time)."""
     c_time = [0.0]
     real = kernel.Loop.run
 
@@ -30,16 +32,20 @@ def cpu_per_case(study, job, k: int = 10) -> dict:
         c_time[0] += time.process_time() - t
         return out
     kernel.Loop.run = timed
+    best = None
     try:
         kernel.run_batch(job, [0])              # warm: module import, first allocation
-        c_time[0] = 0.0
-        t = time.process_time()
-        kernel.run_batch(job, list(range(k)))   # as a worker does: road and noise once per case
-        total = time.process_time() - t
+        for _ in range(rounds):
+            c_time[0] = 0.0
+            t = time.process_time()
+            kernel.run_batch(job, list(range(k)))   # as a worker does: road and noise once per case
+            total = time.process_time() - t
+            if best is None or total < best[0]:
+                best = (total, c_time[0])
     finally:
         kernel.Loop.run = real
     runs = k * len(study.controllers)
-    return {"total_ms": 1e3 * total / runs, "c_ms": 1e3 * c_time[0] / runs}
+    return {"total_ms": 1e3 * best[0] / runs, "c_ms": 1e3 * best[1] / runs}
 
 
 def main() -> None:
@@ -55,7 +61,7 @@ def main() -> None:
     cpu = cpu_per_case(study, job)
     print(f"study {study.source}: {a.n} cases x {len(study.controllers)} controllers, "
           f"{study.duration:g} s simulated each, extension {digest}")
-    print(f"CPU per case and controller: {cpu['total_ms']:.1f} ms "
+    print(f"CPU per case and controller (least of 3 rounds of 10 cases): {cpu['total_ms']:.1f} ms "
           f"(C loop {cpu['c_ms']:.1f} ms, Python {cpu['total_ms'] - cpu['c_ms']:.1f} ms)")
     t = time.perf_counter()
     serial = engine.run(study, a.n)
