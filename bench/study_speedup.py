@@ -21,27 +21,33 @@ import numpy as np
 from codegen.study import cases, engine, kernel, spec
 
 
-def cpu_per_case(study, job, k: int = 10) -> dict:
-    """CPU ms per case and controller, and the part spent inside the C loop."""
+def cpu_per_case(study, job, k: int = 10, rounds: int = 3) -> dict:
+    """CPU ms per case and controller, and the part spent inside the C loop: the
+    round of k cases with the least CPU of `rounds` (other jobs on the machine
+    only ever add time)."""
     c_time = [0.0]
     real = kernel.Loop.run
 
-    def timed(self, E):
+    def timed(self, m):
         t = time.process_time()
-        out = real(self, E)
+        out = real(self, m)
         c_time[0] += time.process_time() - t
         return out
     kernel.Loop.run = timed
+    best = None
     try:
         kernel.run_batch(job, [0])              # warm: module import, first allocation
-        c_time[0] = 0.0
-        t = time.process_time()
-        kernel.run_batch(job, list(range(k)))   # as a worker does: road and noise once per case
-        total = time.process_time() - t
+        for _ in range(rounds):
+            c_time[0] = 0.0
+            t = time.process_time()
+            kernel.run_batch(job, list(range(k)))   # as a worker does: road and noise once per case
+            total = time.process_time() - t
+            if best is None or total < best[0]:
+                best = (total, c_time[0])
     finally:
         kernel.Loop.run = real
     runs = k * len(study.controllers)
-    return {"total_ms": 1e3 * total / runs, "c_ms": 1e3 * c_time[0] / runs}
+    return {"total_ms": 1e3 * best[0] / runs, "c_ms": 1e3 * best[1] / runs}
 
 
 def _warm_import() -> None:
@@ -100,7 +106,7 @@ def main() -> None:
     m = measure(a.n, a.workers, a.config)
     print(f"study {m['study']}: {m['cases']} cases x {len(m['controllers'])} controllers, "
           f"{m['duration_s']:g} s simulated each, extension {m['extension']}")
-    print(f"CPU per case and controller: {m['cpu_ms_per_case']:.1f} ms "
+    print(f"CPU per case and controller (least of 3 rounds of 10 cases): {m['cpu_ms_per_case']:.1f} ms "
           f"(C loop {m['c_ms_per_case']:.1f} ms, Python {m['cpu_ms_per_case'] - m['c_ms_per_case']:.1f} ms)")
     print(f"| run | wall (s) | ratio |\n|---|---|---|\n| serial | {m['serial_s']:.2f} | 1.00 |\n"
           f"| {m['scheduler']} | {m['parallel_s']:.2f} | {m['speedup']:.2f} |")

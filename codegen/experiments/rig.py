@@ -34,6 +34,7 @@ class Rig:
     cfg: Config
     ext: binding.Extension
     _sims: dict = field(default_factory=dict)
+    _bufs: dict = field(default_factory=dict)
 
     @classmethod
     def load(cls, cfg: Config) -> "Rig":
@@ -51,27 +52,27 @@ class Rig:
             self._sims[name] = binding.ClosedLoop(self.ext, name)
         return self._sims[name]
 
+    def _buffer(self, shape: tuple[int, int], kind: str = "exo") -> np.ndarray:
+        """One buffer per kind, replaced when the shape changes: memory bounded."""
+        b = self._bufs.get(kind)
+        if b is None or b.shape != shape:
+            self._bufs[kind] = None          # freed before the next is allocated
+            b = self._bufs[kind] = np.empty(shape)
+        return b
+
     def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
             ctrl_params: Mapping[str, float] | None = None,
-            plant_params: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+            plant_params: Mapping[str, float] | None = None,
+            reuse: bool = False) -> dict[str, np.ndarray]:
         """Reset the loop (with parameters set first) and run n samples.
         Parameters not given take the block's configured defaults; exogenous
-        inputs not given are zero."""
+        inputs not given are zero.  The exogenous record lies in a buffer reused by
+        the next run of its shape; reuse: the log too (overwritten by the next reuse
+        run of its shape: for runs read before the next, no fresh pages each run)."""
         sim = self.sim(name)
-        for k, v in self.ext.model.loop(name).controller.defaults().items():
-            sim.controller.params[k] = v
-        for k, v in self.ext.model.loop(name).plant.defaults().items():
-            sim.plant.params[k] = v
-        for k, v in (ctrl_params or {}).items():
-            sim.controller.params[k] = v
-        for k, v in (plant_params or {}).items():
-            sim.plant.params[k] = v
-        sim.reset()
-        E = np.zeros((n, len(sim.exo_names)))
-        for j, en in enumerate(sim.exo_names):
-            if en in exo:
-                E[:, j] = exo[en]
-        log = sim.run(E)
+        sim.configure(ctrl_params, plant_params)
+        E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
+        log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
         return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
                 for i, ln in reversed(list(enumerate(sim.log_names)))} | \
                {ln: log[:, i] for i, ln in enumerate(sim.log_names)}
