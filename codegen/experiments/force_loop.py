@@ -31,7 +31,8 @@ def settings(quick: bool) -> dict:
                 settle_periods=3, measure_periods=4, min_settle=1.5, min_measure=0.5)
 
 
-def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
+def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict:
+    """executor: runs the PD gain searches' cells (study.engine.executor_for); None: serial."""
     s = settings(quick)
     T = rig.T
     x_max = rig.cfg["actuator"]["x_sp_max"]
@@ -53,14 +54,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
     progress("  PD gain search: "
              f"{len(s['kp'])} x {len(s['kd'])} grid")
 
-    def run_pd(kp, kd, tau_d, F_d):
-        exo, _ = exo_for("pd_force", F_d, 11)
-        return rig.run("pd_force", exo, len(F_d), ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d},
-                       reuse=True)
-
-    best = pd_force.search(run_pd, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
-                           measure=s["search_measure"],
-                           ideal=lambda u: linear.first_order_response(u, T, f_ideal))
+    best = pd_force.search(rig.cfg, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
+                           measure=s["search_measure"], noise_seed=11, executor=executor, rig=rig)
     progress(f"  PD: kp = {best.kp:.3g} m/N, kd = {best.kd:.3g} m s/N (cost {best.cost:.3g} N)")
     pd_params = {"kp": best.kp, "kd": best.kd, "tau_d": best.tau_d}
 
@@ -105,14 +100,9 @@ def run(rig: Rig, out: Path, quick: bool, progress=print) -> dict:
                                     ("both", {"tau": 3 * tau}, 10.0)):
             progress(f"  PD on a rig with {label}: search and sweep")
 
-            def run_v(kp, kd, tau_d, F_d, plant=plant, scale=scale):
-                exo, _ = exo_for("pd_force", F_d, 11, scale)
-                return rig.run("pd_force", exo, len(F_d), ctrl_params={"kp": kp, "kd": kd, "tau_d": tau_d},
-                               plant_params=plant, reuse=True)
-
-            b = pd_force.search(run_v, T, x_max, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
-                                measure=s["search_measure"],
-                                ideal=lambda u: linear.first_order_response(u, T, f_ideal))
+            b = pd_force.search(rig.cfg, s["kp"], s["kd"], tau_d=0.0, duration=s["search_duration"],
+                                measure=s["search_measure"], noise_seed=11, noise_scale=scale,
+                                plant_params=plant, executor=executor, rig=rig)
 
             def sim_v(t, u, plant=plant, scale=scale, b=b):
                 nz, _ = noise(rig.sim("pd_force").exo_names, len(u), 7, scale)
