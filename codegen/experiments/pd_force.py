@@ -173,7 +173,13 @@ def search(cfg: Config, kp_grid, kd_grid, tau_d: float = 1e-3, duration: float =
     if executor is None:
         done = [cell_costs(p, b) for b in batches(cells, len(cells))]
     else:
-        done = [f.result() for f in [executor.submit(cell_costs, p, b) for b in batches(cells, size)]]
+        futures = [executor.submit(cell_costs, p, b) for b in batches(cells, size)]
+        try:
+            done = [f.result() for f in futures]
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
     for part in done:
         for i, j, c in part:
             cost[i, j] = c
