@@ -170,8 +170,11 @@ def cmd_experiments(args) -> int:
         raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
-    res = run_all(Path(args.out), quick=args.quick, cfg=_load_config(args), seed=int(seed),
-                  progress=progress.note)
+    cfg = _load_config(args)
+    from .study.engine import executor_for
+    with executor_for(args.scheduler, say=progress.note) as ex:
+        res = run_all(Path(args.out), quick=args.quick, cfg=cfg, seed=int(seed),
+                      progress=progress.note, executor=ex)
     if args.readme:
         from .experiments import report
         readme.replace_section(Path(args.readme), "experiments", report.summary(res))
@@ -273,6 +276,9 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--readme", metavar="FILE", help="also replace the marked experiments section of FILE")
     x.add_argument("--seed", default="9", metavar="S",
                    help="road and noise seed of the estimation runs; C7 and C8 use S .. S+4 (default 9)")
+    x.add_argument("--scheduler", default="serial", metavar="S",
+                   help="where the PD gain searches run: serial, processes:K, local:K or tcp://HOST:PORT "
+                        "(the results do not depend on it)")
     x.set_defaults(func=cmd_experiments)
     st = sub.add_parser("study", help="many closed-loop cases (Monte Carlo, grids) on Dask; "
                                       "`study replay --case I` reruns one")

@@ -27,8 +27,10 @@ def _clean(x):
     return x
 
 
-def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int = 9) -> dict:
-    """seed: the road and noise seed of the estimation runs (C7, C8 use seed .. seed + 4)."""
+def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int = 9,
+            executor=None) -> dict:
+    """seed: the road and noise seed of the estimation runs (C7, C8 use seed .. seed + 4).
+    executor: runs the PD gain searches' cells (None: serial; results do not depend on it)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cfg = cfg or config_mod.load()
@@ -40,7 +42,7 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int 
     res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T, "seed": seed}
     timing = {"compile_s": t_load}
     for key, title, fn in (
-            ("force_loop", "1/3 force loop (Section 4.1)", lambda: force_loop.run(rig, out, quick, progress)),
+            ("force_loop", "1/3 force loop (Section 4.1)", lambda: force_loop.run(rig, out, quick, progress, executor)),
             ("complete_system", "2/3 complete system (Section 4.2)",
              lambda: complete_system.run(rig, out, quick, {k: res["force_loop"]["pd_search"][k]
                                                            for k in ("kp", "kd")}, progress)),
