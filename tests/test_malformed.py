@@ -227,3 +227,11 @@ def test_a_study_file_gets_the_configuration_file_checks(tmp_path, raw, rule):
         study_spec.load(tmp_path)
     with pytest.raises(config.ConfigError, match="no such study file"):
         study_spec.load(tmp_path / "missing.toml")
+
+
+def test_experiments_bad_scheduler(tmp_path):
+    """experiments --scheduler takes the study's schedulers; anything else: exit 2, nothing written."""
+    r = _cli(["experiments", "--quick", "--scheduler", "threads:2", "--out", str(tmp_path / "exp")], tmp_path)
+    assert r.returncode == 2, r.stderr
+    _one_error_line(r.stderr, "--scheduler", "must be serial, processes:K")
+    assert not (tmp_path / "exp").exists()
