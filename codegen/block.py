@@ -10,6 +10,13 @@ and, for blocks whose outputs are needed before their inputs are known (the
 plant in a closed loop), the two halves of step as output() and update().
 
 Outputs at step k use the state at the start of step k and the inputs of step k.
+
+A block with fault guards (Builder.guard) has two step functions: `core`, the
+unguarded maths (an SX function, what the C printer prints), and `step`, the
+guarded semantics (an MX function calling core, the reference the C is checked
+against).  The guards themselves are not in the expression graph: the C template
+computes the fault mask, sanitises the inputs and holds the state, and `step`
+does the same with exact selects (see Builder._guarded_step).
 """
 from __future__ import annotations
 
@@ -49,15 +56,23 @@ class Block:
     inputs: tuple[Signal, ...]
     outputs: tuple[Signal, ...]
     reset: ca.Function
-    step: ca.Function
+    step: ca.Function          # the semantics (guards included): the reference
     output: ca.Function
     update: ca.Function
-    # Fault handling: the guarded inputs (bit i of the `fault` output) and the constant
-    # values some outputs take on a fault; parameter rules (NAME_check_params), whose
-    # violation sets bit len(guarded) and takes the same fault values.
+    # Fault handling: the guarded inputs (bit i of the `fault` output), the parameter
+    # bounding each (|input| <= limit), and the constant values some outputs take on a
+    # fault; parameter rules (NAME_check_params), whose violation sets bit
+    # len(guarded) and takes the same fault values.
     guarded: tuple[str, ...] = ()
     fault_values: tuple[tuple[str, float], ...] = ()
     rules: tuple[Rule, ...] = ()
+    guard_limits: tuple[str, ...] = ()
+    core: ca.Function | None = None   # the printed step (SX, unguarded); None: step itself
+
+    @property
+    def printed_step(self) -> ca.Function:
+        """The SX function the C step prints: the core (the template adds the guards)."""
+        return self.core if self.core is not None else self.step
 
     @property
     def param_fault_bit(self) -> int:
@@ -121,11 +136,15 @@ class Builder:
     def names_of_inputs(self) -> list[str]:
         return list(self._inputs)
 
-    def guard(self, name: str, limit) -> None:
-        """Declare |input| <= limit as the input's validity; NaN and inf fail it too."""
+    def guard(self, name: str, limit: ca.SX) -> None:
+        """Declare |input| <= limit as the input's validity (limit: a parameter of the
+        block, the C template compares with it); NaN and inf fail it too."""
         if name not in self._inputs:
             raise ValueError(f"{self.name}: {name!r} is not an input")
-        self._guards.append((name, ca.SX(limit)))
+        lim = [n for n, (_, sym) in self._params.items() if ca.is_equal(sym, ca.SX(limit))]
+        if not lim:
+            raise ValueError(f"{self.name}: the limit of {name!r} must be a parameter")
+        self._guards.append((name, lim[0]))
 
     def on_fault(self, output: str, value: float) -> None:
         """The constant an output takes while any guarded input is invalid or the
@@ -141,42 +160,62 @@ class Builder:
             raise ValueError(f"{self.name}: relation {rel!r} not in {RELATIONS}")
         self._rules.append(Rule(lhs, rel, rhs if isinstance(rhs, str) else float(rhs), doc))
 
-    def _apply_guards(self) -> None:
-        """Fault handling, the same for every block that declares guards.
-
-        fault = sum of 2^i over the guarded inputs i that are invalid (a bit mask).
-        On a fault: each invalid input is replaced by 0 before any maths sees it,
-        the state is held (nothing is updated from a bad sample), and outputs with
-        an on_fault value take it.
-        """
+    def _fault_output(self) -> None:
+        """The `fault` output: in the core a constant 0, which the template (C) and
+        _guarded_step (reference) replace by the fault mask."""
         if not self._guards:
             return
-        syms, safe, fault = [], [], ca.SX(0)
-        for i, (name, limit) in enumerate(self._guards):
-            u = self._inputs[name][1]
-            ok = ca.fabs(u) <= limit          # false for NaN and for +-inf
-            syms.append(u)
-            safe.append(ca.if_else(ok, u, 0.0))
-            fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
-        # One substitution over every expression at once, so the subexpressions the
-        # outputs and next states share stay shared (one per output rebuilt them).
-        on = [n for n in self._outputs if n in self._on_fault]
-        exprs = ([e for _, e in self._outputs.values()] + list(self._next.values())
-                 + [self._on_fault[n] for n in on])
-        done = ca.substitute(exprs, syms, safe)
-        ny, nn = len(self._outputs), len(self._next)
-        bad = fault > 0.5
-        fault_value = dict(zip(on, done[ny + nn:]))
-        for (n, (sig, _)), e in zip(list(self._outputs.items()), done[:ny]):
-            if n in fault_value:
-                e = ca.if_else(bad, fault_value[n], e)
-            self._outputs[n] = (sig, e)
-        for n, e in zip(list(self._next), done[ny:ny + nn]):
-            self._next[n] = ca.if_else(bad, self._state[n][1], e)
-        self.output("fault", fault, "-", "bit i set: guarded input i invalid (" +
+        self.output("fault", 0.0, "-", "bit i set: guarded input i invalid (" +
                     ", ".join(f"{2 ** i}={n}" for i, (n, _) in enumerate(self._guards)) +
                     f"), {2 ** len(self._guards)}=parameters (check_params, prepare); "
                     "state held, spool 0")
+
+    def _guarded_step(self, core: ca.Function) -> ca.Function:
+        """The step with its fault guards, the semantics the C template implements:
+
+        fault = sum of 2^i over the guarded inputs i that are invalid (NaN, +-inf or
+        |u_i| > limit_i), plus 2^len(guards) if a parameter is NaN/inf or breaks a
+        rule.  The core sees each invalid input as 0 (so every output stays finite);
+        on a fault the on_fault outputs take their values and the state is held
+        (bit for bit: next state = state).  Every other output is the core's value.
+
+        An MX function: ca.if_else(c, a, b, True) is a Switch, which returns the
+        taken branch exactly (signed zeros, NaN); every select form of the SX
+        simplifier (if_else_zero halves and an add) rewrites -0 to +0."""
+        P = [ca.MX.sym(n) for n in self._params]
+        X = [ca.MX.sym(n) for n in self._state]
+        U = [ca.MX.sym(n) for n in self._inputs]
+        pv = dict(zip(self._params, P))
+        uv = dict(zip(self._inputs, U))
+        fault = ca.MX(0)
+        safe = dict(uv)
+        for i, (name, limit) in enumerate(self._guards):
+            ok = ca.fabs(uv[name]) <= pv[limit]          # false for NaN and for +-inf
+            safe[name] = ca.if_else(ok, uv[name], 0.0, True)
+            fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
+        # NAME_check_params: x * 0 is NaN for a NaN or infinite x, else +-0
+        z = ca.MX(0)
+        for n in self._params:
+            z = z + pv[n] * 0.0
+        ok_p = z == 0.0
+        rel = {"<": ca.lt, "<=": ca.le, ">": ca.gt, ">=": ca.ge, "!=": ca.ne}
+        for r in self._rules:
+            rhs = pv[r.rhs] if isinstance(r.rhs, str) else ca.MX(r.rhs)
+            ok_p = ca.logic_and(ok_p, rel[r.rel](pv[r.lhs], rhs))
+        fault = fault + ca.if_else(ok_p, 0.0, float(2 ** len(self._guards)))
+        bad = fault > 0.5
+        res = core(*P, *X, *[safe[n] for n in self._inputs])
+        ny = len(self._outputs)
+        outs = []
+        for (n, _), y in zip(self._outputs.items(), res[:ny]):
+            if n == "fault":
+                y = fault
+            elif n in self._on_fault:
+                y = ca.if_else(bad, float(ca.evalf(self._on_fault[n])), y, True)
+            outs.append(y)
+        nxt = [ca.if_else(bad, x, xn, True) for x, xn in zip(X, res[ny:])]
+        return ca.Function(core.name(), P + X + U, outs + nxt,
+                           core.name_in(), core.name_out())
 
     def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
         if name in self._outputs:
@@ -189,7 +228,7 @@ class Builder:
         self._next[name] = ca.SX(expr)
 
     def build(self) -> Block:
-        self._apply_guards()
+        self._fault_output()
         missing = [n for n in self._state if n not in self._next]
         if missing:
             raise ValueError(f"{self.name}: no update for state {missing}")
@@ -223,6 +262,14 @@ class Builder:
         for f in (reset, step):
             if f.has_free():
                 raise ValueError(f"{f.name()}: free symbols {f.get_free()}")
+        core = None
+        if self._guards:
+            core, step = step, self._guarded_step(step)
+            ny = len(self._outputs)
+            args = step.mx_in()
+            res = step(*args)
+            output = ca.Function(output.name(), args, res[:ny], output.name_in(), output.name_out())
+            update = ca.Function(update.name(), args, res[ny:], update.name_in(), update.name_out())
         return Block(
             name=self.name, doc=self.doc,
             params=tuple(s for s, _ in self._params.values()),
@@ -232,4 +279,6 @@ class Builder:
             reset=reset, step=step, output=output, update=update,
             guarded=tuple(n for n, _ in self._guards),
             fault_values=tuple((n, float(ca.evalf(e))) for n, e in self._on_fault.items()),
-            rules=tuple(self._rules))
+            rules=tuple(self._rules),
+            guard_limits=tuple(lim for _, lim in self._guards),
+            core=core)

@@ -163,7 +163,7 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
     fns = {
         "reset": _emit_fn(b.reset, [("p", P)], [f"x->{n}" for n in X], precision),
         # parameter-only terms of a controller's step are computed by NAME_prepare
-        "step": _emit_fn(b.step, [("p", P), ("x", X), ("u", U)],
+        "step": _emit_fn(b.printed_step, [("p", P), ("x", X), ("u", U)],
                          [f"y->{n}" for n in Y] + [f"xn.{n}" for n in X], precision,
                          hoist_first=0 if split else len(P)),
     }

@@ -64,42 +64,42 @@ unsigned int arc_check_params(const arc_params_t *p)
 unsigned int arc_prepare(arc_params_t *p)
 {
     const unsigned int bad = arc_check_params(p);
-    const marc_real_t w28 = p->A_p * p->A_p;
-    const marc_real_t w29 = p->k_as * w28;
-    const marc_real_t w31 = w29 / p->V;
-    const marc_real_t w35 = p->V + p->V;
-    const marc_real_t w36 = p->k_p / w35;
-    const marc_real_t w43 = p->a_f * p->T;
-    const marc_real_t w44 = -w43;
-    const marc_real_t w45 = expm1(w44);
-    const marc_real_t w75 = 0.5 * p->theta_1m;
-    const marc_real_t w76 = ((p->pi_delta <= w75) || (isnan(w75) != 0)) ? p->pi_delta : w75;
-    const marc_real_t w91 = p->A_p * p->K_xd;
-    const marc_real_t w93 = 1.4142135623730951 * p->V;
-    const marc_real_t w94 = w91 / w93;
-    const marc_real_t w95 = p->beta * w94;
-    const marc_real_t w98 = p->Pi_1 * p->Pi_1;
-    const marc_real_t w104 = p->d_M * p->d_M;
-    const marc_real_t w106 = w104 / p->eps12;
-    const marc_real_t w108 = 4.0 * p->theta_1m;
-    const marc_real_t w109 = w108 * w95;
-    const marc_real_t w112 = p->theta_1M * w95;
-    const marc_real_t w113 = w112 * p->T;
-    const marc_real_t w114 = p->kappa / w113;
-    const marc_real_t w136 = -p->x_sp_max;
-    const marc_real_t w153 = p->adapt * p->T;
-    const marc_real_t w155 = w153 * p->gamma_1;
-    p->d.d0 = w31;
-    p->d.d1 = w36;
-    p->d.d2 = w45;
-    p->d.d3 = w76;
-    p->d.d4 = w95;
-    p->d.d5 = w98;
-    p->d.d6 = w106;
-    p->d.d7 = w109;
-    p->d.d8 = w114;
-    p->d.d9 = w136;
-    p->d.d10 = w155;
+    const marc_real_t w3 = p->A_p * p->A_p;
+    const marc_real_t w4 = p->k_as * w3;
+    const marc_real_t w6 = w4 / p->V;
+    const marc_real_t w10 = p->V + p->V;
+    const marc_real_t w11 = p->k_p / w10;
+    const marc_real_t w18 = p->a_f * p->T;
+    const marc_real_t w19 = -w18;
+    const marc_real_t w20 = expm1(w19);
+    const marc_real_t w50 = 0.5 * p->theta_1m;
+    const marc_real_t w51 = ((p->pi_delta <= w50) || (isnan(w50) != 0)) ? p->pi_delta : w50;
+    const marc_real_t w66 = p->A_p * p->K_xd;
+    const marc_real_t w68 = 1.4142135623730951 * p->V;
+    const marc_real_t w69 = w66 / w68;
+    const marc_real_t w70 = p->beta * w69;
+    const marc_real_t w73 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w79 = p->d_M * p->d_M;
+    const marc_real_t w81 = w79 / p->eps12;
+    const marc_real_t w84 = 4.0 * p->theta_1m;
+    const marc_real_t w85 = w84 * w70;
+    const marc_real_t w88 = p->theta_1M * w70;
+    const marc_real_t w89 = w88 * p->T;
+    const marc_real_t w90 = p->kappa / w89;
+    const marc_real_t w111 = -p->x_sp_max;
+    const marc_real_t w120 = p->adapt * p->T;
+    const marc_real_t w122 = w120 * p->gamma_1;
+    p->d.d0 = w6;
+    p->d.d1 = w11;
+    p->d.d2 = w20;
+    p->d.d3 = w51;
+    p->d.d4 = w70;
+    p->d.d5 = w73;
+    p->d.d6 = w81;
+    p->d.d7 = w85;
+    p->d.d8 = w90;
+    p->d.d9 = w111;
+    p->d.d10 = w122;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -148,131 +148,117 @@ void arc_reset(arc_params_t *p, arc_state_t *x)
     x->theta_hat = p->theta_hat0;
 }
 
-void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y)
+void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, arc_outputs_t *y)
 {
+    /* The guards (the law below is unguarded): bit i of bad for an invalid input i
+     * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 8
+     * for parameters out of range or not prepared.  On a fault the state is held. */
+    unsigned int bad = 0U;
+    arc_inputs_t v = *u_in;
+    const arc_inputs_t *const u = &v;
     arc_state_t xn;
-    const marc_real_t w2 = fabs(u->F_d);
-    const marc_real_t w4 = (w2 <= p->F_max) ? 1.0 : 0.0;
-    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
-    const marc_real_t w9 = fabs(u->F);
-    const marc_real_t w10 = (w9 <= p->F_max) ? 1.0 : 0.0;
-    const marc_real_t w11 = (w10 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w13 = (w11 != 0.0) ? 2.0 : 0.0;
-    const marc_real_t w14 = w7 + w13;
-    const marc_real_t w16 = fabs(u->v_rel);
-    const marc_real_t w18 = (w16 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
-    const marc_real_t w22 = w14 + w21;
-    const marc_real_t w23 = (0.5 < w22) ? 1.0 : 0.0;
-    const marc_real_t w24 = (w23 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w32 = p->d.d0 * u->v_rel;
-    const marc_real_t w33 = (w18 != 0.0) ? w32 : 0.0;
-    const marc_real_t w37 = p->d.d1 * u->F;
-    const marc_real_t w38 = (w10 != 0.0) ? w37 : 0.0;
-    const marc_real_t w39 = w33 - w38;
-    const marc_real_t w40 = p->beta * w39;
-    const marc_real_t w46 = (w4 != 0.0) ? u->F_d : 0.0;
-    const marc_real_t w48 = (0.5 < x->started) ? 1.0 : 0.0;
-    const marc_real_t w53s = (w48 != 0.0) ? x->x_f : w46;
-    const marc_real_t w53 = w53s + 0.0;
-    const marc_real_t w54 = w46 - w53;
-    const marc_real_t w55 = p->d.d2 * w54;
-    const marc_real_t w56 = w55 / p->T;
-    const marc_real_t w58 = (w10 != 0.0) ? u->F : 0.0;
-    const marc_real_t w59 = w58 - w53;
-    const marc_real_t w60 = p->c1 * w59;
-    const marc_real_t w61 = w56 + w60;
-    const marc_real_t w64 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    marc_real_t w87;
-    if (w64 != 0.0) {
-        const marc_real_t w66 = x->theta_hat - p->theta_1M;
-        const marc_real_t w67 = w66 / p->pi_delta;
-        const marc_real_t w68 = tanh(w67);
-        const marc_real_t w69 = p->pi_delta * w68;
-        const marc_real_t w70 = p->theta_1M + w69;
-        w87 = w70 + 0.0;
-    } else {
-        const marc_real_t w74 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-        marc_real_t w85;
-        if (w74 != 0.0) {
-            const marc_real_t w77 = p->theta_1m - x->theta_hat;
-            const marc_real_t w78 = w77 / p->d.d3;
-            const marc_real_t w79 = tanh(w78);
-            const marc_real_t w80 = p->d.d3 * w79;
-            const marc_real_t w81 = p->theta_1m - w80;
-            w85 = w81 + 0.0;
-        } else {
-            w85 = x->theta_hat + 0.0;
-        }
-        w87 = w85 + 0.0;
+    if (!(fabs(u_in->F_d) <= p->F_max)) {
+        v.F_d = 0.0;
+        bad |= 1U;
     }
-    const marc_real_t w88 = w61 / w87;
-    const marc_real_t w89 = w40 + w88;
-    const marc_real_t w96 = w89 / p->d.d4;
-    const marc_real_t w99 = w88 * w88;
-    const marc_real_t w100 = p->d.d5 * w99;
-    const marc_real_t w102 = w100 / p->eps11;
-    const marc_real_t w107 = w102 + p->d.d6;
-    const marc_real_t w110 = w107 / p->d.d7;
-    const marc_real_t w115 = w87 * p->d.d4;
-    const marc_real_t w116 = p->c1 / w115;
-    const marc_real_t w117 = p->d.d8 - w116;
-    const marc_real_t w119 = ((w117 >= 0.0) || (isnan(0.0) != 0)) ? w117 : 0.0;
-    const marc_real_t w120 = ((w110 <= w119) || (isnan(w119) != 0)) ? w110 : w119;
-    const marc_real_t w121 = w59 * w120;
-    const marc_real_t w122 = w96 + w121;
-    const marc_real_t w124 = -w122;
-    const marc_real_t w125 = (w124 < 0.0) ? -1.0 : ((w124 > 0.0) ? 1.0 : w124);
-    const marc_real_t w126 = w125 * u->F;
-    const marc_real_t w127 = (w10 != 0.0) ? w126 : 0.0;
-    const marc_real_t w128 = w127 / p->A_p;
-    const marc_real_t w129 = p->P_s - w128;
-    const marc_real_t w131 = ((w129 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w129 : p->dp_min;
-    const marc_real_t w132 = sqrt(w131);
-    const marc_real_t w133 = w122 / w132;
-    const marc_real_t w134 = -w133;
-    const marc_real_t w137 = ((w134 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w134 : p->d.d9;
-    const marc_real_t w138 = ((w137 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w137 : p->x_sp_max;
-    const marc_real_t w139 = (w24 != 0.0) ? w138 : 0.0;
-    marc_real_t w142;
-    if (w24 != 0.0) {
-        const marc_real_t w141 = w138 / p->K_sv;
-        w142 = w141;
-    } else {
-        w142 = 0.0;
+    if (!(fabs(u_in->F) <= p->F_max)) {
+        v.F = 0.0;
+        bad |= 2U;
     }
-    const marc_real_t w143 = -w56;
-    const marc_real_t w146s = (w23 != 0.0) ? x->started : 1.0;
-    const marc_real_t w146 = w146s + 0.0;
-    const marc_real_t w148 = w53 - w55;
-    const marc_real_t w150s = (w23 != 0.0) ? x->x_f : w148;
-    const marc_real_t w150 = w150s + 0.0;
-    const marc_real_t w156 = p->d.d10 * w59;
-    const marc_real_t w157 = w156 * w88;
-    const marc_real_t w158 = x->theta_hat - w157;
-    const marc_real_t w159 = ((w158 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w158 : p->theta_1m;
-    const marc_real_t w160 = ((w159 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w159 : p->theta_1M;
-    const marc_real_t w162s = (w23 != 0.0) ? x->theta_hat : w160;
-    const marc_real_t w162 = w162s + 0.0;
-    y->x_sp = w139;
-    y->i_sv = w142;
-    y->u = w124;
-    y->F_df = w53;
-    y->dF_df = w143;
-    y->z1 = w59;
-    y->theta_hat = x->theta_hat;
-    y->theta_hat_pi = w87;
-    y->fault = w22;
-    xn.started = w146;
-    xn.x_f = w150;
-    xn.theta_hat = w162;
+    if (!(fabs(u_in->v_rel) <= p->v_max)) {
+        v.v_rel = 0.0;
+        bad |= 4U;
+    }
     if (p->d.sealed != 0x4D415243U) {
-        /* parameters out of range or not prepared: the fault values, state held */
+        bad |= 8U;
+    }
+    const marc_real_t w8 = p->d.d0 * u->v_rel;
+    const marc_real_t w13 = p->d.d1 * u->F;
+    const marc_real_t w14 = w8 - w13;
+    const marc_real_t w15 = p->beta * w14;
+    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
+    const marc_real_t w29 = w29s + 0.0;
+    const marc_real_t w30 = u->F_d - w29;
+    const marc_real_t w31 = p->d.d2 * w30;
+    const marc_real_t w32 = w31 / p->T;
+    const marc_real_t w34 = u->F - w29;
+    const marc_real_t w35 = p->c1 * w34;
+    const marc_real_t w36 = w32 + w35;
+    const marc_real_t w39 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
+    marc_real_t w62;
+    if (w39 != 0.0) {
+        const marc_real_t w41 = x->theta_hat - p->theta_1M;
+        const marc_real_t w42 = w41 / p->pi_delta;
+        const marc_real_t w43 = tanh(w42);
+        const marc_real_t w44 = p->pi_delta * w43;
+        const marc_real_t w45 = p->theta_1M + w44;
+        w62 = w45 + 0.0;
+    } else {
+        const marc_real_t w49 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w60;
+        if (w49 != 0.0) {
+            const marc_real_t w52 = p->theta_1m - x->theta_hat;
+            const marc_real_t w53 = w52 / p->d.d3;
+            const marc_real_t w54 = tanh(w53);
+            const marc_real_t w55 = p->d.d3 * w54;
+            const marc_real_t w56 = p->theta_1m - w55;
+            w60 = w56 + 0.0;
+        } else {
+            w60 = x->theta_hat + 0.0;
+        }
+        w62 = w60 + 0.0;
+    }
+    const marc_real_t w63 = w36 / w62;
+    const marc_real_t w64 = w15 + w63;
+    const marc_real_t w71 = w64 / p->d.d4;
+    const marc_real_t w74 = w63 * w63;
+    const marc_real_t w75 = p->d.d5 * w74;
+    const marc_real_t w77 = w75 / p->eps11;
+    const marc_real_t w82 = w77 + p->d.d6;
+    const marc_real_t w86 = w82 / p->d.d7;
+    const marc_real_t w91 = w62 * p->d.d4;
+    const marc_real_t w92 = p->c1 / w91;
+    const marc_real_t w93 = p->d.d8 - w92;
+    const marc_real_t w95 = ((w93 >= 0.0) || (isnan(0.0) != 0)) ? w93 : 0.0;
+    const marc_real_t w96 = ((w86 <= w95) || (isnan(w95) != 0)) ? w86 : w95;
+    const marc_real_t w97 = w34 * w96;
+    const marc_real_t w98 = w71 + w97;
+    const marc_real_t w100 = -w98;
+    const marc_real_t w101 = (w100 < 0.0) ? -1.0 : ((w100 > 0.0) ? 1.0 : w100);
+    const marc_real_t w102 = w101 * u->F;
+    const marc_real_t w103 = w102 / p->A_p;
+    const marc_real_t w104 = p->P_s - w103;
+    const marc_real_t w106 = ((w104 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w104 : p->dp_min;
+    const marc_real_t w107 = sqrt(w106);
+    const marc_real_t w108 = w98 / w107;
+    const marc_real_t w109 = -w108;
+    const marc_real_t w112 = ((w109 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w109 : p->d.d9;
+    const marc_real_t w113 = ((w112 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w112 : p->x_sp_max;
+    const marc_real_t w115 = w113 / p->K_sv;
+    const marc_real_t w116 = -w32;
+    const marc_real_t w118 = w29 - w31;
+    const marc_real_t w123 = p->d.d10 * w34;
+    const marc_real_t w124 = w123 * w63;
+    const marc_real_t w125 = x->theta_hat - w124;
+    const marc_real_t w126 = ((w125 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w125 : p->theta_1m;
+    const marc_real_t w127 = ((w126 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w126 : p->theta_1M;
+    y->x_sp = w113;
+    y->i_sv = w115;
+    y->u = w100;
+    y->F_df = w29;
+    y->dF_df = w116;
+    y->z1 = w34;
+    y->theta_hat = x->theta_hat;
+    y->theta_hat_pi = w62;
+    y->fault = 0.0;
+    xn.started = 1.0;
+    xn.x_f = w118;
+    xn.theta_hat = w127;
+    y->fault = (marc_real_t)bad;
+    if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-        y->fault = y->fault + 8.0;
     } else {
         *x = xn;
     }

@@ -101,15 +101,21 @@ typedef struct {
  * 128 = limit v_max > 0 */
 unsigned int arc_check_params(const arc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns arc_check_params(p).
- * While the mask is not 0 (or p was never prepared), arc_step outputs
- * x_sp = 0.0, i_sv = 0.0, sets bit 8 of fault and holds the state. */
+ * While the mask is not 0 (or p was never prepared), arc_step sets bit 8
+ * of fault: a fault (see arc_step). */
 unsigned int arc_prepare(arc_params_t *p);
 /* Load the configured parameters into p, prepare them and reset x. */
 void arc_init(arc_params_t *p, arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
 void arc_reset(arc_params_t *p, arc_state_t *x);
-/* One sample period: y from (x, u), then x advanced. */
-void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y);
+/* One sample period: y from (x, u_in), then x advanced.
+ * Fault: an input beyond its limit, NaN or infinite (|F_d| <= F_max, |F| <= F_max, |v_rel| <= v_max
+ * are the valid ranges) sets its bit of y->fault (1 = F_d, 2 = F, 4 = v_rel),
+ * bad or unprepared parameters bit 8.  On a fault: x_sp = 0.0, i_sv = 0.0,
+ * the state is held (unchanged, bit for bit), and every other output is computed
+ * by the law with each invalid input read as 0 (so it stays finite for finite
+ * parameters and state). */
+void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, arc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y, size_t count);
 

@@ -76,42 +76,42 @@ unsigned int lq_arc_check_params(const lq_arc_params_t *p)
 unsigned int lq_arc_prepare(lq_arc_params_t *p)
 {
     const unsigned int bad = lq_arc_check_params(p);
-    const marc_real_t w71 = p->a_f * p->T;
-    const marc_real_t w72 = -w71;
-    const marc_real_t w73 = expm1(w72);
-    const marc_real_t w118 = 0.5 * p->theta_1m;
-    const marc_real_t w119 = ((p->pi_delta <= w118) || (isnan(w118) != 0)) ? p->pi_delta : w118;
-    const marc_real_t w135 = p->A_p * p->A_p;
-    const marc_real_t w136 = p->k_as * w135;
-    const marc_real_t w138 = w136 / p->V;
-    const marc_real_t w142 = p->V + p->V;
-    const marc_real_t w143 = p->k_p / w142;
-    const marc_real_t w150 = p->A_p * p->K_xd;
-    const marc_real_t w152 = 1.4142135623730951 * p->V;
-    const marc_real_t w153 = w150 / w152;
-    const marc_real_t w154 = p->beta * w153;
-    const marc_real_t w157 = p->Pi_1 * p->Pi_1;
-    const marc_real_t w163 = p->d_M * p->d_M;
-    const marc_real_t w165 = w163 / p->eps12;
-    const marc_real_t w167 = 4.0 * p->theta_1m;
-    const marc_real_t w168 = w167 * w154;
-    const marc_real_t w171 = p->theta_1M * w154;
-    const marc_real_t w172 = w171 * p->T;
-    const marc_real_t w173 = p->kappa / w172;
-    const marc_real_t w193 = -p->x_sp_max;
-    const marc_real_t w209 = p->adapt * p->T;
-    const marc_real_t w211 = w209 * p->gamma_1;
-    p->d.d0 = w73;
-    p->d.d1 = w119;
-    p->d.d2 = w138;
-    p->d.d3 = w143;
-    p->d.d4 = w154;
-    p->d.d5 = w157;
-    p->d.d6 = w165;
-    p->d.d7 = w168;
-    p->d.d8 = w173;
-    p->d.d9 = w193;
-    p->d.d10 = w211;
+    const marc_real_t w2 = p->a_f * p->T;
+    const marc_real_t w3 = -w2;
+    const marc_real_t w4 = expm1(w3);
+    const marc_real_t w50 = 0.5 * p->theta_1m;
+    const marc_real_t w51 = ((p->pi_delta <= w50) || (isnan(w50) != 0)) ? p->pi_delta : w50;
+    const marc_real_t w67 = p->A_p * p->A_p;
+    const marc_real_t w68 = p->k_as * w67;
+    const marc_real_t w70 = w68 / p->V;
+    const marc_real_t w74 = p->V + p->V;
+    const marc_real_t w75 = p->k_p / w74;
+    const marc_real_t w81 = p->A_p * p->K_xd;
+    const marc_real_t w83 = 1.4142135623730951 * p->V;
+    const marc_real_t w84 = w81 / w83;
+    const marc_real_t w85 = p->beta * w84;
+    const marc_real_t w88 = p->Pi_1 * p->Pi_1;
+    const marc_real_t w94 = p->d_M * p->d_M;
+    const marc_real_t w96 = w94 / p->eps12;
+    const marc_real_t w99 = 4.0 * p->theta_1m;
+    const marc_real_t w100 = w99 * w85;
+    const marc_real_t w103 = p->theta_1M * w85;
+    const marc_real_t w104 = w103 * p->T;
+    const marc_real_t w105 = p->kappa / w104;
+    const marc_real_t w124 = -p->x_sp_max;
+    const marc_real_t w132 = p->adapt * p->T;
+    const marc_real_t w134 = w132 * p->gamma_1;
+    p->d.d0 = w4;
+    p->d.d1 = w51;
+    p->d.d2 = w70;
+    p->d.d3 = w75;
+    p->d.d4 = w85;
+    p->d.d5 = w88;
+    p->d.d6 = w96;
+    p->d.d7 = w100;
+    p->d.d8 = w105;
+    p->d.d9 = w124;
+    p->d.d10 = w134;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -166,170 +166,147 @@ void lq_arc_reset(lq_arc_params_t *p, lq_arc_state_t *x)
     x->theta_hat = p->theta_hat0;
 }
 
-void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u, lq_arc_outputs_t *y)
+void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u_in, lq_arc_outputs_t *y)
 {
+    /* The guards (the law below is unguarded): bit i of bad for an invalid input i
+     * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 512
+     * for parameters out of range or not prepared.  On a fault the state is held. */
+    unsigned int bad = 0U;
+    lq_arc_inputs_t v = *u_in;
+    const lq_arc_inputs_t *const u = &v;
     lq_arc_state_t xn;
-    const marc_real_t w2 = fabs(u->stroke);
-    const marc_real_t w4 = (w2 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
-    const marc_real_t w9 = fabs(u->acc_w);
-    const marc_real_t w11 = (w9 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w12 = (w11 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w14 = (w12 != 0.0) ? 2.0 : 0.0;
-    const marc_real_t w15 = w7 + w14;
-    const marc_real_t w17 = fabs(u->acc_c);
-    const marc_real_t w18 = (w17 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
-    const marc_real_t w22 = w15 + w21;
-    const marc_real_t w24 = fabs(u->F);
-    const marc_real_t w26 = (w24 <= p->F_max) ? 1.0 : 0.0;
-    const marc_real_t w27 = (w26 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w29 = (w27 != 0.0) ? 8.0 : 0.0;
-    const marc_real_t w30 = w22 + w29;
-    const marc_real_t w32 = fabs(u->v_rel);
-    const marc_real_t w34 = (w32 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w35 = (w34 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w37 = (w35 != 0.0) ? 16.0 : 0.0;
-    const marc_real_t w38 = w30 + w37;
-    const marc_real_t w40 = fabs(u->X1);
-    const marc_real_t w41 = (w40 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w42 = (w41 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w44 = (w42 != 0.0) ? 32.0 : 0.0;
-    const marc_real_t w45 = w38 + w44;
-    const marc_real_t w47 = fabs(u->X2);
-    const marc_real_t w48 = (w47 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w49 = (w48 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w51 = (w49 != 0.0) ? 64.0 : 0.0;
-    const marc_real_t w52 = w45 + w51;
-    const marc_real_t w54 = fabs(u->X3);
-    const marc_real_t w55 = (w54 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w56 = (w55 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w58 = (w56 != 0.0) ? 128.0 : 0.0;
-    const marc_real_t w59 = w52 + w58;
-    const marc_real_t w61 = fabs(u->X4);
-    const marc_real_t w62 = (w61 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w63 = (w62 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w65 = (w63 != 0.0) ? 256.0 : 0.0;
-    const marc_real_t w66 = w59 + w65;
-    const marc_real_t w67 = (0.5 < w66) ? 1.0 : 0.0;
-    const marc_real_t w68 = (w67 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w75 = p->K1 * u->X1;
-    const marc_real_t w76 = (w41 != 0.0) ? w75 : 0.0;
-    const marc_real_t w78 = p->K2 * u->X2;
-    const marc_real_t w79 = (w48 != 0.0) ? w78 : 0.0;
-    const marc_real_t w80 = w76 + w79;
-    const marc_real_t w82 = p->K3 * u->X3;
-    const marc_real_t w83 = (w55 != 0.0) ? w82 : 0.0;
-    const marc_real_t w84 = w80 + w83;
-    const marc_real_t w86 = p->K4 * u->X4;
-    const marc_real_t w87 = (w62 != 0.0) ? w86 : 0.0;
-    const marc_real_t w88 = w84 + w87;
-    const marc_real_t w90 = (0.5 < x->started) ? 1.0 : 0.0;
-    const marc_real_t w94 = -w88;
-    const marc_real_t w96s = (w90 != 0.0) ? x->x_f : w94;
-    const marc_real_t w96 = w96s + 0.0;
-    const marc_real_t w97 = w88 + w96;
-    const marc_real_t w98 = p->d.d0 * w97;
-    const marc_real_t w99 = w98 / p->T;
-    const marc_real_t w101 = (w26 != 0.0) ? u->F : 0.0;
-    const marc_real_t w102 = w101 - w96;
-    const marc_real_t w103 = p->c1 * w102;
-    const marc_real_t w104 = w99 - w103;
-    const marc_real_t w107 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
-    marc_real_t w130;
-    if (w107 != 0.0) {
-        const marc_real_t w109 = x->theta_hat - p->theta_1M;
-        const marc_real_t w110 = w109 / p->pi_delta;
-        const marc_real_t w111 = tanh(w110);
-        const marc_real_t w112 = p->pi_delta * w111;
-        const marc_real_t w113 = p->theta_1M + w112;
-        w130 = w113 + 0.0;
-    } else {
-        const marc_real_t w117 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
-        marc_real_t w128;
-        if (w117 != 0.0) {
-            const marc_real_t w120 = p->theta_1m - x->theta_hat;
-            const marc_real_t w121 = w120 / p->d.d1;
-            const marc_real_t w122 = tanh(w121);
-            const marc_real_t w123 = p->d.d1 * w122;
-            const marc_real_t w124 = p->theta_1m - w123;
-            w128 = w124 + 0.0;
-        } else {
-            w128 = x->theta_hat + 0.0;
-        }
-        w130 = w128 + 0.0;
+    if (!(fabs(u_in->stroke) <= p->x_max)) {
+        v.stroke = 0.0;
+        bad |= 1U;
     }
-    const marc_real_t w131 = w104 / w130;
-    const marc_real_t w139 = p->d.d2 * u->v_rel;
-    const marc_real_t w140 = (w34 != 0.0) ? w139 : 0.0;
-    const marc_real_t w144 = p->d.d3 * u->F;
-    const marc_real_t w145 = (w26 != 0.0) ? w144 : 0.0;
-    const marc_real_t w146 = w140 - w145;
-    const marc_real_t w147 = p->beta * w146;
-    const marc_real_t w148 = w131 - w147;
-    const marc_real_t w155 = w148 / p->d.d4;
-    const marc_real_t w158 = w131 * w131;
-    const marc_real_t w159 = p->d.d5 * w158;
-    const marc_real_t w161 = w159 / p->eps11;
-    const marc_real_t w166 = w161 + p->d.d6;
-    const marc_real_t w169 = w166 / p->d.d7;
-    const marc_real_t w174 = w130 * p->d.d4;
-    const marc_real_t w175 = p->c1 / w174;
-    const marc_real_t w176 = p->d.d8 - w175;
-    const marc_real_t w178 = ((w176 >= 0.0) || (isnan(0.0) != 0)) ? w176 : 0.0;
-    const marc_real_t w179 = ((w169 <= w178) || (isnan(w178) != 0)) ? w169 : w178;
-    const marc_real_t w180 = w102 * w179;
-    const marc_real_t w181 = w155 - w180;
-    const marc_real_t w183 = (w181 < 0.0) ? -1.0 : ((w181 > 0.0) ? 1.0 : w181);
-    const marc_real_t w184 = w183 * u->F;
-    const marc_real_t w185 = (w26 != 0.0) ? w184 : 0.0;
-    const marc_real_t w186 = w185 / p->A_p;
-    const marc_real_t w187 = p->P_s - w186;
-    const marc_real_t w189 = ((w187 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w187 : p->dp_min;
-    const marc_real_t w190 = sqrt(w189);
-    const marc_real_t w191 = w181 / w190;
-    const marc_real_t w194 = ((w191 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w191 : p->d.d9;
-    const marc_real_t w195 = ((w194 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w194 : p->x_sp_max;
-    const marc_real_t w196 = (w68 != 0.0) ? w195 : 0.0;
-    marc_real_t w199;
-    if (w68 != 0.0) {
-        const marc_real_t w198 = w195 / p->K_sv;
-        w199 = w198;
-    } else {
-        w199 = 0.0;
+    if (!(fabs(u_in->acc_w) <= p->a_max)) {
+        v.acc_w = 0.0;
+        bad |= 2U;
     }
-    const marc_real_t w202s = (w67 != 0.0) ? x->started : 1.0;
-    const marc_real_t w202 = w202s + 0.0;
-    const marc_real_t w204 = w96 + w98;
-    const marc_real_t w206s = (w67 != 0.0) ? x->x_f : w204;
-    const marc_real_t w206 = w206s + 0.0;
-    const marc_real_t w212 = p->d.d10 * w102;
-    const marc_real_t w213 = w212 * w131;
-    const marc_real_t w214 = x->theta_hat + w213;
-    const marc_real_t w215 = ((w214 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w214 : p->theta_1m;
-    const marc_real_t w216 = ((w215 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w215 : p->theta_1M;
-    const marc_real_t w218s = (w67 != 0.0) ? x->theta_hat : w216;
-    const marc_real_t w218 = w218s + 0.0;
-    y->x_sp = w196;
-    y->i_sv = w199;
-    y->u = w181;
-    y->F_df = w96;
-    y->dF_df = w99;
-    y->z1 = w102;
-    y->theta_hat = x->theta_hat;
-    y->theta_hat_pi = w130;
-    y->F_d = w94;
-    y->fault = w66;
-    xn.started = w202;
-    xn.x_f = w206;
-    xn.theta_hat = w218;
+    if (!(fabs(u_in->acc_c) <= p->a_max)) {
+        v.acc_c = 0.0;
+        bad |= 4U;
+    }
+    if (!(fabs(u_in->F) <= p->F_max)) {
+        v.F = 0.0;
+        bad |= 8U;
+    }
+    if (!(fabs(u_in->v_rel) <= p->v_max)) {
+        v.v_rel = 0.0;
+        bad |= 16U;
+    }
+    if (!(fabs(u_in->X1) <= p->x_max)) {
+        v.X1 = 0.0;
+        bad |= 32U;
+    }
+    if (!(fabs(u_in->X2) <= p->v_max)) {
+        v.X2 = 0.0;
+        bad |= 64U;
+    }
+    if (!(fabs(u_in->X3) <= p->x_max)) {
+        v.X3 = 0.0;
+        bad |= 128U;
+    }
+    if (!(fabs(u_in->X4) <= p->v_max)) {
+        v.X4 = 0.0;
+        bad |= 256U;
+    }
     if (p->d.sealed != 0x4D415243U) {
-        /* parameters out of range or not prepared: the fault values, state held */
+        bad |= 512U;
+    }
+    const marc_real_t w7 = p->K1 * u->X1;
+    const marc_real_t w10 = p->K2 * u->X2;
+    const marc_real_t w11 = w7 + w10;
+    const marc_real_t w14 = p->K3 * u->X3;
+    const marc_real_t w15 = w11 + w14;
+    const marc_real_t w18 = p->K4 * u->X4;
+    const marc_real_t w19 = w15 + w18;
+    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w26 = -w19;
+    const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
+    const marc_real_t w28 = w28s + 0.0;
+    const marc_real_t w29 = w19 + w28;
+    const marc_real_t w30 = p->d.d0 * w29;
+    const marc_real_t w31 = w30 / p->T;
+    const marc_real_t w34 = u->F - w28;
+    const marc_real_t w35 = p->c1 * w34;
+    const marc_real_t w36 = w31 - w35;
+    const marc_real_t w39 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
+    marc_real_t w62;
+    if (w39 != 0.0) {
+        const marc_real_t w41 = x->theta_hat - p->theta_1M;
+        const marc_real_t w42 = w41 / p->pi_delta;
+        const marc_real_t w43 = tanh(w42);
+        const marc_real_t w44 = p->pi_delta * w43;
+        const marc_real_t w45 = p->theta_1M + w44;
+        w62 = w45 + 0.0;
+    } else {
+        const marc_real_t w49 = (x->theta_hat < p->theta_1m) ? 1.0 : 0.0;
+        marc_real_t w60;
+        if (w49 != 0.0) {
+            const marc_real_t w52 = p->theta_1m - x->theta_hat;
+            const marc_real_t w53 = w52 / p->d.d1;
+            const marc_real_t w54 = tanh(w53);
+            const marc_real_t w55 = p->d.d1 * w54;
+            const marc_real_t w56 = p->theta_1m - w55;
+            w60 = w56 + 0.0;
+        } else {
+            w60 = x->theta_hat + 0.0;
+        }
+        w62 = w60 + 0.0;
+    }
+    const marc_real_t w63 = w36 / w62;
+    const marc_real_t w72 = p->d.d2 * u->v_rel;
+    const marc_real_t w76 = p->d.d3 * u->F;
+    const marc_real_t w77 = w72 - w76;
+    const marc_real_t w78 = p->beta * w77;
+    const marc_real_t w79 = w63 - w78;
+    const marc_real_t w86 = w79 / p->d.d4;
+    const marc_real_t w89 = w63 * w63;
+    const marc_real_t w90 = p->d.d5 * w89;
+    const marc_real_t w92 = w90 / p->eps11;
+    const marc_real_t w97 = w92 + p->d.d6;
+    const marc_real_t w101 = w97 / p->d.d7;
+    const marc_real_t w106 = w62 * p->d.d4;
+    const marc_real_t w107 = p->c1 / w106;
+    const marc_real_t w108 = p->d.d8 - w107;
+    const marc_real_t w110 = ((w108 >= 0.0) || (isnan(0.0) != 0)) ? w108 : 0.0;
+    const marc_real_t w111 = ((w101 <= w110) || (isnan(w110) != 0)) ? w101 : w110;
+    const marc_real_t w112 = w34 * w111;
+    const marc_real_t w113 = w86 - w112;
+    const marc_real_t w115 = (w113 < 0.0) ? -1.0 : ((w113 > 0.0) ? 1.0 : w113);
+    const marc_real_t w116 = w115 * u->F;
+    const marc_real_t w117 = w116 / p->A_p;
+    const marc_real_t w118 = p->P_s - w117;
+    const marc_real_t w120 = ((w118 >= p->dp_min) || (isnan(p->dp_min) != 0)) ? w118 : p->dp_min;
+    const marc_real_t w121 = sqrt(w120);
+    const marc_real_t w122 = w113 / w121;
+    const marc_real_t w125 = ((w122 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w122 : p->d.d9;
+    const marc_real_t w126 = ((w125 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w125 : p->x_sp_max;
+    const marc_real_t w128 = w126 / p->K_sv;
+    const marc_real_t w130 = w28 + w30;
+    const marc_real_t w135 = p->d.d10 * w34;
+    const marc_real_t w136 = w135 * w63;
+    const marc_real_t w137 = x->theta_hat + w136;
+    const marc_real_t w138 = ((w137 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w137 : p->theta_1m;
+    const marc_real_t w139 = ((w138 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w138 : p->theta_1M;
+    y->x_sp = w126;
+    y->i_sv = w128;
+    y->u = w113;
+    y->F_df = w28;
+    y->dF_df = w31;
+    y->z1 = w34;
+    y->theta_hat = x->theta_hat;
+    y->theta_hat_pi = w62;
+    y->F_d = w26;
+    y->fault = 0.0;
+    xn.started = 1.0;
+    xn.x_f = w130;
+    xn.theta_hat = w139;
+    y->fault = (marc_real_t)bad;
+    if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-        y->fault = y->fault + 512.0;
     } else {
         *x = xn;
     }

@@ -116,15 +116,21 @@ typedef struct {
  * 512 = limit a_max > 0 */
 unsigned int lq_arc_check_params(const lq_arc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lq_arc_check_params(p).
- * While the mask is not 0 (or p was never prepared), lq_arc_step outputs
- * x_sp = 0.0, i_sv = 0.0, sets bit 512 of fault and holds the state. */
+ * While the mask is not 0 (or p was never prepared), lq_arc_step sets bit 512
+ * of fault: a fault (see lq_arc_step). */
 unsigned int lq_arc_prepare(lq_arc_params_t *p);
 /* Load the configured parameters into p, prepare them and reset x. */
 void lq_arc_init(lq_arc_params_t *p, lq_arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
 void lq_arc_reset(lq_arc_params_t *p, lq_arc_state_t *x);
-/* One sample period: y from (x, u), then x advanced. */
-void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u, lq_arc_outputs_t *y);
+/* One sample period: y from (x, u_in), then x advanced.
+ * Fault: an input beyond its limit, NaN or infinite (|stroke| <= x_max, |acc_w| <= a_max, |acc_c| <= a_max, |F| <= F_max, |v_rel| <= v_max, |X1| <= x_max, |X2| <= v_max, |X3| <= x_max, |X4| <= v_max
+ * are the valid ranges) sets its bit of y->fault (1 = stroke, 2 = acc_w, 4 = acc_c, 8 = F, 16 = v_rel, 32 = X1, 64 = X2, 128 = X3, 256 = X4),
+ * bad or unprepared parameters bit 512.  On a fault: x_sp = 0.0, i_sv = 0.0,
+ * the state is held (unchanged, bit for bit), and every other output is computed
+ * by the law with each invalid input read as 0 (so it stays finite for finite
+ * parameters and state). */
+void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u_in, lq_arc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lq_arc_run(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u, lq_arc_outputs_t *y, size_t count);
 

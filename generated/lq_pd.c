@@ -52,10 +52,10 @@ unsigned int lq_pd_check_params(const lq_pd_params_t *p)
 unsigned int lq_pd_prepare(lq_pd_params_t *p)
 {
     const unsigned int bad = lq_pd_check_params(p);
-    const marc_real_t w101 = p->tau_d + p->T;
-    const marc_real_t w108 = -p->x_sp_max;
-    p->d.d0 = w101;
-    p->d.d1 = w108;
+    const marc_real_t w33 = p->tau_d + p->T;
+    const marc_real_t w40 = -p->x_sp_max;
+    p->d.d0 = w33;
+    p->d.d1 = w40;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -93,110 +93,90 @@ void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x)
     x->D = 0.0;
 }
 
-void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y)
+void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u_in, lq_pd_outputs_t *y)
 {
+    /* The guards (the law below is unguarded): bit i of bad for an invalid input i
+     * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 512
+     * for parameters out of range or not prepared.  On a fault the state is held. */
+    unsigned int bad = 0U;
+    lq_pd_inputs_t v = *u_in;
+    const lq_pd_inputs_t *const u = &v;
     lq_pd_state_t xn;
-    const marc_real_t w2 = fabs(u->stroke);
-    const marc_real_t w4 = (w2 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
-    const marc_real_t w9 = fabs(u->acc_w);
-    const marc_real_t w11 = (w9 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w12 = (w11 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w14 = (w12 != 0.0) ? 2.0 : 0.0;
-    const marc_real_t w15 = w7 + w14;
-    const marc_real_t w17 = fabs(u->acc_c);
-    const marc_real_t w18 = (w17 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
-    const marc_real_t w22 = w15 + w21;
-    const marc_real_t w24 = fabs(u->F);
-    const marc_real_t w26 = (w24 <= p->F_max) ? 1.0 : 0.0;
-    const marc_real_t w27 = (w26 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w29 = (w27 != 0.0) ? 8.0 : 0.0;
-    const marc_real_t w30 = w22 + w29;
-    const marc_real_t w32 = fabs(u->v_rel);
-    const marc_real_t w34 = (w32 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w35 = (w34 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w37 = (w35 != 0.0) ? 16.0 : 0.0;
-    const marc_real_t w38 = w30 + w37;
-    const marc_real_t w40 = fabs(u->X1);
-    const marc_real_t w41 = (w40 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w42 = (w41 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w44 = (w42 != 0.0) ? 32.0 : 0.0;
-    const marc_real_t w45 = w38 + w44;
-    const marc_real_t w47 = fabs(u->X2);
-    const marc_real_t w48 = (w47 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w49 = (w48 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w51 = (w49 != 0.0) ? 64.0 : 0.0;
-    const marc_real_t w52 = w45 + w51;
-    const marc_real_t w54 = fabs(u->X3);
-    const marc_real_t w55 = (w54 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w56 = (w55 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w58 = (w56 != 0.0) ? 128.0 : 0.0;
-    const marc_real_t w59 = w52 + w58;
-    const marc_real_t w61 = fabs(u->X4);
-    const marc_real_t w62 = (w61 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w63 = (w62 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w65 = (w63 != 0.0) ? 256.0 : 0.0;
-    const marc_real_t w66 = w59 + w65;
-    const marc_real_t w67 = (0.5 < w66) ? 1.0 : 0.0;
-    const marc_real_t w68 = (w67 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w72 = p->tau_d * x->D;
-    const marc_real_t w74 = p->K1 * u->X1;
-    const marc_real_t w75 = (w41 != 0.0) ? w74 : 0.0;
-    const marc_real_t w77 = p->K2 * u->X2;
-    const marc_real_t w78 = (w48 != 0.0) ? w77 : 0.0;
-    const marc_real_t w79 = w75 + w78;
-    const marc_real_t w81 = p->K3 * u->X3;
-    const marc_real_t w82 = (w55 != 0.0) ? w81 : 0.0;
-    const marc_real_t w83 = w79 + w82;
-    const marc_real_t w85 = p->K4 * u->X4;
-    const marc_real_t w86 = (w62 != 0.0) ? w85 : 0.0;
-    const marc_real_t w87 = w83 + w86;
-    const marc_real_t w88 = (w26 != 0.0) ? u->F : 0.0;
-    const marc_real_t w89 = w87 + w88;
-    const marc_real_t w90 = w72 - w89;
-    const marc_real_t w92 = (0.5 < x->started) ? 1.0 : 0.0;
-    const marc_real_t w96 = -w89;
-    const marc_real_t w98s = (w92 != 0.0) ? x->e_prev : w96;
-    const marc_real_t w98 = w98s + 0.0;
-    const marc_real_t w99 = w90 - w98;
-    const marc_real_t w102 = w99 / p->d.d0;
-    const marc_real_t w103 = p->kd * w102;
-    const marc_real_t w105 = p->kp * w89;
-    const marc_real_t w106 = w103 - w105;
-    const marc_real_t w109 = ((w106 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w106 : p->d.d1;
-    const marc_real_t w110 = ((w109 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w109 : p->x_sp_max;
-    const marc_real_t w111 = (w68 != 0.0) ? w110 : 0.0;
-    marc_real_t w114;
-    if (w68 != 0.0) {
-        const marc_real_t w113 = w110 / p->K_sv;
-        w114 = w113;
-    } else {
-        w114 = 0.0;
+    if (!(fabs(u_in->stroke) <= p->x_max)) {
+        v.stroke = 0.0;
+        bad |= 1U;
     }
-    const marc_real_t w115 = -w87;
-    const marc_real_t w118s = (w67 != 0.0) ? x->started : 1.0;
-    const marc_real_t w118 = w118s + 0.0;
-    const marc_real_t w121s = (w67 != 0.0) ? x->e_prev : w96;
-    const marc_real_t w121 = w121s + 0.0;
-    const marc_real_t w124s = (w67 != 0.0) ? x->D : w102;
-    const marc_real_t w124 = w124s + 0.0;
-    y->x_sp = w111;
-    y->i_sv = w114;
-    y->e = w96;
-    y->de = w102;
-    y->F_d = w115;
-    y->fault = w66;
-    xn.started = w118;
-    xn.e_prev = w121;
-    xn.D = w124;
+    if (!(fabs(u_in->acc_w) <= p->a_max)) {
+        v.acc_w = 0.0;
+        bad |= 2U;
+    }
+    if (!(fabs(u_in->acc_c) <= p->a_max)) {
+        v.acc_c = 0.0;
+        bad |= 4U;
+    }
+    if (!(fabs(u_in->F) <= p->F_max)) {
+        v.F = 0.0;
+        bad |= 8U;
+    }
+    if (!(fabs(u_in->v_rel) <= p->v_max)) {
+        v.v_rel = 0.0;
+        bad |= 16U;
+    }
+    if (!(fabs(u_in->X1) <= p->x_max)) {
+        v.X1 = 0.0;
+        bad |= 32U;
+    }
+    if (!(fabs(u_in->X2) <= p->v_max)) {
+        v.X2 = 0.0;
+        bad |= 64U;
+    }
+    if (!(fabs(u_in->X3) <= p->x_max)) {
+        v.X3 = 0.0;
+        bad |= 128U;
+    }
+    if (!(fabs(u_in->X4) <= p->v_max)) {
+        v.X4 = 0.0;
+        bad |= 256U;
+    }
     if (p->d.sealed != 0x4D415243U) {
-        /* parameters out of range or not prepared: the fault values, state held */
+        bad |= 512U;
+    }
+    const marc_real_t w3 = p->tau_d * x->D;
+    const marc_real_t w6 = p->K1 * u->X1;
+    const marc_real_t w9 = p->K2 * u->X2;
+    const marc_real_t w10 = w6 + w9;
+    const marc_real_t w13 = p->K3 * u->X3;
+    const marc_real_t w14 = w10 + w13;
+    const marc_real_t w17 = p->K4 * u->X4;
+    const marc_real_t w18 = w14 + w17;
+    const marc_real_t w20 = w18 + u->F;
+    const marc_real_t w21 = w3 - w20;
+    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w28 = -w20;
+    const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
+    const marc_real_t w30 = w30s + 0.0;
+    const marc_real_t w31 = w21 - w30;
+    const marc_real_t w34 = w31 / p->d.d0;
+    const marc_real_t w35 = p->kd * w34;
+    const marc_real_t w37 = p->kp * w20;
+    const marc_real_t w38 = w35 - w37;
+    const marc_real_t w41 = ((w38 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w38 : p->d.d1;
+    const marc_real_t w42 = ((w41 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w41 : p->x_sp_max;
+    const marc_real_t w44 = w42 / p->K_sv;
+    const marc_real_t w45 = -w18;
+    y->x_sp = w42;
+    y->i_sv = w44;
+    y->e = w28;
+    y->de = w34;
+    y->F_d = w45;
+    y->fault = 0.0;
+    xn.started = 1.0;
+    xn.e_prev = w28;
+    xn.D = w34;
+    y->fault = (marc_real_t)bad;
+    if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-        y->fault = y->fault + 512.0;
     } else {
         *x = xn;
     }

@@ -84,10 +84,10 @@ unsigned int lqg_pd_check_params(const lqg_pd_params_t *p)
 unsigned int lqg_pd_prepare(lqg_pd_params_t *p)
 {
     const unsigned int bad = lqg_pd_check_params(p);
-    const marc_real_t w73 = p->tau_d + p->T;
-    const marc_real_t w80 = -p->x_sp_max;
-    p->d.d0 = w73;
-    p->d.d1 = w80;
+    const marc_real_t w33 = p->tau_d + p->T;
+    const marc_real_t w40 = -p->x_sp_max;
+    p->d.d0 = w33;
+    p->d.d1 = w40;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -161,178 +161,142 @@ void lqg_pd_reset(lqg_pd_params_t *p, lqg_pd_state_t *x)
     x->D = 0.0;
 }
 
-void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y)
+void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u_in, lqg_pd_outputs_t *y)
 {
+    /* The guards (the law below is unguarded): bit i of bad for an invalid input i
+     * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 32
+     * for parameters out of range or not prepared.  On a fault the state is held. */
+    unsigned int bad = 0U;
+    lqg_pd_inputs_t v = *u_in;
+    const lqg_pd_inputs_t *const u = &v;
     lqg_pd_state_t xn;
-    const marc_real_t w2 = fabs(u->stroke);
-    const marc_real_t w4 = (w2 <= p->x_max) ? 1.0 : 0.0;
-    const marc_real_t w5 = (w4 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w7 = (w5 != 0.0) ? 1.0 : 0.0;
-    const marc_real_t w9 = fabs(u->acc_w);
-    const marc_real_t w11 = (w9 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w12 = (w11 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w14 = (w12 != 0.0) ? 2.0 : 0.0;
-    const marc_real_t w15 = w7 + w14;
-    const marc_real_t w17 = fabs(u->acc_c);
-    const marc_real_t w18 = (w17 <= p->a_max) ? 1.0 : 0.0;
-    const marc_real_t w19 = (w18 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w21 = (w19 != 0.0) ? 4.0 : 0.0;
-    const marc_real_t w22 = w15 + w21;
-    const marc_real_t w24 = fabs(u->F);
-    const marc_real_t w26 = (w24 <= p->F_max) ? 1.0 : 0.0;
-    const marc_real_t w27 = (w26 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w29 = (w27 != 0.0) ? 8.0 : 0.0;
-    const marc_real_t w30 = w22 + w29;
-    const marc_real_t w32 = fabs(u->v_rel);
-    const marc_real_t w34 = (w32 <= p->v_max) ? 1.0 : 0.0;
-    const marc_real_t w35 = (w34 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w37 = (w35 != 0.0) ? 16.0 : 0.0;
-    const marc_real_t w38 = w30 + w37;
-    const marc_real_t w39 = (0.5 < w38) ? 1.0 : 0.0;
-    const marc_real_t w40 = (w39 == 0.0) ? 1.0 : 0.0;
-    const marc_real_t w44 = p->tau_d * x->D;
-    const marc_real_t w47 = p->K1 * x->X_hat1;
-    const marc_real_t w50 = p->K2 * x->X_hat2;
-    const marc_real_t w51 = w47 + w50;
-    const marc_real_t w54 = p->K3 * x->X_hat3;
-    const marc_real_t w55 = w51 + w54;
-    const marc_real_t w58 = p->K4 * x->X_hat4;
-    const marc_real_t w59 = w55 + w58;
-    const marc_real_t w60 = (w26 != 0.0) ? u->F : 0.0;
-    const marc_real_t w61 = w59 + w60;
-    const marc_real_t w62 = w44 - w61;
-    const marc_real_t w64 = (0.5 < x->started) ? 1.0 : 0.0;
-    const marc_real_t w68 = -w61;
-    const marc_real_t w70s = (w64 != 0.0) ? x->e_prev : w68;
-    const marc_real_t w70 = w70s + 0.0;
-    const marc_real_t w71 = w62 - w70;
-    const marc_real_t w74 = w71 / p->d.d0;
-    const marc_real_t w75 = p->kd * w74;
-    const marc_real_t w77 = p->kp * w61;
-    const marc_real_t w78 = w75 - w77;
-    const marc_real_t w81 = ((w78 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w78 : p->d.d1;
-    const marc_real_t w82 = ((w81 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w81 : p->x_sp_max;
-    const marc_real_t w83 = (w40 != 0.0) ? w82 : 0.0;
-    marc_real_t w86;
-    if (w40 != 0.0) {
-        const marc_real_t w85 = w82 / p->K_sv;
-        w86 = w85;
-    } else {
-        w86 = 0.0;
+    if (!(fabs(u_in->stroke) <= p->x_max)) {
+        v.stroke = 0.0;
+        bad |= 1U;
     }
-    const marc_real_t w87 = -w59;
-    const marc_real_t w90 = p->Phi11 * x->X_hat1;
-    const marc_real_t w92 = p->Phi12 * x->X_hat2;
-    const marc_real_t w93 = w90 + w92;
-    const marc_real_t w95 = p->Phi13 * x->X_hat3;
-    const marc_real_t w96 = w93 + w95;
-    const marc_real_t w98 = p->Phi14 * x->X_hat4;
-    const marc_real_t w99 = w96 + w98;
-    const marc_real_t w101 = p->GF1 * u->F;
-    const marc_real_t w102 = (w26 != 0.0) ? w101 : 0.0;
-    const marc_real_t w103 = w99 + w102;
-    const marc_real_t w105 = p->Ld11 * u->stroke;
-    const marc_real_t w106 = (w4 != 0.0) ? w105 : 0.0;
-    const marc_real_t w108 = p->Ld12 * u->acc_w;
-    const marc_real_t w109 = (w11 != 0.0) ? w108 : 0.0;
-    const marc_real_t w110 = w106 + w109;
-    const marc_real_t w112 = p->Ld13 * u->acc_c;
-    const marc_real_t w113 = (w18 != 0.0) ? w112 : 0.0;
-    const marc_real_t w114 = w110 + w113;
-    const marc_real_t w115 = w103 + w114;
-    const marc_real_t w117s = (w39 != 0.0) ? x->X_hat1 : w115;
-    const marc_real_t w117 = w117s + 0.0;
-    const marc_real_t w120 = p->Phi21 * x->X_hat1;
-    const marc_real_t w122 = p->Phi22 * x->X_hat2;
+    if (!(fabs(u_in->acc_w) <= p->a_max)) {
+        v.acc_w = 0.0;
+        bad |= 2U;
+    }
+    if (!(fabs(u_in->acc_c) <= p->a_max)) {
+        v.acc_c = 0.0;
+        bad |= 4U;
+    }
+    if (!(fabs(u_in->F) <= p->F_max)) {
+        v.F = 0.0;
+        bad |= 8U;
+    }
+    if (!(fabs(u_in->v_rel) <= p->v_max)) {
+        v.v_rel = 0.0;
+        bad |= 16U;
+    }
+    if (p->d.sealed != 0x4D415243U) {
+        bad |= 32U;
+    }
+    const marc_real_t w3 = p->tau_d * x->D;
+    const marc_real_t w6 = p->K1 * x->X_hat1;
+    const marc_real_t w9 = p->K2 * x->X_hat2;
+    const marc_real_t w10 = w6 + w9;
+    const marc_real_t w13 = p->K3 * x->X_hat3;
+    const marc_real_t w14 = w10 + w13;
+    const marc_real_t w17 = p->K4 * x->X_hat4;
+    const marc_real_t w18 = w14 + w17;
+    const marc_real_t w20 = w18 + u->F;
+    const marc_real_t w21 = w3 - w20;
+    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w28 = -w20;
+    const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
+    const marc_real_t w30 = w30s + 0.0;
+    const marc_real_t w31 = w21 - w30;
+    const marc_real_t w34 = w31 / p->d.d0;
+    const marc_real_t w35 = p->kd * w34;
+    const marc_real_t w37 = p->kp * w20;
+    const marc_real_t w38 = w35 - w37;
+    const marc_real_t w41 = ((w38 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w38 : p->d.d1;
+    const marc_real_t w42 = ((w41 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w41 : p->x_sp_max;
+    const marc_real_t w44 = w42 / p->K_sv;
+    const marc_real_t w45 = -w18;
+    const marc_real_t w48 = p->Phi11 * x->X_hat1;
+    const marc_real_t w50 = p->Phi12 * x->X_hat2;
+    const marc_real_t w51 = w48 + w50;
+    const marc_real_t w53 = p->Phi13 * x->X_hat3;
+    const marc_real_t w54 = w51 + w53;
+    const marc_real_t w56 = p->Phi14 * x->X_hat4;
+    const marc_real_t w57 = w54 + w56;
+    const marc_real_t w59 = p->GF1 * u->F;
+    const marc_real_t w60 = w57 + w59;
+    const marc_real_t w63 = p->Ld11 * u->stroke;
+    const marc_real_t w66 = p->Ld12 * u->acc_w;
+    const marc_real_t w67 = w63 + w66;
+    const marc_real_t w70 = p->Ld13 * u->acc_c;
+    const marc_real_t w71 = w67 + w70;
+    const marc_real_t w72 = w60 + w71;
+    const marc_real_t w74 = p->Phi21 * x->X_hat1;
+    const marc_real_t w76 = p->Phi22 * x->X_hat2;
+    const marc_real_t w77 = w74 + w76;
+    const marc_real_t w79 = p->Phi23 * x->X_hat3;
+    const marc_real_t w80 = w77 + w79;
+    const marc_real_t w82 = p->Phi24 * x->X_hat4;
+    const marc_real_t w83 = w80 + w82;
+    const marc_real_t w85 = p->GF2 * u->F;
+    const marc_real_t w86 = w83 + w85;
+    const marc_real_t w88 = p->Ld21 * u->stroke;
+    const marc_real_t w90 = p->Ld22 * u->acc_w;
+    const marc_real_t w91 = w88 + w90;
+    const marc_real_t w93 = p->Ld23 * u->acc_c;
+    const marc_real_t w94 = w91 + w93;
+    const marc_real_t w95 = w86 + w94;
+    const marc_real_t w97 = p->Phi31 * x->X_hat1;
+    const marc_real_t w99 = p->Phi32 * x->X_hat2;
+    const marc_real_t w100 = w97 + w99;
+    const marc_real_t w102 = p->Phi33 * x->X_hat3;
+    const marc_real_t w103 = w100 + w102;
+    const marc_real_t w105 = p->Phi34 * x->X_hat4;
+    const marc_real_t w106 = w103 + w105;
+    const marc_real_t w108 = p->GF3 * u->F;
+    const marc_real_t w109 = w106 + w108;
+    const marc_real_t w111 = p->Ld31 * u->stroke;
+    const marc_real_t w113 = p->Ld32 * u->acc_w;
+    const marc_real_t w114 = w111 + w113;
+    const marc_real_t w116 = p->Ld33 * u->acc_c;
+    const marc_real_t w117 = w114 + w116;
+    const marc_real_t w118 = w109 + w117;
+    const marc_real_t w120 = p->Phi41 * x->X_hat1;
+    const marc_real_t w122 = p->Phi42 * x->X_hat2;
     const marc_real_t w123 = w120 + w122;
-    const marc_real_t w125 = p->Phi23 * x->X_hat3;
+    const marc_real_t w125 = p->Phi43 * x->X_hat3;
     const marc_real_t w126 = w123 + w125;
-    const marc_real_t w128 = p->Phi24 * x->X_hat4;
+    const marc_real_t w128 = p->Phi44 * x->X_hat4;
     const marc_real_t w129 = w126 + w128;
-    const marc_real_t w131 = p->GF2 * u->F;
-    const marc_real_t w132 = (w26 != 0.0) ? w131 : 0.0;
-    const marc_real_t w133 = w129 + w132;
-    const marc_real_t w135 = p->Ld21 * u->stroke;
-    const marc_real_t w136 = (w4 != 0.0) ? w135 : 0.0;
-    const marc_real_t w138 = p->Ld22 * u->acc_w;
-    const marc_real_t w139 = (w11 != 0.0) ? w138 : 0.0;
-    const marc_real_t w140 = w136 + w139;
-    const marc_real_t w142 = p->Ld23 * u->acc_c;
-    const marc_real_t w143 = (w18 != 0.0) ? w142 : 0.0;
-    const marc_real_t w144 = w140 + w143;
-    const marc_real_t w145 = w133 + w144;
-    const marc_real_t w147s = (w39 != 0.0) ? x->X_hat2 : w145;
-    const marc_real_t w147 = w147s + 0.0;
-    const marc_real_t w150 = p->Phi31 * x->X_hat1;
-    const marc_real_t w152 = p->Phi32 * x->X_hat2;
-    const marc_real_t w153 = w150 + w152;
-    const marc_real_t w155 = p->Phi33 * x->X_hat3;
-    const marc_real_t w156 = w153 + w155;
-    const marc_real_t w158 = p->Phi34 * x->X_hat4;
-    const marc_real_t w159 = w156 + w158;
-    const marc_real_t w161 = p->GF3 * u->F;
-    const marc_real_t w162 = (w26 != 0.0) ? w161 : 0.0;
-    const marc_real_t w163 = w159 + w162;
-    const marc_real_t w165 = p->Ld31 * u->stroke;
-    const marc_real_t w166 = (w4 != 0.0) ? w165 : 0.0;
-    const marc_real_t w168 = p->Ld32 * u->acc_w;
-    const marc_real_t w169 = (w11 != 0.0) ? w168 : 0.0;
-    const marc_real_t w170 = w166 + w169;
-    const marc_real_t w172 = p->Ld33 * u->acc_c;
-    const marc_real_t w173 = (w18 != 0.0) ? w172 : 0.0;
-    const marc_real_t w174 = w170 + w173;
-    const marc_real_t w175 = w163 + w174;
-    const marc_real_t w177s = (w39 != 0.0) ? x->X_hat3 : w175;
-    const marc_real_t w177 = w177s + 0.0;
-    const marc_real_t w180 = p->Phi41 * x->X_hat1;
-    const marc_real_t w182 = p->Phi42 * x->X_hat2;
-    const marc_real_t w183 = w180 + w182;
-    const marc_real_t w185 = p->Phi43 * x->X_hat3;
-    const marc_real_t w186 = w183 + w185;
-    const marc_real_t w188 = p->Phi44 * x->X_hat4;
-    const marc_real_t w189 = w186 + w188;
-    const marc_real_t w191 = p->GF4 * u->F;
-    const marc_real_t w192 = (w26 != 0.0) ? w191 : 0.0;
-    const marc_real_t w193 = w189 + w192;
-    const marc_real_t w195 = p->Ld41 * u->stroke;
-    const marc_real_t w196 = (w4 != 0.0) ? w195 : 0.0;
-    const marc_real_t w198 = p->Ld42 * u->acc_w;
-    const marc_real_t w199 = (w11 != 0.0) ? w198 : 0.0;
-    const marc_real_t w200 = w196 + w199;
-    const marc_real_t w202 = p->Ld43 * u->acc_c;
-    const marc_real_t w203 = (w18 != 0.0) ? w202 : 0.0;
-    const marc_real_t w204 = w200 + w203;
-    const marc_real_t w205 = w193 + w204;
-    const marc_real_t w207s = (w39 != 0.0) ? x->X_hat4 : w205;
-    const marc_real_t w207 = w207s + 0.0;
-    const marc_real_t w210s = (w39 != 0.0) ? x->started : 1.0;
-    const marc_real_t w210 = w210s + 0.0;
-    const marc_real_t w213s = (w39 != 0.0) ? x->e_prev : w68;
-    const marc_real_t w213 = w213s + 0.0;
-    const marc_real_t w216s = (w39 != 0.0) ? x->D : w74;
-    const marc_real_t w216 = w216s + 0.0;
-    y->x_sp = w83;
-    y->i_sv = w86;
-    y->e = w68;
-    y->de = w74;
-    y->F_d = w87;
+    const marc_real_t w131 = p->GF4 * u->F;
+    const marc_real_t w132 = w129 + w131;
+    const marc_real_t w134 = p->Ld41 * u->stroke;
+    const marc_real_t w136 = p->Ld42 * u->acc_w;
+    const marc_real_t w137 = w134 + w136;
+    const marc_real_t w139 = p->Ld43 * u->acc_c;
+    const marc_real_t w140 = w137 + w139;
+    const marc_real_t w141 = w132 + w140;
+    y->x_sp = w42;
+    y->i_sv = w44;
+    y->e = w28;
+    y->de = w34;
+    y->F_d = w45;
     y->X_hat1 = x->X_hat1;
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = w38;
-    xn.X_hat1 = w117;
-    xn.X_hat2 = w147;
-    xn.X_hat3 = w177;
-    xn.X_hat4 = w207;
-    xn.started = w210;
-    xn.e_prev = w213;
-    xn.D = w216;
-    if (p->d.sealed != 0x4D415243U) {
-        /* parameters out of range or not prepared: the fault values, state held */
+    y->fault = 0.0;
+    xn.X_hat1 = w72;
+    xn.X_hat2 = w95;
+    xn.X_hat3 = w118;
+    xn.X_hat4 = w141;
+    xn.started = 1.0;
+    xn.e_prev = w28;
+    xn.D = w34;
+    y->fault = (marc_real_t)bad;
+    if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-        y->fault = y->fault + 32.0;
     } else {
         *x = xn;
     }

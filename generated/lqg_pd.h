@@ -119,15 +119,21 @@ typedef struct {
  * 128 = limit a_max > 0 */
 unsigned int lqg_pd_check_params(const lqg_pd_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lqg_pd_check_params(p).
- * While the mask is not 0 (or p was never prepared), lqg_pd_step outputs
- * x_sp = 0.0, i_sv = 0.0, sets bit 32 of fault and holds the state. */
+ * While the mask is not 0 (or p was never prepared), lqg_pd_step sets bit 32
+ * of fault: a fault (see lqg_pd_step). */
 unsigned int lqg_pd_prepare(lqg_pd_params_t *p);
 /* Load the configured parameters into p, prepare them and reset x. */
 void lqg_pd_init(lqg_pd_params_t *p, lqg_pd_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
 void lqg_pd_reset(lqg_pd_params_t *p, lqg_pd_state_t *x);
-/* One sample period: y from (x, u), then x advanced. */
-void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y);
+/* One sample period: y from (x, u_in), then x advanced.
+ * Fault: an input beyond its limit, NaN or infinite (|stroke| <= x_max, |acc_w| <= a_max, |acc_c| <= a_max, |F| <= F_max, |v_rel| <= v_max
+ * are the valid ranges) sets its bit of y->fault (1 = stroke, 2 = acc_w, 4 = acc_c, 8 = F, 16 = v_rel),
+ * bad or unprepared parameters bit 32.  On a fault: x_sp = 0.0, i_sv = 0.0,
+ * the state is held (unchanged, bit for bit), and every other output is computed
+ * by the law with each invalid input read as 0 (so it stays finite for finite
+ * parameters and state). */
+void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u_in, lqg_pd_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lqg_pd_run(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y, size_t count);
 

@@ -128,15 +128,21 @@ typedef struct {
  * 128 = limit v_max > 0 */
 unsigned int marc_pf_check_params(const marc_pf_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns marc_pf_check_params(p).
- * While the mask is not 0 (or p was never prepared), marc_pf_step outputs
- * x_sp = 0.0, i_sv = 0.0, sets bit 16 of fault and holds the state. */
+ * While the mask is not 0 (or p was never prepared), marc_pf_step sets bit 16
+ * of fault: a fault (see marc_pf_step). */
 unsigned int marc_pf_prepare(marc_pf_params_t *p);
 /* Load the configured parameters into p, prepare them and reset x. */
 void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
 void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x);
-/* One sample period: y from (x, u), then x advanced. */
-void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y);
+/* One sample period: y from (x, u_in), then x advanced.
+ * Fault: an input beyond its limit, NaN or infinite (|F_d| <= F_max, |F| <= F_max, |F_m| <= F_max, |v_rel| <= v_max
+ * are the valid ranges) sets its bit of y->fault (1 = F_d, 2 = F, 4 = F_m, 8 = v_rel),
+ * bad or unprepared parameters bit 16.  On a fault: x_sp = 0.0, i_sv = 0.0,
+ * the state is held (unchanged, bit for bit), and every other output is computed
+ * by the law with each invalid input read as 0 (so it stays finite for finite
+ * parameters and state). */
+void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u_in, marc_pf_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void marc_pf_run(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y, size_t count);
 
