@@ -12,9 +12,9 @@ plant in a closed loop), the two halves of step as output() and update().
 Outputs at step k use the state at the start of step k and the inputs of step k.
 
 A block with fault guards (Builder.guard) has two step functions: `core`, the
-unguarded maths (an SX function, what the C printer prints), and `step`, the
-guarded semantics (an MX function calling core, the reference the C is checked
-against).  The guards themselves are not in the expression graph: the C template
+unguarded maths (what the C printer prints), and `step`, the guarded semantics
+(the reference the C is checked against: an SX function whose one node calls an
+MX function that calls core).  The guards themselves are not in the expression graph: the C template
 computes the fault mask, sanitises the inputs and holds the state, and `step`
 does the same with exact selects (see Builder._guarded_step).
 """
@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from typing import Iterable, Mapping
 
 import casadi as ca
+import numpy as np
 
 
 @dataclass(frozen=True)
@@ -193,11 +194,11 @@ class Builder:
             ok = ca.fabs(uv[name]) <= pv[limit]          # false for NaN and for +-inf
             safe[name] = ca.if_else(ok, uv[name], 0.0, True)
             fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
-        # NAME_check_params: x * 0 is NaN for a NaN or infinite x, else +-0
-        z = ca.MX(0)
+        # NAME_check_params' first bit: every parameter finite (the C's product of
+        # them with 0 is 0 then; CasADi would fold that product to a constant)
+        ok_p = ca.MX(1)
         for n in self._params:
-            z = z + pv[n] * 0.0
-        ok_p = z == 0.0
+            ok_p = ca.logic_and(ok_p, ca.fabs(pv[n]) <= float(np.finfo(float).max))
         rel = {"<": ca.lt, "<=": ca.le, ">": ca.gt, ">=": ca.ge, "!=": ca.ne}
         for r in self._rules:
             rhs = pv[r.rhs] if isinstance(r.rhs, str) else ca.MX(r.rhs)
@@ -214,7 +215,7 @@ class Builder:
                 y = ca.if_else(bad, float(ca.evalf(self._on_fault[n])), y, True)
             outs.append(y)
         nxt = [ca.if_else(bad, x, xn, True) for x, xn in zip(X, res[ny:])]
-        return ca.Function(core.name(), P + X + U, outs + nxt,
+        return ca.Function(f"{self.name}_guarded", P + X + U, outs + nxt,
                            core.name_in(), core.name_out())
 
     def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
@@ -264,12 +265,18 @@ class Builder:
                 raise ValueError(f"{f.name()}: free symbols {f.get_free()}")
         core = None
         if self._guards:
-            core, step = step, self._guarded_step(step)
+            # An SX function of one call node (never inlined) to the guarded MX step:
+            # what SX users expect (stable sx_in, SX virtual machine, jit), evaluated
+            # by the MX step's exact selects.
+            core = ca.Function(f"{self.name}_core", P + X + U, step.call(P + X + U),
+                               pn + xs + un, yn + nn)
+            guarded = self._guarded_step(core)
             ny = len(self._outputs)
-            args = step.mx_in()
-            res = step(*args)
-            output = ca.Function(output.name(), args, res[:ny], output.name_in(), output.name_out())
-            update = ca.Function(update.name(), args, res[ny:], update.name_in(), update.name_out())
+            args = [ca.SX.sym(n) for n in pn + xs + un]
+            res = guarded.call(args, False, True)
+            step = ca.Function(step.name(), args, res, pn + xs + un, yn + nn)
+            output = ca.Function(output.name(), args, res[:ny], pn + xs + un, yn)
+            update = ca.Function(update.name(), args, res[ny:], pn + xs + un, nn)
         return Block(
             name=self.name, doc=self.doc,
             params=tuple(s for s, _ in self._params.values()),

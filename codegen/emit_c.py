@@ -134,7 +134,7 @@ def _live(nodes: list[_Node], roots: Sequence[int]) -> list[bool]:
 
 def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precision: str = "double",
          real: str = "real_t", work: str = "w", hoist: Sequence[int] = (),
-         derived: str = "d") -> Emitted:
+         derived: str = "d", early_stores: bool = True) -> Emitted:
     """Statements computing `outputs[i] = f(inputs)[i]` for a function of scalars.
 
     inputs: one C rvalue per function input; outputs: one C lvalue per output.
@@ -286,11 +286,23 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             return
         lines.append(f"{pad}const {real} {names[k]} = {rhs(n, names)};")
 
+    # Each output is stored as soon as its value is computed (at the top level), so
+    # its register is free for the rest of the step; outputs that are inputs,
+    # constants or derived values are stored at the end.
+    stored_at: dict[int, list[int]] = {}
+    for i, k in enumerate(outs):
+        stored_at.setdefault(k, []).append(i)
+    done: set[int] = set()
+
     def region(sel: int | None, branch: int, pad: str, lines: list[str]) -> None:
         want = None if sel is None else (sel, branch)
         for k in printed:
             if owner[k] == want:
                 put(k, pad, lines)
+                if sel is None and early_stores:
+                    for i in stored_at.get(k, ()):
+                        lines.append(f"{outputs[i]} = {ref(k, names)};")
+                        done.add(i)
 
     lines: list[str] = []
     region(None, 0, "", lines)
@@ -299,7 +311,8 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     if prep_roots:
         used |= hoist     # read through the derived values
     for i, k in enumerate(outs):
-        lines.append(f"{outputs[i]} = {ref(k, names)};")
+        if i not in done:
+            lines.append(f"{outputs[i]} = {ref(k, names)};")
     return Emitted(lines=lines, n_work=0, used_inputs=used, prepare=prepare, derived=derived_names)
 
 

@@ -7,33 +7,33 @@
 unsigned int arc_check_params(const arc_params_t *p)
 {
     unsigned int bad = 0U;
-    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
-    z = z + (p->F_max * 0.0);
-    z = z + (p->v_max * 0.0);
-    z = z + (p->A_p * 0.0);
-    z = z + (p->V * 0.0);
-    z = z + (p->beta * 0.0);
-    z = z + (p->k_as * 0.0);
-    z = z + (p->k_p * 0.0);
-    z = z + (p->K_xd * 0.0);
-    z = z + (p->P_s * 0.0);
-    z = z + (p->K_sv * 0.0);
-    z = z + (p->x_sp_max * 0.0);
-    z = z + (p->dp_min * 0.0);
-    z = z + (p->c1 * 0.0);
-    z = z + (p->eps11 * 0.0);
-    z = z + (p->eps12 * 0.0);
-    z = z + (p->d_M * 0.0);
-    z = z + (p->theta_1m * 0.0);
-    z = z + (p->theta_1M * 0.0);
-    z = z + (p->a_f * 0.0);
-    z = z + (p->gamma_1 * 0.0);
-    z = z + (p->pi_delta * 0.0);
-    z = z + (p->kappa * 0.0);
-    z = z + (p->T * 0.0);
-    z = z + (p->adapt * 0.0);
-    z = z + (p->Pi_1 * 0.0);
-    z = z + (p->theta_hat0 * 0.0);
+    marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
+    z = z * p->F_max;
+    z = z * p->v_max;
+    z = z * p->A_p;
+    z = z * p->V;
+    z = z * p->beta;
+    z = z * p->k_as;
+    z = z * p->k_p;
+    z = z * p->K_xd;
+    z = z * p->P_s;
+    z = z * p->K_sv;
+    z = z * p->x_sp_max;
+    z = z * p->dp_min;
+    z = z * p->c1;
+    z = z * p->eps11;
+    z = z * p->eps12;
+    z = z * p->d_M;
+    z = z * p->theta_1m;
+    z = z * p->theta_1M;
+    z = z * p->a_f;
+    z = z * p->gamma_1;
+    z = z * p->pi_delta;
+    z = z * p->kappa;
+    z = z * p->T;
+    z = z * p->adapt;
+    z = z * p->Pi_1;
+    z = z * p->theta_hat0;
     if (!(z == 0.0)) {
         bad |= 1U;
     }
@@ -179,10 +179,12 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
+    y->F_df = w29;
     const marc_real_t w30 = u->F_d - w29;
     const marc_real_t w31 = p->d.d2 * w30;
     const marc_real_t w32 = w31 / p->T;
     const marc_real_t w34 = u->F - w29;
+    y->z1 = w34;
     const marc_real_t w35 = p->c1 * w34;
     const marc_real_t w36 = w32 + w35;
     const marc_real_t w39 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
@@ -209,6 +211,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
         }
         w62 = w60 + 0.0;
     }
+    y->theta_hat_pi = w62;
     const marc_real_t w63 = w36 / w62;
     const marc_real_t w64 = w15 + w63;
     const marc_real_t w71 = w64 / p->d.d4;
@@ -225,6 +228,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w97 = w34 * w96;
     const marc_real_t w98 = w71 + w97;
     const marc_real_t w100 = -w98;
+    y->u = w100;
     const marc_real_t w101 = (w100 < 0.0) ? -1.0 : ((w100 > 0.0) ? 1.0 : w100);
     const marc_real_t w102 = w101 * u->F;
     const marc_real_t w103 = w102 / p->A_p;
@@ -235,26 +239,22 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w109 = -w108;
     const marc_real_t w112 = ((w109 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w109 : p->d.d9;
     const marc_real_t w113 = ((w112 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w112 : p->x_sp_max;
+    y->x_sp = w113;
     const marc_real_t w115 = w113 / p->K_sv;
+    y->i_sv = w115;
     const marc_real_t w116 = -w32;
+    y->dF_df = w116;
     const marc_real_t w118 = w29 - w31;
+    xn.x_f = w118;
     const marc_real_t w123 = p->d.d10 * w34;
     const marc_real_t w124 = w123 * w63;
     const marc_real_t w125 = x->theta_hat - w124;
     const marc_real_t w126 = ((w125 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w125 : p->theta_1m;
     const marc_real_t w127 = ((w126 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w126 : p->theta_1M;
-    y->x_sp = w113;
-    y->i_sv = w115;
-    y->u = w100;
-    y->F_df = w29;
-    y->dF_df = w116;
-    y->z1 = w34;
+    xn.theta_hat = w127;
     y->theta_hat = x->theta_hat;
-    y->theta_hat_pi = w62;
     y->fault = 0.0;
     xn.started = 1.0;
-    xn.x_f = w118;
-    xn.theta_hat = w127;
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;

@@ -7,39 +7,39 @@
 unsigned int lq_arc_check_params(const lq_arc_params_t *p)
 {
     unsigned int bad = 0U;
-    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
-    z = z + (p->F_max * 0.0);
-    z = z + (p->v_max * 0.0);
-    z = z + (p->x_max * 0.0);
-    z = z + (p->a_max * 0.0);
-    z = z + (p->K1 * 0.0);
-    z = z + (p->K2 * 0.0);
-    z = z + (p->K3 * 0.0);
-    z = z + (p->K4 * 0.0);
-    z = z + (p->A_p * 0.0);
-    z = z + (p->V * 0.0);
-    z = z + (p->beta * 0.0);
-    z = z + (p->k_as * 0.0);
-    z = z + (p->k_p * 0.0);
-    z = z + (p->K_xd * 0.0);
-    z = z + (p->P_s * 0.0);
-    z = z + (p->K_sv * 0.0);
-    z = z + (p->x_sp_max * 0.0);
-    z = z + (p->dp_min * 0.0);
-    z = z + (p->c1 * 0.0);
-    z = z + (p->eps11 * 0.0);
-    z = z + (p->eps12 * 0.0);
-    z = z + (p->d_M * 0.0);
-    z = z + (p->theta_1m * 0.0);
-    z = z + (p->theta_1M * 0.0);
-    z = z + (p->a_f * 0.0);
-    z = z + (p->gamma_1 * 0.0);
-    z = z + (p->pi_delta * 0.0);
-    z = z + (p->kappa * 0.0);
-    z = z + (p->T * 0.0);
-    z = z + (p->adapt * 0.0);
-    z = z + (p->Pi_1 * 0.0);
-    z = z + (p->theta_hat0 * 0.0);
+    marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
+    z = z * p->F_max;
+    z = z * p->v_max;
+    z = z * p->x_max;
+    z = z * p->a_max;
+    z = z * p->K1;
+    z = z * p->K2;
+    z = z * p->K3;
+    z = z * p->K4;
+    z = z * p->A_p;
+    z = z * p->V;
+    z = z * p->beta;
+    z = z * p->k_as;
+    z = z * p->k_p;
+    z = z * p->K_xd;
+    z = z * p->P_s;
+    z = z * p->K_sv;
+    z = z * p->x_sp_max;
+    z = z * p->dp_min;
+    z = z * p->c1;
+    z = z * p->eps11;
+    z = z * p->eps12;
+    z = z * p->d_M;
+    z = z * p->theta_1m;
+    z = z * p->theta_1M;
+    z = z * p->a_f;
+    z = z * p->gamma_1;
+    z = z * p->pi_delta;
+    z = z * p->kappa;
+    z = z * p->T;
+    z = z * p->adapt;
+    z = z * p->Pi_1;
+    z = z * p->theta_hat0;
     if (!(z == 0.0)) {
         bad |= 1U;
     }
@@ -223,12 +223,16 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w19 = w15 + w18;
     const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
+    y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
     const marc_real_t w28 = w28s + 0.0;
+    y->F_df = w28;
     const marc_real_t w29 = w19 + w28;
     const marc_real_t w30 = p->d.d0 * w29;
     const marc_real_t w31 = w30 / p->T;
+    y->dF_df = w31;
     const marc_real_t w34 = u->F - w28;
+    y->z1 = w34;
     const marc_real_t w35 = p->c1 * w34;
     const marc_real_t w36 = w31 - w35;
     const marc_real_t w39 = (p->theta_1M < x->theta_hat) ? 1.0 : 0.0;
@@ -255,6 +259,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
         }
         w62 = w60 + 0.0;
     }
+    y->theta_hat_pi = w62;
     const marc_real_t w63 = w36 / w62;
     const marc_real_t w72 = p->d.d2 * u->v_rel;
     const marc_real_t w76 = p->d.d3 * u->F;
@@ -274,6 +279,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w111 = ((w101 <= w110) || (isnan(w110) != 0)) ? w101 : w110;
     const marc_real_t w112 = w34 * w111;
     const marc_real_t w113 = w86 - w112;
+    y->u = w113;
     const marc_real_t w115 = (w113 < 0.0) ? -1.0 : ((w113 > 0.0) ? 1.0 : w113);
     const marc_real_t w116 = w115 * u->F;
     const marc_real_t w117 = w116 / p->A_p;
@@ -283,26 +289,20 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w122 = w113 / w121;
     const marc_real_t w125 = ((w122 >= p->d.d9) || (isnan(p->d.d9) != 0)) ? w122 : p->d.d9;
     const marc_real_t w126 = ((w125 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w125 : p->x_sp_max;
+    y->x_sp = w126;
     const marc_real_t w128 = w126 / p->K_sv;
+    y->i_sv = w128;
     const marc_real_t w130 = w28 + w30;
+    xn.x_f = w130;
     const marc_real_t w135 = p->d.d10 * w34;
     const marc_real_t w136 = w135 * w63;
     const marc_real_t w137 = x->theta_hat + w136;
     const marc_real_t w138 = ((w137 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w137 : p->theta_1m;
     const marc_real_t w139 = ((w138 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w138 : p->theta_1M;
-    y->x_sp = w126;
-    y->i_sv = w128;
-    y->u = w113;
-    y->F_df = w28;
-    y->dF_df = w31;
-    y->z1 = w34;
+    xn.theta_hat = w139;
     y->theta_hat = x->theta_hat;
-    y->theta_hat_pi = w62;
-    y->F_d = w26;
     y->fault = 0.0;
     xn.started = 1.0;
-    xn.x_f = w130;
-    xn.theta_hat = w139;
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;

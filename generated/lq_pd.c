@@ -7,21 +7,21 @@
 unsigned int lq_pd_check_params(const lq_pd_params_t *p)
 {
     unsigned int bad = 0U;
-    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
-    z = z + (p->F_max * 0.0);
-    z = z + (p->v_max * 0.0);
-    z = z + (p->x_max * 0.0);
-    z = z + (p->a_max * 0.0);
-    z = z + (p->K1 * 0.0);
-    z = z + (p->K2 * 0.0);
-    z = z + (p->K3 * 0.0);
-    z = z + (p->K4 * 0.0);
-    z = z + (p->kp * 0.0);
-    z = z + (p->kd * 0.0);
-    z = z + (p->tau_d * 0.0);
-    z = z + (p->x_sp_max * 0.0);
-    z = z + (p->K_sv * 0.0);
-    z = z + (p->T * 0.0);
+    marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
+    z = z * p->F_max;
+    z = z * p->v_max;
+    z = z * p->x_max;
+    z = z * p->a_max;
+    z = z * p->K1;
+    z = z * p->K2;
+    z = z * p->K3;
+    z = z * p->K4;
+    z = z * p->kp;
+    z = z * p->kd;
+    z = z * p->tau_d;
+    z = z * p->x_sp_max;
+    z = z * p->K_sv;
+    z = z * p->T;
     if (!(z == 0.0)) {
         bad |= 1U;
     }
@@ -153,26 +153,26 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w21 = w3 - w20;
     const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w28 = -w20;
+    y->e = w28;
+    xn.e_prev = w28;
     const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
     const marc_real_t w30 = w30s + 0.0;
     const marc_real_t w31 = w21 - w30;
     const marc_real_t w34 = w31 / p->d.d0;
+    y->de = w34;
+    xn.D = w34;
     const marc_real_t w35 = p->kd * w34;
     const marc_real_t w37 = p->kp * w20;
     const marc_real_t w38 = w35 - w37;
     const marc_real_t w41 = ((w38 >= p->d.d1) || (isnan(p->d.d1) != 0)) ? w38 : p->d.d1;
     const marc_real_t w42 = ((w41 <= p->x_sp_max) || (isnan(p->x_sp_max) != 0)) ? w41 : p->x_sp_max;
-    const marc_real_t w44 = w42 / p->K_sv;
-    const marc_real_t w45 = -w18;
     y->x_sp = w42;
+    const marc_real_t w44 = w42 / p->K_sv;
     y->i_sv = w44;
-    y->e = w28;
-    y->de = w34;
+    const marc_real_t w45 = -w18;
     y->F_d = w45;
     y->fault = 0.0;
     xn.started = 1.0;
-    xn.e_prev = w28;
-    xn.D = w34;
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;

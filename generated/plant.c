@@ -7,25 +7,25 @@
 unsigned int plant_check_params(const plant_params_t *p)
 {
     unsigned int bad = 0U;
-    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
-    z = z + (p->m_s * 0.0);
-    z = z + (p->m_us * 0.0);
-    z = z + (p->k_s * 0.0);
-    z = z + (p->c_s * 0.0);
-    z = z + (p->k_us * 0.0);
-    z = z + (p->c_us * 0.0);
-    z = z + (p->A_p * 0.0);
-    z = z + (p->V * 0.0);
-    z = z + (p->k_as * 0.0);
-    z = z + (p->k_p * 0.0);
-    z = z + (p->K_xd * 0.0);
-    z = z + (p->P_s * 0.0);
-    z = z + (p->tau * 0.0);
-    z = z + (p->x_sp_max * 0.0);
-    z = z + (p->beta * 0.0);
-    z = z + (p->k_f * 0.0);
-    z = z + (p->valve_lag * 0.0);
-    z = z + (p->T * 0.0);
+    marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
+    z = z * p->m_s;
+    z = z * p->m_us;
+    z = z * p->k_s;
+    z = z * p->c_s;
+    z = z * p->k_us;
+    z = z * p->c_us;
+    z = z * p->A_p;
+    z = z * p->V;
+    z = z * p->k_as;
+    z = z * p->k_p;
+    z = z * p->K_xd;
+    z = z * p->P_s;
+    z = z * p->tau;
+    z = z * p->x_sp_max;
+    z = z * p->beta;
+    z = z * p->k_f;
+    z = z * p->valve_lag;
+    z = z * p->T;
     if (!(z == 0.0)) {
         bad |= 1U;
     }
@@ -86,8 +86,10 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
 {
     plant_state_t xn;
     const marc_real_t w4 = x->v_w - x->v_c;
+    y->v_rel = w4;
     const marc_real_t w5 = p->k_f * w4;
     const marc_real_t w6 = x->F_a + w5;
+    y->F_m = w6;
     const marc_real_t w10 = p->k_us * x->tyre;
     const marc_real_t w12 = p->k_s * x->stroke;
     const marc_real_t w14 = p->c_s * w4;
@@ -98,7 +100,9 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w21 = p->c_us * w20;
     const marc_real_t w22 = w17 + w21;
     const marc_real_t w24 = w22 / p->m_us;
+    y->acc_w = w24;
     const marc_real_t w26 = w16 / p->m_s;
+    y->acc_c = w26;
     const marc_real_t w29 = p->T / 4.0;
     const marc_real_t w31 = w29 / 6.0;
     const marc_real_t w33 = w29 / 2.0;
@@ -839,6 +843,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w784 = w738 + w783;
     const marc_real_t w785 = w31 * w784;
     const marc_real_t w786 = w576 + w785;
+    xn.tyre = w786;
     const marc_real_t w787 = w733 + w733;
     const marc_real_t w788 = w681 + w787;
     const marc_real_t w789 = w780 + w780;
@@ -888,6 +893,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w833 = w790 + w832;
     const marc_real_t w834 = w31 * w833;
     const marc_real_t w835 = w625 + w834;
+    xn.v_w = w835;
     const marc_real_t w836 = w696 + w696;
     const marc_real_t w837 = w644 + w836;
     const marc_real_t w838 = w748 + w748;
@@ -895,6 +901,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w840 = w839 + w800;
     const marc_real_t w841 = w31 * w840;
     const marc_real_t w842 = w634 + w841;
+    xn.stroke = w842;
     const marc_real_t w843 = w745 + w745;
     const marc_real_t w844 = w693 + w843;
     const marc_real_t w845 = w797 + w797;
@@ -903,6 +910,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w848 = w846 + w847;
     const marc_real_t w849 = w31 * w848;
     const marc_real_t w850 = w643 + w849;
+    xn.v_c = w850;
     const marc_real_t w851 = w771 + w771;
     const marc_real_t w852 = w724 + w851;
     const marc_real_t w853 = w823 + w823;
@@ -931,6 +939,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w876 = w854 + w875;
     const marc_real_t w877 = w31 * w876;
     const marc_real_t w878 = w674 + w877;
+    xn.F_a = w878;
     const marc_real_t w879 = w808 + w808;
     const marc_real_t w880 = w756 + w879;
     const marc_real_t w881 = w860 + w860;
@@ -941,21 +950,12 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w886 = w882 + w885;
     const marc_real_t w887 = w31 * w886;
     const marc_real_t w888 = w711 + w887;
-    y->F_m = w6;
-    y->v_rel = w4;
+    xn.x_sp = w888;
     y->stroke = x->stroke;
-    y->acc_w = w24;
-    y->acc_c = w26;
     y->tyre = x->tyre;
     y->F_a = x->F_a;
     y->v_w = x->v_w;
     y->v_c = x->v_c;
-    xn.tyre = w786;
-    xn.v_w = w835;
-    xn.stroke = w842;
-    xn.v_c = w850;
-    xn.F_a = w878;
-    xn.x_sp = w888;
     *x = xn;
 }
 
@@ -970,8 +970,10 @@ void plant_run(const plant_params_t *p, plant_state_t *x, const plant_inputs_t *
 void plant_output(const plant_params_t *p, const plant_state_t *x, const plant_inputs_t *u, plant_outputs_t *y)
 {
     const marc_real_t w4 = x->v_w - x->v_c;
+    y->v_rel = w4;
     const marc_real_t w5 = p->k_f * w4;
     const marc_real_t w6 = x->F_a + w5;
+    y->F_m = w6;
     const marc_real_t w10 = p->k_us * x->tyre;
     const marc_real_t w12 = p->k_s * x->stroke;
     const marc_real_t w14 = p->c_s * w4;
@@ -982,12 +984,10 @@ void plant_output(const plant_params_t *p, const plant_state_t *x, const plant_i
     const marc_real_t w21 = p->c_us * w20;
     const marc_real_t w22 = w17 + w21;
     const marc_real_t w24 = w22 / p->m_us;
-    const marc_real_t w26 = w16 / p->m_s;
-    y->F_m = w6;
-    y->v_rel = w4;
-    y->stroke = x->stroke;
     y->acc_w = w24;
+    const marc_real_t w26 = w16 / p->m_s;
     y->acc_c = w26;
+    y->stroke = x->stroke;
     y->tyre = x->tyre;
     y->F_a = x->F_a;
     y->v_w = x->v_w;
@@ -1751,6 +1751,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w784 = w738 + w783;
     const marc_real_t w785 = w5 * w784;
     const marc_real_t w786 = w576 + w785;
+    xn.tyre = w786;
     const marc_real_t w787 = w733 + w733;
     const marc_real_t w788 = w681 + w787;
     const marc_real_t w789 = w780 + w780;
@@ -1800,6 +1801,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w833 = w790 + w832;
     const marc_real_t w834 = w5 * w833;
     const marc_real_t w835 = w625 + w834;
+    xn.v_w = w835;
     const marc_real_t w836 = w696 + w696;
     const marc_real_t w837 = w644 + w836;
     const marc_real_t w838 = w748 + w748;
@@ -1807,6 +1809,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w840 = w839 + w800;
     const marc_real_t w841 = w5 * w840;
     const marc_real_t w842 = w634 + w841;
+    xn.stroke = w842;
     const marc_real_t w843 = w745 + w745;
     const marc_real_t w844 = w693 + w843;
     const marc_real_t w845 = w797 + w797;
@@ -1815,6 +1818,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w848 = w846 + w847;
     const marc_real_t w849 = w5 * w848;
     const marc_real_t w850 = w643 + w849;
+    xn.v_c = w850;
     const marc_real_t w851 = w771 + w771;
     const marc_real_t w852 = w724 + w851;
     const marc_real_t w853 = w823 + w823;
@@ -1843,6 +1847,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w876 = w854 + w875;
     const marc_real_t w877 = w5 * w876;
     const marc_real_t w878 = w674 + w877;
+    xn.F_a = w878;
     const marc_real_t w879 = w808 + w808;
     const marc_real_t w880 = w756 + w879;
     const marc_real_t w881 = w860 + w860;
@@ -1853,11 +1858,6 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w886 = w882 + w885;
     const marc_real_t w887 = w5 * w886;
     const marc_real_t w888 = w711 + w887;
-    xn.tyre = w786;
-    xn.v_w = w835;
-    xn.stroke = w842;
-    xn.v_c = w850;
-    xn.F_a = w878;
     xn.x_sp = w888;
     *x = xn;
 }
