@@ -45,7 +45,8 @@ def spool(p, u, F):
     position, i.e. the virtual control the plant actually receives.
     """
     drop = actuator.orifice_drop(p, F, u)
-    x_sp = actuator.clip(u / ca.sqrt(ca.fmax(drop, p["dp_min"])), p["x_sp_max"])
+    # fabs: the same value for dp_min > 0, and it lets a C compiler drop sqrt's errno call
+    x_sp = actuator.clip(u / ca.sqrt(ca.fabs(ca.fmax(drop, p["dp_min"]))), p["x_sp_max"])
     u_applied = x_sp * ca.sqrt(ca.fmax(actuator.orifice_drop(p, F, x_sp), 0.0))
     return x_sp, u_applied
 

@@ -74,7 +74,8 @@ def flow_term(p, F, v_rel, x_sp):
     b = p["beta"] * k3
     drop = actuator.orifice_drop(p, F, x_sp)
     w1 = a + b * x_sp * ca.sqrt(ca.fmax(drop, 0.0))
-    g = -p["beta"] * k2 - b * ca.fabs(x_sp) / (2 * p["A_p"] * ca.sqrt(ca.fmax(drop, p["dp_min"])))
+    # fabs: the same value for dp_min > 0, and it lets a C compiler drop sqrt's errno call
+    g = -p["beta"] * k2 - b * ca.fabs(x_sp) / (2 * p["A_p"] * ca.sqrt(ca.fabs(ca.fmax(drop, p["dp_min"]))))
     return w1, g
 
 
