@@ -175,14 +175,19 @@ class Builder:
         """The step with its fault guards, the semantics the C template implements:
 
         fault = sum of 2^i over the guarded inputs i that are invalid (NaN, +-inf or
-        |u_i| > limit_i), plus 2^len(guards) if a parameter is NaN/inf or breaks a
-        rule.  The core sees each invalid input as 0 (so every output stays finite);
+        |u_i| > limit_i), plus 2^len(guards) if a parameter the step reads is
+        NaN/inf or a rule is broken.  The core sees each invalid input as 0 (so every output stays finite);
         on a fault the on_fault outputs take their values and the state is held
         (bit for bit: next state = state).  Every other output is the core's value.
 
         An MX function: ca.if_else(c, a, b, True) is a Switch, which returns the
         taken branch exactly (signed zeros, NaN); every select form of the SX
         simplifier (if_else_zero halves and an add) rewrites -0 to +0."""
+        # The select is a function of its own three scalars: a Switch built on the
+        # expressions themselves would take every symbol they use as an input, and
+        # the dependencies (the FMU's) would become dense.
+        c, a, b = ca.MX.sym("c"), ca.MX.sym("a"), ca.MX.sym("b")
+        sel = ca.Function(f"{self.name}_select", [c, a, b], [ca.if_else(c, a, b, True)])
         P = [ca.MX.sym(n) for n in self._params]
         X = [ca.MX.sym(n) for n in self._state]
         U = [ca.MX.sym(n) for n in self._inputs]
@@ -192,13 +197,20 @@ class Builder:
         safe = dict(uv)
         for i, (name, limit) in enumerate(self._guards):
             ok = ca.fabs(uv[name]) <= pv[limit]          # false for NaN and for +-inf
-            safe[name] = ca.if_else(ok, uv[name], 0.0, True)
+            safe[name] = sel(ok, uv[name], 0.0)
             fault = fault + ca.if_else(ok, 0.0, float(2 ** i))
         # NAME_check_params' first bit: every parameter finite (the C's product of
-        # them with 0 is 0 then; CasADi would fold that product to a constant)
+        # them with 0 is 0 then; CasADi would fold that product to a constant).
+        # Only over the parameters the step reads (the law, the limits, the rules):
+        # one only the reset reads (theta_hat0) stays a fixed parameter for the FMU;
+        # the C also faults on a non-finite one of those (see docs/step_cost.md).
+        exprs = ca.vertcat(*[e for _, e in self._outputs.values()], *self._next.values())
+        reads = {lim for _, lim in self._guards} | {r.lhs for r in self._rules} | {
+            r.rhs for r in self._rules if isinstance(r.rhs, str)}
         ok_p = ca.MX(1)
-        for n in self._params:
-            ok_p = ca.logic_and(ok_p, ca.fabs(pv[n]) <= float(np.finfo(float).max))
+        for n, (_, sym) in self._params.items():
+            if n in reads or ca.depends_on(exprs, sym):
+                ok_p = ca.logic_and(ok_p, ca.fabs(pv[n]) <= float(np.finfo(float).max))
         rel = {"<": ca.lt, "<=": ca.le, ">": ca.gt, ">=": ca.ge, "!=": ca.ne}
         for r in self._rules:
             rhs = pv[r.rhs] if isinstance(r.rhs, str) else ca.MX(r.rhs)
@@ -212,9 +224,9 @@ class Builder:
             if n == "fault":
                 y = fault
             elif n in self._on_fault:
-                y = ca.if_else(bad, float(ca.evalf(self._on_fault[n])), y, True)
+                y = sel(bad, float(ca.evalf(self._on_fault[n])), y)
             outs.append(y)
-        nxt = [ca.if_else(bad, x, xn, True) for x, xn in zip(X, res[ny:])]
+        nxt = [sel(bad, x, xn) for x, xn in zip(X, res[ny:])]
         return ca.Function(f"{self.name}_guarded", P + X + U, outs + nxt,
                            core.name_in(), core.name_out())
 

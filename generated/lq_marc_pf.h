@@ -154,7 +154,8 @@ void lq_marc_pf_reset(lq_marc_pf_params_t *p, lq_marc_pf_state_t *x);
  * bad or unprepared parameters bit 1024.  On a fault: x_sp = 0.0, i_sv = 0.0,
  * the state is held (unchanged, bit for bit), and every other output is computed
  * by the law with each invalid input read as 0 (so it stays finite for finite
- * parameters and state). */
+ * parameters and state).  p, x, u_in and y must not overlap (outputs are stored
+ * as soon as computed). */
 void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const lq_marc_pf_inputs_t *u_in, lq_marc_pf_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lq_marc_pf_run(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const lq_marc_pf_inputs_t *u, lq_marc_pf_outputs_t *y, size_t count);

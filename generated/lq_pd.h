@@ -96,7 +96,8 @@ void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x);
  * bad or unprepared parameters bit 512.  On a fault: x_sp = 0.0, i_sv = 0.0,
  * the state is held (unchanged, bit for bit), and every other output is computed
  * by the law with each invalid input read as 0 (so it stays finite for finite
- * parameters and state). */
+ * parameters and state).  p, x, u_in and y must not overlap (outputs are stored
+ * as soon as computed). */
 void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u_in, lq_pd_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lq_pd_run(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y, size_t count);

@@ -165,7 +165,8 @@ void lqg_arc_reset(lqg_arc_params_t *p, lqg_arc_state_t *x);
  * bad or unprepared parameters bit 32.  On a fault: x_sp = 0.0, i_sv = 0.0,
  * the state is held (unchanged, bit for bit), and every other output is computed
  * by the law with each invalid input read as 0 (so it stays finite for finite
- * parameters and state). */
+ * parameters and state).  p, x, u_in and y must not overlap (outputs are stored
+ * as soon as computed). */
 void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_inputs_t *u_in, lqg_arc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lqg_arc_run(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_inputs_t *u, lqg_arc_outputs_t *y, size_t count);

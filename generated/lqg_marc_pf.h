@@ -190,7 +190,8 @@ void lqg_marc_pf_reset(lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x);
  * bad or unprepared parameters bit 64.  On a fault: x_sp = 0.0, i_sv = 0.0,
  * the state is held (unchanged, bit for bit), and every other output is computed
  * by the law with each invalid input read as 0 (so it stays finite for finite
- * parameters and state). */
+ * parameters and state).  p, x, u_in and y must not overlap (outputs are stored
+ * as soon as computed). */
 void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, const lqg_marc_pf_inputs_t *u_in, lqg_marc_pf_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lqg_marc_pf_run(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, const lqg_marc_pf_inputs_t *u, lqg_marc_pf_outputs_t *y, size_t count);

@@ -141,7 +141,8 @@ void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x);
  * bad or unprepared parameters bit 16.  On a fault: x_sp = 0.0, i_sv = 0.0,
  * the state is held (unchanged, bit for bit), and every other output is computed
  * by the law with each invalid input read as 0 (so it stays finite for finite
- * parameters and state). */
+ * parameters and state).  p, x, u_in and y must not overlap (outputs are stored
+ * as soon as computed). */
 void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u_in, marc_pf_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void marc_pf_run(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y, size_t count);
