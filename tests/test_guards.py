@@ -123,3 +123,16 @@ def test_parameter_fault_in_the_reference(ext, name, key, value):
     # outputs computed from a NaN parameter are NaN on both sides (payloads may differ)
     same = (_bits(y) == _bits(y_ref)) | (np.isnan(y) & np.isnan(y_ref))
     assert same.all(), (name, key, y, y_ref)
+
+
+def test_a_guard_limit_must_be_a_parameter():
+    """The template compares with p->LIMIT: a limit that is not a parameter is refused."""
+    from codegen.block import Builder
+    b = Builder("t")
+    b.input("u")
+    lim = b.param("u_max", 1.0)
+    b.guard("u", lim)
+    with pytest.raises(ValueError, match="must be a parameter"):
+        b.guard("u", 2.0)
+    with pytest.raises(ValueError, match="must be a parameter"):
+        b.guard("u", 2 * lim)
