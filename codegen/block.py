@@ -219,14 +219,19 @@ class Builder:
         bad = fault > 0.5
         res = core(*P, *X, *[safe[n] for n in self._inputs])
         ny = len(self._outputs)
-        outs = []
-        for (n, _), y in zip(self._outputs.items(), res[:ny]):
-            if n == "fault":
-                y = fault
-            elif n in self._on_fault:
-                y = sel(bad, float(ca.evalf(self._on_fault[n])), y)
-            outs.append(y)
-        nxt = [sel(bad, x, xn) for x, xn in zip(X, res[ny:])]
+        # One select for everything `bad` decides: the on_fault outputs and the state.
+        on = [j for j, n in enumerate(self._outputs) if n in self._on_fault]
+        held = [float(ca.evalf(self._on_fault[n])) for n in self._outputs if n in self._on_fault] + X
+        computed = [res[j] for j in on] + list(res[ny:])
+        A, B = ca.MX.sym("a", len(held)), ca.MX.sym("b", len(held))
+        hold = ca.Function(f"{self.name}_hold", [c, A, B], [ca.if_else(c, A, B, True)])
+        r = hold(bad, ca.vertcat(*held), ca.vertcat(*computed))
+        picked = [r[i] for i in range(len(held))]
+        outs = list(res[:ny])
+        for i, j in enumerate(on):
+            outs[j] = picked[i]
+        outs = [fault if n == "fault" else y for n, y in zip(self._outputs, outs)]
+        nxt = picked[len(on):]
         return ca.Function(f"{self.name}_guarded", P + X + U, outs + nxt,
                            core.name_in(), core.name_out())
 
