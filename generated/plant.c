@@ -7,25 +7,25 @@
 unsigned int plant_check_params(const plant_params_t *p)
 {
     unsigned int bad = 0U;
-    marc_real_t z = 0.0; /* x * 0 is NaN for a NaN or infinite x, else +-0 */
-    z = z + (p->m_s * 0.0);
-    z = z + (p->m_us * 0.0);
-    z = z + (p->k_s * 0.0);
-    z = z + (p->c_s * 0.0);
-    z = z + (p->k_us * 0.0);
-    z = z + (p->c_us * 0.0);
-    z = z + (p->A_p * 0.0);
-    z = z + (p->V * 0.0);
-    z = z + (p->k_as * 0.0);
-    z = z + (p->k_p * 0.0);
-    z = z + (p->K_xd * 0.0);
-    z = z + (p->P_s * 0.0);
-    z = z + (p->tau * 0.0);
-    z = z + (p->x_sp_max * 0.0);
-    z = z + (p->beta * 0.0);
-    z = z + (p->k_f * 0.0);
-    z = z + (p->valve_lag * 0.0);
-    z = z + (p->T * 0.0);
+    marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
+    z = z * p->m_s;
+    z = z * p->m_us;
+    z = z * p->k_s;
+    z = z * p->c_s;
+    z = z * p->k_us;
+    z = z * p->c_us;
+    z = z * p->A_p;
+    z = z * p->V;
+    z = z * p->k_as;
+    z = z * p->k_p;
+    z = z * p->K_xd;
+    z = z * p->P_s;
+    z = z * p->tau;
+    z = z * p->x_sp_max;
+    z = z * p->beta;
+    z = z * p->k_f;
+    z = z * p->valve_lag;
+    z = z * p->T;
     if (!(z == 0.0)) {
         bad |= 1U;
     }
@@ -86,8 +86,10 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
 {
     plant_state_t xn;
     const marc_real_t w4 = x->v_w - x->v_c;
+    y->v_rel = w4;
     const marc_real_t w5 = p->k_f * w4;
     const marc_real_t w6 = x->F_a + w5;
+    y->F_m = w6;
     const marc_real_t w10 = p->k_us * x->tyre;
     const marc_real_t w12 = p->k_s * x->stroke;
     const marc_real_t w14 = p->c_s * w4;
@@ -98,7 +100,9 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w21 = p->c_us * w20;
     const marc_real_t w22 = w17 + w21;
     const marc_real_t w24 = w22 / p->m_us;
+    y->acc_w = w24;
     const marc_real_t w26 = w16 / p->m_s;
+    y->acc_c = w26;
     const marc_real_t w29 = p->T / 4.0;
     const marc_real_t w31 = w29 / 6.0;
     const marc_real_t w33 = w29 / 2.0;
@@ -849,6 +853,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w795 = w749 + w794;
     const marc_real_t w796 = w31 * w795;
     const marc_real_t w797 = w587 + w796;
+    xn.tyre = w797;
     const marc_real_t w798 = w744 + w744;
     const marc_real_t w799 = w692 + w798;
     const marc_real_t w800 = w791 + w791;
@@ -898,6 +903,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w844 = w801 + w843;
     const marc_real_t w845 = w31 * w844;
     const marc_real_t w846 = w636 + w845;
+    xn.v_w = w846;
     const marc_real_t w847 = w707 + w707;
     const marc_real_t w848 = w655 + w847;
     const marc_real_t w849 = w759 + w759;
@@ -905,6 +911,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w851 = w850 + w811;
     const marc_real_t w852 = w31 * w851;
     const marc_real_t w853 = w645 + w852;
+    xn.stroke = w853;
     const marc_real_t w854 = w756 + w756;
     const marc_real_t w855 = w704 + w854;
     const marc_real_t w856 = w808 + w808;
@@ -913,6 +920,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w859 = w857 + w858;
     const marc_real_t w860 = w31 * w859;
     const marc_real_t w861 = w654 + w860;
+    xn.v_c = w861;
     const marc_real_t w862 = w782 + w782;
     const marc_real_t w863 = w735 + w862;
     const marc_real_t w864 = w834 + w834;
@@ -941,6 +949,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w887 = w865 + w886;
     const marc_real_t w888 = w31 * w887;
     const marc_real_t w889 = w685 + w888;
+    xn.F_a = w889;
     const marc_real_t w890 = w819 + w819;
     const marc_real_t w891 = w767 + w890;
     const marc_real_t w892 = w871 + w871;
@@ -951,21 +960,12 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w897 = w893 + w896;
     const marc_real_t w898 = w31 * w897;
     const marc_real_t w899 = w722 + w898;
-    y->F_m = w6;
-    y->v_rel = w4;
+    xn.x_sp = w899;
     y->stroke = x->stroke;
-    y->acc_w = w24;
-    y->acc_c = w26;
     y->tyre = x->tyre;
     y->F_a = x->F_a;
     y->v_w = x->v_w;
     y->v_c = x->v_c;
-    xn.tyre = w797;
-    xn.v_w = w846;
-    xn.stroke = w853;
-    xn.v_c = w861;
-    xn.F_a = w889;
-    xn.x_sp = w899;
     *x = xn;
 }
 
@@ -980,8 +980,10 @@ void plant_run(const plant_params_t *p, plant_state_t *x, const plant_inputs_t *
 void plant_output(const plant_params_t *p, const plant_state_t *x, const plant_inputs_t *u, plant_outputs_t *y)
 {
     const marc_real_t w4 = x->v_w - x->v_c;
+    y->v_rel = w4;
     const marc_real_t w5 = p->k_f * w4;
     const marc_real_t w6 = x->F_a + w5;
+    y->F_m = w6;
     const marc_real_t w10 = p->k_us * x->tyre;
     const marc_real_t w12 = p->k_s * x->stroke;
     const marc_real_t w14 = p->c_s * w4;
@@ -992,12 +994,10 @@ void plant_output(const plant_params_t *p, const plant_state_t *x, const plant_i
     const marc_real_t w21 = p->c_us * w20;
     const marc_real_t w22 = w17 + w21;
     const marc_real_t w24 = w22 / p->m_us;
-    const marc_real_t w26 = w16 / p->m_s;
-    y->F_m = w6;
-    y->v_rel = w4;
-    y->stroke = x->stroke;
     y->acc_w = w24;
+    const marc_real_t w26 = w16 / p->m_s;
     y->acc_c = w26;
+    y->stroke = x->stroke;
     y->tyre = x->tyre;
     y->F_a = x->F_a;
     y->v_w = x->v_w;
@@ -1769,6 +1769,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w793 = w747 + w792;
     const marc_real_t w794 = w5 * w793;
     const marc_real_t w795 = w585 + w794;
+    xn.tyre = w795;
     const marc_real_t w796 = w742 + w742;
     const marc_real_t w797 = w690 + w796;
     const marc_real_t w798 = w789 + w789;
@@ -1818,6 +1819,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w842 = w799 + w841;
     const marc_real_t w843 = w5 * w842;
     const marc_real_t w844 = w634 + w843;
+    xn.v_w = w844;
     const marc_real_t w845 = w705 + w705;
     const marc_real_t w846 = w653 + w845;
     const marc_real_t w847 = w757 + w757;
@@ -1825,6 +1827,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w849 = w848 + w809;
     const marc_real_t w850 = w5 * w849;
     const marc_real_t w851 = w643 + w850;
+    xn.stroke = w851;
     const marc_real_t w852 = w754 + w754;
     const marc_real_t w853 = w702 + w852;
     const marc_real_t w854 = w806 + w806;
@@ -1833,6 +1836,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w857 = w855 + w856;
     const marc_real_t w858 = w5 * w857;
     const marc_real_t w859 = w652 + w858;
+    xn.v_c = w859;
     const marc_real_t w860 = w780 + w780;
     const marc_real_t w861 = w733 + w860;
     const marc_real_t w862 = w832 + w832;
@@ -1861,6 +1865,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w885 = w863 + w884;
     const marc_real_t w886 = w5 * w885;
     const marc_real_t w887 = w683 + w886;
+    xn.F_a = w887;
     const marc_real_t w888 = w817 + w817;
     const marc_real_t w889 = w765 + w888;
     const marc_real_t w890 = w869 + w869;
@@ -1871,11 +1876,6 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w895 = w891 + w894;
     const marc_real_t w896 = w5 * w895;
     const marc_real_t w897 = w720 + w896;
-    xn.tyre = w795;
-    xn.v_w = w844;
-    xn.stroke = w851;
-    xn.v_c = w859;
-    xn.F_a = w887;
     xn.x_sp = w897;
     *x = xn;
 }
