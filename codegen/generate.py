@@ -108,6 +108,9 @@ def build_model(cfg: Config, selection: tuple[spec.SystemSpec, ...] = spec.SYSTE
     if designs is None and any(s.full for s in selection):
         from .mainloop import designs as main_designs
         designs = main_designs.compute(cfg)
+    # The sample period against the gains: refuses (ConfigError) or warns, once per
+    # model, before any block is rendered (render_files only renders).
+    sample_check.check(cfg, spec.laws_of(selection))
     ctrl = tuple(systems.controller_block(cfg, s, designs) for s in selection)
     return Model(controllers=ctrl, plant=plant, loops=tuple(loops.loop(plant, c) for c in ctrl),
                  config=cfg)
@@ -191,8 +194,8 @@ def _loop_context(model: Model, zero: str) -> list[dict]:
 
 
 def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]:
-    """All generated files as {relative name: text}; pure, writes nothing."""
-    sample_check.check(model.config, model.laws)   # refuses (ConfigError) or warns on T
+    """All generated files as {relative name: text}; pure, writes nothing (the
+    configuration was checked when build_model made the model)."""
     prec = backend.precision
     head = banner(model.config, prec)
     files: dict[str, str] = {}

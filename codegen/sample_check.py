@@ -1,6 +1,6 @@
 """Sample-period check: is the configured T usable for the configured gains?
 
-Called once at generation (`check(cfg)` from generate.render_files); it raises
+Called once per model (`check(cfg, laws)` from generate.build_model); it raises
 ConfigError when the discretised loop would be unstable and warns (SampleWarning,
 with the numbers) when it would be a poor approximation of the continuous design.
 The bounds (docs/embedded.md, "Sample-period check"):

@@ -48,6 +48,12 @@ def _flag(value) -> float:
     return 1.0 if value else 0.0
 
 
+def pi_1(law_section) -> float:
+    """Pi_1 of a law's configuration section: 0 means the whole range theta_1M - theta_1m."""
+    s = law_section
+    return s["Pi_1"] if s["Pi_1"] > 0 else s["theta_1M"] - s["theta_1m"]
+
+
 def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -> dict[str, ca.SX]:
     """Add an ARC or MARC force loop to a builder; returns its signals by name.
 
@@ -64,8 +70,7 @@ def add_force_loop(b: Builder, cfg: Config, law: str, F_d, F, v_rel, F_m=None) -
     p |= b.params_from(s, cfg.units[law], LAW_COMMON, _docs(cfg, law))
     p["T"] = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     p["adapt"] = b.param("adapt", _flag(s["adapt"]), "-", DOCS["adapt"])
-    Pi_1 = s["Pi_1"] if s["Pi_1"] > 0 else s["theta_1M"] - s["theta_1m"]
-    p["Pi_1"] = b.param("Pi_1", Pi_1, "1", DOCS["Pi_1"])
+    p["Pi_1"] = b.param("Pi_1", pi_1(s), "1", DOCS["Pi_1"])
     if law == "marc":
         p |= b.params_from(s, cfg.units[law], MARC_ONLY, _docs(cfg, law))
     theta_hat0 = b.param("theta_hat0", s["theta_hat0"], "1", "theta_hat(t0)")

@@ -201,7 +201,7 @@ def test_long_sample_period_refused_with_numbers():
     with pytest.raises(config.ConfigError, match=r"theta_1M c1 T / pi_min = 2 \* 100 \* 0.005 / 0.05 = 20 >= 2"):
         sample_check.check(cfg)
     with pytest.raises(config.ConfigError, match="sample period"):
-        generate.render_files(generate.build_model(cfg))
+        generate.build_model(cfg)          # the model is checked when it is made
 
 
 def test_unstable_kappa_refused_and_oscillatory_kappa_warned():

@@ -21,12 +21,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import systems
 from ..mainloop import baselines
 from . import metrics, plots, signals
 from .complete_system import lq_gain
 from .rig import Rig, disturbance, noise
 
-A2_COMMON = ("c1", "eps11", "eps12", "d_M", "theta_1m", "theta_1M", "gamma_1", "a_f", "pi_delta", "kappa")
 WINDOW = 0.25       # s, for the windowed indices
 ONSET_SPAN = 5.0    # s: lost stability = from the first 5 s stretch with most windows bad
 N_SEEDS = 5         # seeds for C7 and C8 (seed, seed + 1, ...)
@@ -41,8 +41,9 @@ TAU_ID_MS = (3.5, 4.0, 5.2, 5.7)
 
 def arc_a2_params(cfg, theta_hat0: float) -> dict:
     m = cfg["marc"]
-    p = {k: float(m[k]) for k in A2_COMMON}
-    p |= {"adapt": 1.0, "theta_hat0": theta_hat0, "Pi_1": m["theta_1M"] - m["theta_1m"]}
+    # A.2's values of the parameters the ARC law shares with MARC, on the ARC block
+    p = {k: float(m[k]) for k in systems.LAW_COMMON}
+    p |= {"adapt": 1.0, "theta_hat0": theta_hat0, "Pi_1": systems.pi_1(m)}
     return p
 
 
