@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 import warnings
@@ -321,7 +322,14 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("ignore", RuntimeWarning)
         warnings.simplefilter("ignore", DeprecationWarning)
         try:
-            return args.func(args)
+            rc = args.func(args)
+            sys.stdout.flush()          # a closed pipe shows here, not at interpreter exit
+            return rc
+        except BrokenPipeError:
+            # The reader of stdout went away (`| head`): not an error of ours to report.
+            # Point stdout at /dev/null so that the exit's own flush stays quiet.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return 1
         except (config.ConfigError, LogError, readme.MarkerError, publish.PublishError,
                 binding.ToolchainError, FileExistsError) as exc:
             return _error(str(exc))

@@ -235,3 +235,13 @@ def test_experiments_bad_scheduler(tmp_path):
     assert r.returncode == 2, r.stderr
     _one_error_line(r.stderr, "--scheduler", "must be serial, processes:K")
     assert not (tmp_path / "exp").exists()
+
+
+def test_closed_stdout_pipe_is_quiet(tmp_path):
+    """`marc-codegen design | head -1`: the reader goes away; no error line, no traceback."""
+    p = subprocess.Popen([sys.executable, "-m", "codegen.cli", "design"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, cwd=tmp_path)
+    p.stdout.close()                    # before the child (seconds of imports) writes
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=600) == 1
+    assert err == "", err
