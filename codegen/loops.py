@@ -86,13 +86,3 @@ def loop(plant: Block, controller: Block, system: SystemSpec | None = None) -> L
             for m in system.inputs),
         plant_inputs=PLANT_INPUTS,
     )
-
-
-def force_loop(plant: Block, controller: Block, system: SystemSpec | None = None) -> Loop:
-    """A force-loop controller on the rig: force command and road as inputs."""
-    return loop(plant, controller, system)
-
-
-def full_loop(plant: Block, controller: Block, system: SystemSpec | None = None) -> Loop:
-    """A full system (main loop + force loop) on the rig: the whole quarter car on a road."""
-    return loop(plant, controller, system)
