@@ -111,7 +111,10 @@ def cmd_sample_study(args) -> int:
     from . import sample_study
     if args.readme:
         readme.check(Path(args.readme), "sample-study")
-    table = sample_study.format_rows(sample_study.study(cfg_path=args.config))
+    from .study.engine import executor_for
+    with executor_for(args.scheduler, say=progress.note) as ex:
+        table = sample_study.format_rows(sample_study.study(cfg_path=args.config, executor=ex,
+                                                               progress=True))
     print(table)
     if args.readme:
         readme.replace_section(Path(args.readme), "sample-study", table)
@@ -256,6 +259,9 @@ def parser() -> argparse.ArgumentParser:
 
     s = with_config(sub.add_parser("sample-study", help="ARC tracking on the rig against the sample period"))
     s.add_argument("--readme", metavar="FILE", help="also replace the marked sample-period section of FILE")
+    s.add_argument("--scheduler", default="serial", metavar="S",
+                   help="where the cases run: serial, processes:K, local:K or tcp://HOST:PORT "
+                        "(the table does not depend on it)")
     s.set_defaults(func=cmd_sample_study)
 
     be = with_config(sub.add_parser("bench", help="loop-timing benchmark: host C, cffi, CasADi, "

@@ -125,7 +125,16 @@ def test_cli_refuses_results_without_resume_and_another_studys_folder(tmp_path, 
 BAD = [
     ("[study]\nn = 0\n", "study.n", "must be an integer >= 1"),
     ("[study]\nfoo = 1\n", "study.foo", "unknown key"),
-    ("[study]\ncontrollers = ['marc']\n", "study.controllers", "not a full system"),
+    ("[study]\ncontrollers = ['lqg_mark']\n", "study.controllers", "not a closed loop"),
+    ("[study]\nmetrics = ['gain_db']\n", "study.metrics", "need a [study.sine]"),
+    ("[study]\n[study.sine]\namplitude = 1.0\nf = 2.0\n", "study.sine.input", "not an input of lqg_marc"),
+    ("[study]\ncontrollers = ['arc']\n[study.sine]\namplitude = 1.0\n", "study.sine.f", "missing"),
+    ("[study]\ncontrollers = ['arc']\n[study.sine]\nf = 1.0\n", "study.sine.amplitude", "missing"),
+    ("[study]\ncontrollers = ['arc']\n[study.sine]\namplitude = 1.0\noutput = 'plant.F'\nf = 1.0\n",
+     "study.sine.output", "not a log column"),
+    ("[study]\ncontrollers = ['arc']\n[grid.sine.f]\nvalues = [1.0]\n", "grid.sine.f", "needs a [study.sine]"),
+    ("[study]\ncontrollers = ['arc']\n[study.sine]\namplitude = 1.0\n[grid.sine.f]\nvalues = [1.0, 2.0, 3000.0, 4000.0]\n",
+     "grid.sine.f", "above the Nyquist"),
     ("[study]\nmetrics = ['rms_speed']\n", "study.metrics", "unknown metric"),
     ("[study]\n[vary.rig.k_f]\ndist = 'gauss'\n", "vary.rig.k_f.dist", "must be one of"),
     ("[study]\n[vary.rig.k_f]\ndist = 'uniform'\nlow = 5.0\nhigh = 1.0\n", "vary.rig.k_f.high", "must be > low"),
@@ -287,3 +296,36 @@ def test_metric_sums_do_not_depend_on_the_buffers_address():
             v[1] = x
             got.add(np.add.reduce(v[1:2], axis=1)[0].tobytes())
         assert len(got) == 1
+
+
+def test_noise_follows_the_studys_mainloop_R(small):
+    """A study (or --config) that sets [mainloop] R designs its Kalman filter for that
+    noise and must draw it too: R x 4 gives the R-derived sensors twice the noise, the
+    same draws (NOISE_NAMES seeding), and the force sensors' noise unchanged."""
+    R = config.load()["mainloop"]["R"]
+    R4 = [[4 * x for x in row] for row in R]
+    scaled = spec.parse(SMALL + f"\n[mainloop]\nR = {R4!r}\n", "r4.toml")
+    assert scaled.base["mainloop"]["R"] == R4
+    names = list(kernel.NOISE_NAMES)
+    n = kernel.CHUNK + 5
+    a = kernel.exogenous(small, 3, 2e-4, n, names)
+    b = kernel.exogenous(scaled, 3, 2e-4, n, names)
+    from codegen import spec as systems_spec
+    by_r = {nm for nm in a if systems_spec.EXO[nm].r_index is not None}
+    assert by_r == {"n_stroke", "n_acc_w", "n_acc_c"} and set(a) > by_r | {"n_F"}
+    for nm in a:
+        want = 2 * a[nm] if nm in by_r else a[nm]
+        assert b[nm].tobytes() == want.tobytes(), nm
+
+
+def test_the_experiments_rig_noise_follows_the_configurations_R():
+    from codegen.experiments.rig import noise
+    cfg = config.load()
+    R4 = [[4 * x for x in row] for row in cfg["mainloop"]["R"]]
+    cfg4 = config.override(cfg, {"mainloop": {"R": R4}})
+    names = ["F_d", "n_F", "n_stroke", "n_acc_c"]
+    a, used_a = noise(names, 100, 3, cfg=cfg)
+    b, used_b = noise(names, 100, 3, cfg=cfg4)
+    assert b["n_F"].tobytes() == a["n_F"].tobytes() and used_b["n_F"] == used_a["n_F"]
+    for nm in ("n_stroke", "n_acc_c"):
+        assert b[nm].tobytes() == (2 * a[nm]).tobytes() and used_b[nm] == 2 * used_a[nm]

@@ -56,7 +56,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
         sat[name] = []
 
         def simulate(t, u, name=name):
-            nz, used = noise(rig.sim(name).exo_names, len(u), 21)
+            nz, used = noise(rig.sim(name).exo_names, len(u), 21, cfg=rig.cfg)
             noise_used.update(used)
             log = rig.run(name, {"xr_dot": u, "d": disturbance(t), **nz}, len(u),
                           ctrl_params=params[name])
@@ -98,7 +98,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
                                         sus["k_us"], sus["m_s"], sus["m_us"])
     road_sat = {}
     for name in available:
-        nz, _ = noise(rig.sim(name).exo_names, n, 22)
+        nz, _ = noise(rig.sim(name).exo_names, n, 22, cfg=rig.cfg)
         log = rig.run(name, {"xr_dot": r, "d": disturbance(t), **nz}, n, ctrl_params=params[name])
         idx[LABEL[name]] = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
                                                 sus["k_us"], sus["m_s"], sus["m_us"])
@@ -107,7 +107,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     # C4's sensitivity to the assumed spool stroke (not in the paper): LQ-ARC with 2 mm
     x2 = 2.0 * x_max
     progress(f"  LQ-ARC on the same road, spool stroke {1e3 * x2:g} mm")
-    nz, _ = noise(rig.sim("lq_arc").exo_names, n, 22)
+    nz, _ = noise(rig.sim("lq_arc").exo_names, n, 22, cfg=rig.cfg)
     log = rig.run("lq_arc", {"xr_dot": r, "d": disturbance(t), **nz}, n,
                   ctrl_params=dict(params["lq_arc"]) | {"x_sp_max": x2}, plant_params={"x_sp_max": x2})
     i2 = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],

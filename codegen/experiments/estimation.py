@@ -129,7 +129,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
         return roads[s]
 
     def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
-        nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
+        nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale, cfg=rig.cfg)
         pp = base_plant | (plant or {})
         log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True)
         # the figures' columns copied out: the log's buffer is the next run's

@@ -44,7 +44,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict
         n = len(F_d)
         key = (name, n, seed, scale)
         if key not in drawn:
-            nz, used = noise(rig.sim(name).exo_names, n, seed, scale)
+            nz, used = noise(rig.sim(name).exo_names, n, seed, scale, cfg=rig.cfg)
             drawn.clear()
             drawn[key] = {"d": disturbance(np.arange(n) * T), **nz}, used
         exo, used = drawn[key]
@@ -105,7 +105,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict
                                 plant_params=plant, executor=executor, rig=rig)
 
             def sim_v(t, u, plant=plant, scale=scale, b=b):
-                nz, _ = noise(rig.sim("pd_force").exo_names, len(u), 7, scale)
+                nz, _ = noise(rig.sim("pd_force").exo_names, len(u), 7, scale, cfg=rig.cfg)
                 log = rig.run("pd_force", {"F_d": u, "d": disturbance(t), **nz}, len(u),
                               ctrl_params={"kp": b.kp, "kd": b.kd, "tau_d": b.tau_d}, plant_params=plant)
                 return {"F_m": log["F_m"]}

@@ -127,7 +127,7 @@ def _setup(p: Problem, rig):
         T = rig.T
         t = np.arange(p.n) * T
         F_d = multisine(t, p.freqs, p.amp, p.fd_seed)
-        nz, _ = noise(rig.sim(NAME).exo_names, p.n, p.noise_seed, p.noise_scale)
+        nz, _ = noise(rig.sim(NAME).exo_names, p.n, p.noise_seed, p.noise_scale, cfg=rig.cfg)
         _SETUPS.clear()
         _SETUPS[key] = ({"F_d": F_d, "d": disturbance(t), **nz},
                         linear.first_order_response(F_d, T, float(rig.cfg["mainloop"]["f_ideal"])))

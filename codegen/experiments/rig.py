@@ -78,13 +78,15 @@ class Rig:
                {ln: log[:, i] for i, ln in enumerate(sim.log_names)}
 
 
-def noise(exo_names, n: int, seed: int, scale: float = 1.0) -> tuple[dict[str, np.ndarray], dict]:
-    """White sensor noise for every exogenous n_<signal> input with a known std;
+def noise(exo_names, n: int, seed: int, scale: float = 1.0, cfg: Config | None = None
+          ) -> tuple[dict[str, np.ndarray], dict]:
+    """White sensor noise for every exogenous n_<signal> input with a known std
+    (the R-derived ones from cfg's [mainloop] R, default the packaged one);
     returns (records, {name: std used or None})."""
     rng = np.random.default_rng(seed)
     out, used = {}, {}
     for en in exo_names:
-        s = signals.noise_for(en)
+        s = signals.noise_for(en, cfg)
         used[en] = s if en.startswith("n_") else None
         if s is not None:
             out[en] = scale * s * rng.standard_normal(n)

@@ -23,7 +23,7 @@ import numpy as np
 
 from .. import config, sample_check, spec, systems
 from ..config import ConfigError
-from .spec import Study
+from .spec import SIGNAL_KEYS, Study
 
 STREAMS = ("params", "road", "noise")
 
@@ -64,9 +64,12 @@ def base_value(cfg: config.Config, key: str) -> float:
 
 
 def with_values(cfg: config.Config, vals: dict[str, float]) -> config.Config:
-    """cfg with the given keys set, checked by the configuration's rules."""
+    """cfg with the given keys set, checked by the configuration's rules (the signal
+    keys, e.g. sine.f, are no configuration keys: left out)."""
     over: dict[str, dict] = {}
     for k, v in vals.items():
+        if k in SIGNAL_KEYS:
+            continue
         s, n = k.split(".")
         d = cfg.values[s][n]
         over.setdefault(s, {})[n] = int(round(v)) if isinstance(d, int) and not isinstance(d, bool) else v
@@ -154,6 +157,11 @@ def _probe(study: Study) -> Plan:
     sig_c = {c: _signature(b) for c, b in ctrl0.items()}
     plant_eff, ctrl_eff = {}, {c: {} for c in study.controllers}
     for key in study.keys:
+        if key in SIGNAL_KEYS:                   # reaches the exogenous record only
+            plant_eff[key] = None
+            for c in study.controllers:
+                ctrl_eff[c][key] = None
+            continue
         scope = study.scope(key)
         where = ("grid." if any(a.key == key for a in study.grid) else "vary.") + key
         vals = _probe_values(study, key)
@@ -205,6 +213,12 @@ def check_cases(study: Study, cases) -> None:
             named = str(exc).split(":", 1)[0]
             key = named if named in vals else next(iter(vals))
             raise ConfigError(f"{where(key)}: case {i} ({label}) breaks a rule: {exc}"[:300]) from None
+        f = vals.get("sine.f", (study.sine or {}).get("f"))
+        if f is not None and not f < 0.5 / cfg["sample"]["T"]:
+            key = "sine.f" if "sine.f" in vals else "sample.T"
+            where_ = where(key) if key in vals else "study.sine.f"
+            raise ConfigError(f"{where_}: case {i} ({label}): {f:g} Hz is at or above the Nyquist "
+                              f"frequency of T = {cfg['sample']['T']:g} s"[:300])
         errors = [f.message for f in sample_check.findings(cfg, laws) if f.severity == "error"]
         if errors:
             # the check judges T against the gains: blame T if it is varied

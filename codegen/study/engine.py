@@ -30,6 +30,11 @@ def prepare(study: Study, plan: cases.Plan | None = None) -> tuple[kernel.Job, s
         ext = binding.load(generate.build_model(study.base))
         _LOOPS[key] = ({c: kernel.loop_spec(ext, c) for c in study.controllers}, ext.path.stem.split(".")[0])
     loops, digest = _LOOPS[key]
+    if study.sine is not None:
+        for c, spec in loops.items():
+            if study.sine["output"] not in spec.log:
+                raise ConfigError(f"study.sine.output: {study.sine['output']!r} is not a log column of "
+                                  f"{c}'s loop (e.g. plant.F_m, ctrl.F_df, plant.acc_c)")
     return kernel.Job(plan, loops), digest
 
 

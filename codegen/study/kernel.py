@@ -10,6 +10,7 @@ but for the road record (8 bytes a sample).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,7 +20,7 @@ from .. import binding
 from ..experiments import signals
 from ..experiments.rig import disturbance
 from . import cases
-from .spec import Study
+from .spec import SINE_METRICS, Study
 
 CHUNK = 4096           # samples per call into C: a chunk's exo and log stay in cache
 SAT = 0.999            # |x_sp| >= SAT x_sp_max counts as saturated
@@ -94,8 +95,10 @@ class Loop:
         self._e = f.cast(f"{spec.loop}_exo_t *", f.from_buffer(self.E))
         self._l = f.cast(f"{spec.loop}_log_t *", f.from_buffer(self.log, require_writable=True))
         self.col = {nm: j for j, nm in enumerate(spec.log)}
-        # the columns the metrics read; the rig's state, where a diverging loop shows first
-        self.metric_cols = [self.col[c] for c in METRIC_COLUMNS]
+        # the columns the metrics read; the rig's state, where a diverging loop shows first.
+        # A force loop alone has no ctrl.F_d: its command is the exogenous F_d.
+        self.metric_src = [(False, self.col[c]) if c in self.col else (True, spec.exo.index(c.split(".")[1]))
+                           for c in METRIC_COLUMNS]
         xs = [j for j, c in enumerate(spec.log) if c.startswith("x.")]
         self.state_cols = slice(xs[0], xs[-1] + 1) if xs == list(range(xs[0], xs[-1] + 1)) else xs
         self.G = np.empty((len(METRIC_COLUMNS), CHUNK))    # metric columns gathered, a row each
@@ -150,9 +153,16 @@ class Exogenous:
     chunk's draw continues the sensor's stream); the road is synthesised whole
     (one FFT: 8 bytes a sample, the one record whose size grows with the case)."""
 
-    def __init__(self, study: Study, i: int, T: float, n: int, names):
+    def __init__(self, study: Study, i: int, T: float, n: int, names, f: float | None = None):
         ss = cases.streams(study, i)
         self.study, self.T, self.n = study, T, n
+        # [study.sine]: input += amplitude sin(w t), and sin(w t), cos(w t) kept per
+        # chunk for the fit (f: the case's sine.f, else the study's)
+        self.sine = None
+        if study.sine is not None:
+            f = study.sine.get("f") if f is None else f
+            self.sine = (study.sine["input"], study.sine["amplitude"], 2 * np.pi * f)
+        self.basis = None
         self.road = None
         if study.road["kind"] == "iso8608":
             level = signals.iso8608_velocity_psd(study.road["class"], study.road["speed"])
@@ -162,7 +172,7 @@ class Exogenous:
         self.noise = []
         if study.noise:
             for name in names:
-                s = signals.noise_for(name)
+                s = signals.noise_for(name, study.base)     # the study's [mainloop] R
                 if s is not None:
                     # child k of the noise stream for NOISE_NAMES[k]: the same noise on a
                     # sensor whichever controllers the study runs, drawn only when needed
@@ -175,6 +185,12 @@ class Exogenous:
         out = {}
         if self.road is not None:
             out["xr_dot"] = self.road[a:a + m]
+        if self.sine is not None:
+            name, amp, w = self.sine
+            wt = w * (np.arange(a, a + m) * self.T)
+            s = np.sin(wt)
+            self.basis = (s, np.cos(wt))
+            out[name] = amp * s if name not in out else out[name] + amp * s
         if self.study.disturbance:
             out["d"] = _disturbance(self.T, self.n, a, m)
         for name, s, rng, buf in self.noise:
@@ -184,9 +200,9 @@ class Exogenous:
         return out
 
 
-def exogenous(study: Study, i: int, T: float, n: int, names) -> dict[str, np.ndarray]:
+def exogenous(study: Study, i: int, T: float, n: int, names, f: float | None = None) -> dict[str, np.ndarray]:
     """The whole exogenous records of case i (what the chunks are slices of)."""
-    ex = Exogenous(study, i, T, n, names)
+    ex = Exogenous(study, i, T, n, names, f)
     # (a chunk's noise lies in a buffer the next chunk overwrites: copied)
     parts = [{k: v.copy() for k, v in ex.chunk(a, min(CHUNK, n - a)).items()} for a in range(0, n, CHUNK)]
     return {k: np.concatenate([p[k] for p in parts]) for k in (parts[0] if parts else {})}
@@ -198,20 +214,27 @@ METRIC_COLUMNS = ("plant.acc_c", "plant.tyre", "plant.F_m", "ctrl.F_d", "ctrl.x_
 class _Acc:
     """Running sums of one controller's run over the measured window [skip, n)."""
 
-    def __init__(self, loop: Loop, skip: int, x_lim: float):
+    def __init__(self, loop: Loop, skip: int, x_lim: float, metrics=(), fit: str | None = None):
         self.loop, self.skip, self.x_lim = loop, skip, x_lim
         self.ss = [0.0, 0.0, 0.0]          # acc_c, tyre, F_m - F_d
         self.m = 0
         self.sat = 0
         self.faults = 0
         self.finite = True
+        # what only some studies ask for: F_m - F_df (the law's tracking of its filtered
+        # command) and the sums of the sine fit's normal equations (sin, cos, 1 against y)
+        self.track = (loop.col["plant.F_m"], loop.col["ctrl.F_df"]) if "rms_track_err" in metrics else None
+        self.ss_track = 0.0
+        self.fit = loop.col[fit] if fit is not None else None
+        self.fs = np.zeros(9)              # ss sc s cc c 1 sy cy y
+        self.buf = np.empty(CHUNK) if self.track or self.fit is not None else None
 
-    def add(self, log: np.ndarray, a: int) -> None:
-        """A chunk's log (rows a.. of the run)."""
+    def add(self, log: np.ndarray, a: int, basis=None) -> None:
+        """A chunk's log (rows a.. of the run); basis: the chunk's (sin w t, cos w t)."""
         L, m = self.loop, len(log)
         G = L.G[:, :m]
-        for r, c in enumerate(L.metric_cols):
-            G[r] = log[:, c]
+        for r, (from_exo, c) in enumerate(L.metric_src):
+            G[r] = L.E[:m, c] if from_exo else log[:, c]
         # the rig's state cannot come back from inf or NaN (every RK4 stage adds the
         # state to itself), so its last row tells for the whole chunk
         self.finite &= bool(np.isfinite(G).all()) and bool(np.isfinite(log[-1, L.state_cols]).all())
@@ -229,6 +252,24 @@ class _Acc:
         np.abs(W[4], out=W[4])
         self.sat += int(np.count_nonzero(W[4] >= self.x_lim))
         self.m += m - w0
+        if self.track:
+            e = np.subtract(log[w0:, self.track[0]], log[w0:, self.track[1]], out=self.buf[:m - w0])
+            np.square(e, out=e)
+            self.ss_track += float(np.add.reduce(e))
+        if self.fit is not None:
+            y = self.buf[:m - w0]
+            y[:] = log[w0:, self.fit]
+            sn, cs = basis[0][w0:], basis[1][w0:]
+            self.fs += [np.add.reduce(sn * sn), np.add.reduce(sn * cs), np.add.reduce(sn),
+                        np.add.reduce(cs * cs), np.add.reduce(cs), m - w0,
+                        np.add.reduce(sn * y), np.add.reduce(cs * y), np.add.reduce(y)]
+
+    def sine_fit(self) -> tuple[float, float]:
+        """(amplitude, phase rad) of the least-squares a sin + b cos + c of the output
+        over the window: signals.sine_fit's model, by its normal equations."""
+        ss, sc, s, cc, c, n, sy, cy, y = self.fs
+        a, b, _ = np.linalg.solve([[ss, sc, s], [sc, cc, c], [s, c, n]], [sy, cy, y])
+        return math.hypot(a, b), math.atan2(b, a)
 
 
 def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
@@ -244,12 +285,14 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
         raise ValueError("the controllers of a case share the sample period")
     n = int(round(study.duration / T))
     skip = int(round(study.skip / T))
-    ex = Exogenous(study, i, T, n, _noise_names(job))
+    ex = Exogenous(study, i, T, n, _noise_names(job), vals.get("sine.f"))
+    fit = study.sine["output"] if study.sine and any(m in study.metrics for m in SINE_METRICS) else None
     runs = []
     for c, plant_p, ctrl_p in setup:
         loop = _loop(job, c)
         loop.start(plant_p, ctrl_p)
-        runs.append((loop, _Acc(loop, skip, SAT * plant_p["x_sp_max"]), [] if keep_log else None))
+        runs.append((loop, _Acc(loop, skip, SAT * plant_p["x_sp_max"], study.metrics, fit),
+                     [] if keep_log else None))
     last = {}
     for a in range(0, n, CHUNK):
         m = min(CHUNK, n - a)
@@ -260,7 +303,7 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
                 binding.exogenous_matrix(loop.spec.exo, sig, m, out=loop.E[:m])
                 filled.add(id(loop.E))
             log = loop.run(m)
-            acc.add(log, a)
+            acc.add(log, a, ex.basis)
             if logs is not None:
                 logs.append(log.copy())
             last[loop.spec.controller] = log[-1].copy()
@@ -270,6 +313,11 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
         m = max(acc.m, 1)
         row["rms_acc_c"], row["rms_tyre"], row["rms_force_err"] = ((s / m) ** 0.5 for s in acc.ss)
         row["sat_frac"] = acc.sat / m
+        row["rms_track_err"] = (acc.ss_track / m) ** 0.5
+        if fit is not None:
+            amp, ph = acc.sine_fit()
+            row["gain_db"] = float(20 * np.log10(amp / study.sine["amplitude"]))
+            row["phase_deg"] = float(np.degrees(ph))
         if c.endswith("marc"):
             # theta_1 = beta_true / beta_nom and k_f of the rig: what MARC estimates
             theta_1 = plant_p["beta"] / ctrl_p["beta"]

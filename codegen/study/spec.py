@@ -1,6 +1,6 @@
 """The study file: an ordinary configuration plus [study], [vary.*] and [grid.*].
 
-    [study]   controllers, duration, skip, seed, n, batch, metrics, [study.road]
+    [study]   controllers, duration, skip, seed, n, batch, metrics, [study.road], [study.sine]
     [vary.SECTION.KEY]  dist = "uniform" | "loguniform" | "normal" | "relative"
     [grid.SECTION.KEY]  values = [...] | linspace = [lo, hi, k] | logspace = [lo, hi, k]
     [grid] replicates = R
@@ -31,11 +31,16 @@ DISTS = {"uniform": ("low", "high"), "loguniform": ("low", "high"),
          "normal": ("mean", "std"), "relative": ()}
 SCOPES = ("all", "rig")
 METRICS = ("rms_acc_c", "rms_tyre", "rms_force_err", "sat_frac", "est_err", "est_kf_err",
-           "faults", "stable")
+           "faults", "stable", "rms_track_err", "gain_db", "phase_deg")
+SINE_METRICS = ("gain_db", "phase_deg")       # of the output's fitted sinusoid against the sine
+DEFAULT_METRICS = METRICS[:8]
 ROAD_KINDS = ("iso8608", "none")
 ROAD_CLASSES = tuple("ABCDEFGH")
 STUDY_KEYS = {"controllers", "duration", "skip", "seed", "n", "batch", "metrics", "road", "noise",
-              "disturbance"}
+              "disturbance", "sine"}
+SINE_KEYS = {"input", "output", "amplitude", "f"}
+# keys of the case that are not configuration keys: the sine's frequency (a grid or [vary] axis)
+SIGNAL_KEYS = ("sine.f",)
 ROAD_KEYS = {"kind", "class", "speed"}
 
 
@@ -75,6 +80,7 @@ class Study:
     vary: tuple[Vary, ...] = ()
     grid: tuple[Axis, ...] = ()
     replicates: int = 1
+    sine: dict | None = None                # input = amplitude sin(2 pi f t); f may be the axis sine.f
 
     @property
     def keys(self) -> list[str]:
@@ -109,7 +115,11 @@ def _int(key: str, v: Any, lo: int) -> int:
     return v
 
 
-def _param_key(where: str, dotted: str, base: config.Config) -> str:
+def _param_key(where: str, dotted: str, base: config.Config, sine: dict | None = None) -> str:
+    if dotted in SIGNAL_KEYS:
+        if sine is None:
+            raise ConfigError(f"{where}.{dotted}: needs a [study.sine] table (input, amplitude)")
+        return dotted
     section, _, name = dotted.partition(".")
     if section not in base.values or not name or "." in name:
         raise ConfigError(f"{where}.{dotted}: not a configuration key (SECTION.KEY, sections: "
@@ -161,6 +171,8 @@ def _vary(key: str, t: dict, base: config.Config) -> Vary:
         if k not in allowed:
             raise ConfigError(f"{where}.{k}: unknown key for dist = {dist!r} (known: {', '.join(sorted(allowed))})")
     scope = _scope(where, t)
+    if key in SIGNAL_KEYS and dist == "relative":
+        raise ConfigError(f"{where}.dist: {key} is no configuration key: give low/high or mean/std")
     clip = None
     if "clip" in t:
         c = t["clip"]
@@ -248,16 +260,17 @@ def parse(text: str, source: str = "<study>") -> Study:
     if not isinstance(ctrls, list) or not ctrls or len(set(ctrls)) != len(ctrls):
         raise ConfigError(f"study.controllers: must be a non-empty array of distinct names, got {ctrls!r}")
     for c in ctrls:
-        if c not in systems_spec.BY_NAME or not systems_spec.BY_NAME[c].full:
-            raise ConfigError(f"study.controllers: {c!r} is not a full system on a road (known: "
-                              f"{', '.join(s.name for s in systems_spec.FULL_SYSTEMS)})")
+        # full systems on a road, or a force loop alone (fed F_d: [study.sine])
+        if c not in systems_spec.BY_NAME:
+            raise ConfigError(f"study.controllers: {c!r} is not a closed loop of the model (known: "
+                              f"{', '.join(systems_spec.BY_NAME)})")
     duration = _num("study.duration", st.get("duration", 10.0), positive=True)
     skip = _num("study.skip", st.get("skip", min(2.0, 0.2 * duration)), nonneg=True)
     if not skip < duration:
         raise ConfigError(f"study.skip: must be < study.duration ({skip!r} >= {duration!r})")
     seed = _int("study.seed", st.get("seed", 0), 0)
     batch = _int("study.batch", st.get("batch", 0), 0)
-    metrics = st.get("metrics", list(METRICS))
+    metrics = st.get("metrics", list(DEFAULT_METRICS))
     if not isinstance(metrics, list) or not metrics:
         raise ConfigError(f"study.metrics: must be a non-empty array, got {metrics!r}")
     for m in metrics:
@@ -282,14 +295,21 @@ def parse(text: str, source: str = "<study>") -> Study:
         if not isinstance(flags[k], bool):
             raise ConfigError(f"study.{k}: must be a boolean (true/false), got {flags[k]!r}")
 
-    vary = tuple(_vary(_param_key("vary", k, base), t, base) for k, t in _flatten("vary", raw.get("vary", {})).items())
+    sine = _sine(st.get("sine"), ctrls)
+    if sine is None and any(m in SINE_METRICS for m in metrics):
+        raise ConfigError(f"study.metrics: {', '.join(SINE_METRICS)} need a [study.sine] table")
+
+    vary = tuple(_vary(_param_key("vary", k, base, sine), t, base)
+                 for k, t in _flatten("vary", raw.get("vary", {})).items())
     g = dict(raw.get("grid", {}))
     if not isinstance(g, dict):
         raise ConfigError(f"grid: must be a table, got {g!r}")
     replicates = _int("grid.replicates", g.pop("replicates", 1), 1)
-    grid = tuple(_axis(_param_key("grid", k, base), t) for k, t in _flatten("grid", g).items())
+    grid = tuple(_axis(_param_key("grid", k, base, sine), t) for k, t in _flatten("grid", g).items())
     seen = set()
     for x in grid + vary:
+        if x.key in SIGNAL_KEYS and "f" in sine:
+            raise ConfigError(f"study.sine.f: given, and {x.key} varied too: give one of them")
         if x.key in seen:
             raise ConfigError(f"vary.{x.key}: varied twice (in [grid] and [vary])")
         seen.add(x.key)
@@ -303,10 +323,42 @@ def parse(text: str, source: str = "<study>") -> Study:
         if "replicates" in raw.get("grid", {}) and replicates != 1:
             raise ConfigError("grid.replicates: needs at least one grid axis")
         n = _int("study.n", st.get("n", 100), 1)
+    if sine is not None and "f" not in sine and "sine.f" not in seen:
+        raise ConfigError("study.sine.f: missing (a number, or a [grid.sine.f] / [vary.sine.f] axis)")
+    for x in grid:
+        if x.key == "sine.f" and not min(x.values) > 0:
+            raise ConfigError(f"grid.sine.f: frequencies must be > 0, got {list(x.values)!r}")
     return Study(text=text, source=source, base=base, controllers=tuple(ctrls), duration=duration,
                  skip=skip, seed=seed, n=n, batch=batch, metrics=tuple(metrics), road=road,
                  noise=flags["noise"], disturbance=flags["disturbance"], vary=vary, grid=grid,
-                 replicates=replicates)
+                 replicates=replicates, sine=sine)
+
+
+def _sine(t: Any, controllers) -> dict | None:
+    """[study.sine]: input (an exogenous input of every controller's loop, default F_d),
+    output (a log column, default plant.F_m), amplitude, f (Hz; or the axis sine.f)."""
+    if t is None:
+        return None
+    if not isinstance(t, dict):
+        raise ConfigError(f"study.sine: must be a table, got {t!r}")
+    for k in t:
+        if k not in SINE_KEYS:
+            raise ConfigError(f"study.sine.{k}: unknown key (known: {', '.join(sorted(SINE_KEYS))})")
+    out = {"input": t.get("input", "F_d"), "output": t.get("output", "plant.F_m")}
+    for k in ("input", "output"):
+        if not isinstance(out[k], str):
+            raise ConfigError(f"study.sine.{k}: must be a string, got {out[k]!r}")
+    for c in controllers:
+        exo = [e.name for e in systems_spec.BY_NAME[c].exo]
+        if out["input"] not in exo:
+            raise ConfigError(f"study.sine.input: {out['input']!r} is not an input of {c}'s loop "
+                              f"(its inputs: {', '.join(exo)})")
+    if "amplitude" not in t:
+        raise ConfigError("study.sine.amplitude: missing (the sine's amplitude, in the input's unit)")
+    out["amplitude"] = _num("study.sine.amplitude", t["amplitude"], positive=True)
+    if "f" in t:
+        out["f"] = _num("study.sine.f", t["f"], positive=True)
+    return out
 
 
 def load(path: str | Path | None = None) -> Study:
