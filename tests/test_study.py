@@ -329,3 +329,73 @@ def test_the_experiments_rig_noise_follows_the_configurations_R():
     assert b["n_F"].tobytes() == a["n_F"].tobytes() and used_b["n_F"] == used_a["n_F"]
     for nm in ("n_stroke", "n_acc_c"):
         assert b[nm].tobytes() == (2 * a[nm]).tobytes() and used_b[nm] == 2 * used_a[nm]
+
+
+ROAD = dict(level=kernel.signals.iso8608_velocity_psd("C", 20.0), lo=0.011 * 20.0, hi=2.83 * 20.0)
+
+
+def test_long_cases_draw_the_road_chunk_by_chunk_in_bounded_memory(small):
+    """In a study longer than ROAD_FFT_SECONDS the road is band-pass filtered white
+    noise drawn a chunk at a time: the chunks continue one record (the same bits as
+    drawing it whole), and making 2^21 samples of road, noise and disturbance never
+    holds more than a few chunks (the FFT road alone would be 16 MB)."""
+    import dataclasses
+    import tracemalloc
+    n = 1 << 21
+    small = dataclasses.replace(small, duration=n * 2e-4)
+    assert small.duration > kernel.ROAD_FFT_SECONDS
+    names = ["n_F", "n_acc_c"]
+    kernel.Exogenous(small, 4, 2e-4, n, names)          # scipy.signal imported, the filter cached
+    tracemalloc.start()
+    ex = kernel.Exogenous(small, 4, 2e-4, n, names)
+    assert ex.road is None and ex.road_gen is not None
+    first = None
+    for a in range(0, n, kernel.CHUNK):
+        c = ex.chunk(a, min(kernel.CHUNK, n - a))
+        first = c["xr_dot"].copy() if first is None else first
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 1e6, peak
+    whole = kernel.Exogenous(small, 4, 2e-4, n, names).road_gen.next(3 * kernel.CHUNK)
+    assert whole[:kernel.CHUNK].tobytes() == first.tobytes()
+    ex = kernel.Exogenous(small, 4, 2e-4, n, names)
+    parts = np.concatenate([ex.chunk(a, kernel.CHUNK)["xr_dot"] for a in range(0, 3 * kernel.CHUNK, kernel.CHUNK)])
+    assert parts.tobytes() == whole.tobytes()
+
+
+def test_studies_up_to_the_limit_keep_the_fft_road(small):
+    import dataclasses
+    at = dataclasses.replace(small, duration=kernel.ROAD_FFT_SECONDS)
+    ex = kernel.Exogenous(at, 4, 1e-3, int(kernel.ROAD_FFT_SECONDS / 1e-3), [])
+    assert ex.road is not None and ex.road_gen is None
+
+
+def test_the_chunked_roads_psd_is_the_iso_level_inside_the_band():
+    """Welch PSD of 2000 s of the chunked road (T = 2 ms) against the ISO 8608 level:
+    within 5 % on every octave inside the band (the estimate's own scatter there is
+    about 2 %), < 1 % of it at twice the upper edge; its variance that of level |H|^2
+    integrated."""
+    from scipy.signal import sosfreqz
+    T = 2e-3
+    g = kernel.signals.BandWhite(ROAD["level"], ROAD["lo"], ROAD["hi"], T, np.random.default_rng(3))
+    y = np.concatenate([g.next(kernel.CHUNK) for _ in range(1_000_000 // kernel.CHUNK)])
+    f, P = kernel.signals.psd(y, T, nperseg=2 ** 14)
+    for a in (0.5, 1, 2, 4, 8, 16):
+        band = (f >= a) & (f < 2 * a)
+        assert P[band].mean() / ROAD["level"] == pytest.approx(1.0, abs=0.05), a
+    out = (f > 2 * ROAD["hi"]) & (f < 2.4 * ROAD["hi"])
+    assert P[out].mean() < 0.01 * ROAD["level"]
+    w, h = sosfreqz(g.sos, worN=2 ** 18, fs=1 / T)
+    assert y.var() == pytest.approx(np.trapezoid(ROAD["level"] * abs(h) ** 2, w), rel=0.05)
+
+
+def test_the_chunked_road_is_stationary_from_its_first_sample():
+    """The filter state starts drawn from its stationary distribution: the first
+    sample over 2000 realisations has the record's variance (zero state: about 0)."""
+    T = 2e-4
+    first = [kernel.signals.BandWhite(ROAD["level"], ROAD["lo"], ROAD["hi"], T,
+                                      np.random.default_rng(1000 + k)).next(1)[0] for k in range(2000)]
+    from scipy.signal import sosfreqz
+    g = kernel.signals.BandWhite(ROAD["level"], ROAD["lo"], ROAD["hi"], T, np.random.default_rng(0))
+    w, h = sosfreqz(g.sos, worN=2 ** 18, fs=1 / T)
+    assert np.var(first) == pytest.approx(np.trapezoid(ROAD["level"] * abs(h) ** 2, w), rel=0.12)

@@ -169,6 +169,76 @@ def iso8608_velocity(duration: float, T: float, road_class: str = "C", speed: fl
                               np.random.default_rng(seed))
 
 
+# Long records chunk by chunk (the study kernel's road past its FFT limit): white
+# Gaussian noise through a Butterworth band-pass, the filter state carried from one
+# chunk to the next and drawn at the start from the filter's stationary distribution,
+# so the record is stationary from its first sample and no chunk holds more than itself.
+BANDPASS_ORDER = 4        # per edge: an 8th-order band-pass, 4 second-order sections
+
+
+def bandpass_sos(lo: float, hi: float, T: float, order: int = BANDPASS_ORDER) -> np.ndarray:
+    """Butterworth band-pass lo..hi Hz (-3 dB at both edges), second-order sections."""
+    from scipy.signal import butter
+    return butter(order, [lo, hi], btype="bandpass", fs=1.0 / T, output="sos")
+
+
+def _sos_state_space(sos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(A, B) of the cascade's state as scipy.signal.sosfilt keeps it (its zi, direct
+    form II transposed per section, flattened): z[k+1] = A z[k] + B w[k]."""
+    S = len(sos)
+    A, B = np.zeros((2 * S, 2 * S)), np.zeros(2 * S)
+    cu, du = np.zeros(2 * S), 1.0                      # the section's input u = cu.z + du w
+    for s, (b0, b1, b2, _a0, a1, a2) in enumerate(sos):
+        i1, i2 = 2 * s, 2 * s + 1
+        e1 = np.zeros(2 * S)
+        e1[i1] = 1.0
+        cy, dy = b0 * cu + e1, b0 * du                 # y = b0 u + z1
+        A[i1] = b1 * cu - a1 * cy
+        A[i1, i2] += 1.0                               # z1' = b1 u - a1 y + z2
+        B[i1] = b1 * du - a1 * dy
+        A[i2] = b2 * cu - a2 * cy                      # z2' = b2 u - a2 y
+        B[i2] = b2 * du - a2 * dy
+        cu, du = cy, dy
+    return A, B
+
+
+def stationary_state_root(sos: np.ndarray) -> np.ndarray:
+    """R with R R^T the covariance of the cascade's state for unit white input."""
+    from scipy.linalg import solve_discrete_lyapunov
+    A, B = _sos_state_space(sos)
+    P = solve_discrete_lyapunov(A, np.outer(B, B))
+    w, V = np.linalg.eigh(0.5 * (P + P.T))
+    return V * np.sqrt(np.clip(w, 0.0, None))
+
+
+class BandWhite:
+    """A stationary band-limited white signal, one-sided PSD `level` inside lo..hi Hz
+    (times the band-pass's |H|^2), drawn chunk by chunk: next(m) continues it."""
+
+    def __init__(self, level: float, lo: float, hi: float, T: float, rng: np.random.Generator,
+                 order: int = BANDPASS_ORDER):
+        key = (lo, hi, T, order)
+        if key not in _BANDS:
+            if len(_BANDS) > 8:
+                _BANDS.clear()
+            sos = bandpass_sos(lo, hi, T, order)
+            _BANDS[key] = (sos, stationary_state_root(sos))
+        self.sos, root = _BANDS[key]
+        self.sigma = math.sqrt(level / (2 * T))           # white: one-sided PSD 2 sigma^2 T
+        self.rng = rng
+        self.zi = (self.sigma * (root @ rng.standard_normal(root.shape[1]))).reshape(len(self.sos), 2)
+
+    def next(self, m: int) -> np.ndarray:
+        from scipy.signal import sosfilt
+        w = self.rng.standard_normal(m)
+        w *= self.sigma
+        y, self.zi = sosfilt(self.sos, w, zi=self.zi)
+        return y
+
+
+_BANDS: dict = {}     # per process: (lo, hi, T, order) -> (sos, stationary state root)
+
+
 def lowpass_mean_gain2(fc: float, band: tuple[float, float] = (1.0, 10.0)) -> float:
     """Mean over band (linear in f) of |1 / (1 + j f/fc)|^2."""
     a, b = band

@@ -6,7 +6,7 @@ is missing (a worker on another file system) does it build it from the
 configuration, and it checks the digest matches.  The closed loop is driven through
 the extension's own init/reset/run; long cases run in chunks of CHUNK samples
 with the metrics accumulated and buffers reused, so memory per case is bounded
-but for the road record (8 bytes a sample).
+(the road is one FFT record only in studies up to ROAD_FFT_SECONDS long).
 """
 from __future__ import annotations
 
@@ -144,14 +144,22 @@ def _disturbance(T: float, n: int, a: int, m: int) -> np.ndarray:
     return _DIST[(T, n)][a:a + m]
 
 
+# The road of a study of up to ROAD_FFT_SECONDS: one FFT per case, exact band edges
+# (8 bytes a sample, about three times that while it is made: 8 MB at 5 kHz); longer
+# studies: the band-pass filtered white noise of signals.BandWhite, chunk by chunk
+# (memory bounded).  Decided by the duration, not the sample count, so the cases of
+# one study (a grid of T included) all have the same road model.
+ROAD_FFT_SECONDS = 200.0
+
 NOISE_NAMES = ("n_stroke", "n_acc_w", "n_acc_c", "n_F", "n_v", "n_X1", "n_X2", "n_X3", "n_X4")
 
 
 class Exogenous:
     """Road, disturbance and sensor noise of case i (the same for every controller),
     chunk by chunk: the noise is drawn as it is used (one generator per sensor, so a
-    chunk's draw continues the sensor's stream); the road is synthesised whole
-    (one FFT: 8 bytes a sample, the one record whose size grows with the case)."""
+    chunk's draw continues the sensor's stream); the road is synthesised whole by
+    one FFT in studies up to ROAD_FFT_SECONDS long, beyond drawn chunk by chunk too
+    (signals.BandWhite, its filter state carried): memory per case is bounded."""
 
     def __init__(self, study: Study, i: int, T: float, n: int, names, f: float | None = None):
         ss = cases.streams(study, i)
@@ -163,12 +171,16 @@ class Exogenous:
             f = study.sine.get("f") if f is None else f
             self.sine = (study.sine["input"], study.sine["amplitude"], 2 * np.pi * f)
         self.basis = None
-        self.road = None
+        self.road = self.road_gen = None
         if study.road["kind"] == "iso8608":
             level = signals.iso8608_velocity_psd(study.road["class"], study.road["speed"])
             lo, hi = (b * study.road["speed"] for b in signals.ISO8608_BAND)
-            self.road = signals.spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0),
-                                                   n, T, np.random.default_rng(ss["road"]))
+            rng = np.random.default_rng(ss["road"])
+            if study.duration <= ROAD_FFT_SECONDS:
+                self.road = signals.spectral_synthesis(lambda f: np.where((f >= lo) & (f <= hi), level, 0.0),
+                                                       n, T, rng)
+            else:
+                self.road_gen = signals.BandWhite(level, lo, hi, T, rng)
         self.noise = []
         if study.noise:
             for name in names:
@@ -185,6 +197,8 @@ class Exogenous:
         out = {}
         if self.road is not None:
             out["xr_dot"] = self.road[a:a + m]
+        elif self.road_gen is not None:
+            out["xr_dot"] = self.road_gen.next(m)
         if self.sine is not None:
             name, amp, w = self.sine
             wt = w * (np.arange(a, a + m) * self.T)
