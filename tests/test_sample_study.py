@@ -93,3 +93,22 @@ def test_sample_study_refuses_an_unknown_scheduler(capsys):
     from codegen import cli
     assert cli.main(["sample-study", "--scheduler", "threads:2"]) == 2
     assert "--scheduler" in capsys.readouterr().err
+
+
+def test_the_sample_study_file_runs_and_replays_through_the_study_command(tmp_path, capsys):
+    """Its [study] tables are an ordinary study: `marc-codegen study` writes its rows
+    (the engine's, as sample_study.study returns them) and a case replays bit for bit."""
+    pytest.importorskip("pyarrow")
+    from codegen import cli
+    from codegen.study import results
+    f = tmp_path / "ss.toml"
+    f.write_text(sample_study.study_text(periods=(2e-4, 1e-3), freqs=(10.0,), duration=1.0))
+    out = tmp_path / "out"
+    assert cli.main(["study", "--config", str(f), "--out", str(out), "--no-plots"]) == 0
+    rows = results.read(out).to_pylist()
+    want = sample_study.study(periods=(2e-4, 1e-3), freqs=(10.0,), duration=1.0)
+    assert [(r["sample.T"], r["sine.f"], r["gain_db"], r["phase_deg"], r["rms_track_err"]) for r in rows] == \
+        [(w["T"], w["f"], w["gain_db"], w["phase_deg"], w["rms_error"]) for w in want]
+    capsys.readouterr()
+    assert cli.main(["study", "replay", "--config", str(f), "--out", str(out), "--case", "1"]) == 0
+    assert "equals the stored row bit for bit" in capsys.readouterr().out

@@ -399,3 +399,12 @@ def test_the_chunked_road_is_stationary_from_its_first_sample():
     g = kernel.signals.BandWhite(ROAD["level"], ROAD["lo"], ROAD["hi"], T, np.random.default_rng(0))
     w, h = sosfreqz(g.sos, worN=2 ** 18, fs=1 / T)
     assert np.var(first) == pytest.approx(np.trapezoid(ROAD["level"] * abs(h) ** 2, w), rel=0.12)
+
+
+def test_the_profile_times_every_part_and_puts_the_kernel_back(small):
+    from codegen.study import profile
+    real = kernel.Loop.run, kernel._Acc.add, kernel.binding.exogenous_matrix
+    total, parts = profile.profile(small, n=1, rounds=1)
+    assert (kernel.Loop.run, kernel._Acc.add, kernel.binding.exogenous_matrix) == real
+    assert set(parts) == {p[2] for p in profile.PARTS} and 0 < sum(parts.values()) < total
+    assert parts["C loop"] == max(parts.values())
