@@ -112,3 +112,17 @@ def test_the_sample_study_file_runs_and_replays_through_the_study_command(tmp_pa
     capsys.readouterr()
     assert cli.main(["study", "replay", "--config", str(f), "--out", str(out), "--case", "1"]) == 0
     assert "equals the stored row bit for bit" in capsys.readouterr().out
+
+
+def test_every_periods_parameters_are_those_of_the_blocks_built_for_it():
+    """What the old loop set for each T (the blocks built at that T), the engine's
+    case parameters are, for every case of the default study."""
+    from codegen.study import cases
+    s = sample_study.make()
+    plan = cases.probe(s)
+    arc = spec.get("arc")
+    for i in range(s.n):
+        vals = cases.values(s, i)
+        cfg = config.load(None, {"sample": {"T": vals["sample.T"]}})
+        assert cases.params(plan, "arc", vals) == (systems.plant_block(cfg).defaults(),
+                                                   systems.controller_block(cfg, arc).defaults()), vals
