@@ -253,6 +253,7 @@ def test_packaged_studies_parse_and_probe(name):
 
 def test_sample_study_compiles_once_for_all_periods(monkeypatch):
     from codegen import binding, sample_study
+    monkeypatch.setattr(engine, "_LOOPS", {})     # nothing this process loaded before
     loads = []
     real = binding.load
 
