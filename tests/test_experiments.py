@@ -123,3 +123,26 @@ def test_claim_coverage_rule():
     assert _coverage([[0.1, 1.0]], 0.1, 10.0) == pytest.approx(0.5)
     assert _coverage([[0.1, 1.0], [3.0, 20.0]], 1.0, 10.0) == pytest.approx(1 - math.log10(3))
     assert _coverage([], 0.1, 10.0) == 0.0
+
+
+def test_rig_run_in_chunks_keeps_the_asked_columns_with_the_whole_runs_values(cfg):
+    """Rig.run(columns=...) runs the loop chunk by chunk through a chunk-sized record and
+    log; its columns must equal those of one call over the whole record, bit for bit
+    (also across the partial last chunk and when the buffers are reused)."""
+    from codegen.experiments import rig as rig_mod
+    r = rig_mod.Rig.load(cfg)
+    n = 2 * rig_mod.CHUNK + 123
+    t = np.arange(n) * r.T
+    nz, _ = rig_mod.noise(r.sim("lq_marc").exo_names, n, 5)
+    exo = {"xr_dot": signals.paper_road_velocity(n * r.T, r.T, seed=1), "d": rig_mod.disturbance(t), **nz}
+    params = {"theta_hat0": 0.6}
+    whole = r.run("lq_marc", exo, n, ctrl_params=params)
+    cols = ("theta_hat", "ctrl.x_sp", "stroke", "x.F_a", "fault", "no_such_column")
+    for reuse in (False, True, True):
+        part = r.run("lq_marc", exo, n, ctrl_params=params, columns=cols, reuse=reuse)
+        assert list(part) == list(cols[:-1])
+        for k in part:
+            np.testing.assert_array_equal(part[k], whole[k])
+    assert not np.array_equal(whole["theta_hat"][:100], whole["theta_hat"][-100:])  # it moved
+    with pytest.raises(ValueError, match="xr_dot"):
+        r.run("lq_marc", exo | {"xr_dot": exo["xr_dot"][:-1]}, n, columns=cols)

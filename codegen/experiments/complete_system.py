@@ -19,6 +19,7 @@ from .rig import Rig, disturbance, noise
 SYSTEMS = ("lq_arc", "lqg_arc", "lq_pd", "lqg_pd")
 LABEL = {"lq_arc": "LQ-ARC", "lqg_arc": "LQG-ARC", "lq_pd": "LQ-PD", "lqg_pd": "LQG-PD"}
 ROAD_AMPLITUDE = 0.05     # m/s, the prescribed input level of the sweep
+ROAD_COLUMNS = ("acc_c", "stroke", "tyre", "x_sp")     # what the indices read
 OUTPUTS = {"acc_c": "x_c'' / x_r' (dB, 1/s)", "tyre": "(x_r - x_w) / x_r' (dB, s)"}
 
 
@@ -59,7 +60,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
             nz, used = noise(rig.sim(name).exo_names, len(u), 21)
             noise_used.update(used)
             log = rig.run(name, {"xr_dot": u, "d": disturbance(t), **nz}, len(u),
-                          ctrl_params=params[name])
+                          ctrl_params=params[name], columns=("x_sp", *OUTPUTS))
             sat[name].append(float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max)))
             return {o: log[o] for o in OUTPUTS}
 
@@ -99,7 +100,8 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     road_sat = {}
     for name in available:
         nz, _ = noise(rig.sim(name).exo_names, n, 22)
-        log = rig.run(name, {"xr_dot": r, "d": disturbance(t), **nz}, n, ctrl_params=params[name])
+        log = rig.run(name, {"xr_dot": r, "d": disturbance(t), **nz}, n, ctrl_params=params[name],
+                      columns=ROAD_COLUMNS)
         idx[LABEL[name]] = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
                                                 sus["k_us"], sus["m_s"], sus["m_us"])
         road_sat[LABEL[name]] = float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max))
@@ -109,7 +111,8 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
     progress(f"  LQ-ARC on the same road, spool stroke {1e3 * x2:g} mm")
     nz, _ = noise(rig.sim("lq_arc").exo_names, n, 22)
     log = rig.run("lq_arc", {"xr_dot": r, "d": disturbance(t), **nz}, n,
-                  ctrl_params=dict(params["lq_arc"]) | {"x_sp_max": x2}, plant_params={"x_sp_max": x2})
+                  ctrl_params=dict(params["lq_arc"]) | {"x_sp_max": x2}, plant_params={"x_sp_max": x2},
+                  columns=ROAD_COLUMNS)
     i2 = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
                               sus["k_us"], sus["m_s"], sus["m_us"])
     stroke = {"x_sp_max_m": [x_max, x2],

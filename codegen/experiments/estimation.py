@@ -105,6 +105,7 @@ def _summary(log, params, pp, theta_1, k_f, cfg, T, used) -> dict:
 
 
 FIGURE_COLUMNS = ("theta_hat", "k_f_hat", "x_sp", "z1")
+SUMMARY_COLUMNS = ("F_m", "fault", "fault_id")     # with the figures' ones, what _summary reads
 
 
 def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict:
@@ -131,7 +132,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
         nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
         pp = base_plant | (plant or {})
-        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True)
+        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True,
+                      columns=FIGURE_COLUMNS + SUMMARY_COLUMNS)
         # the figures' columns copied out: the log's buffer is the next run's
         return {k: log[k].copy() for k in FIGURE_COLUMNS if k in log}, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
                              {k: (v * noise_scale if v else v) for k, v in used.items()})

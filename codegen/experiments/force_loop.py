@@ -68,7 +68,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict
         def simulate(t, u, name=name, params=params):
             exo, used = exo_for(name, u, 7)
             noise_used.update(used)
-            log = rig.run(name, exo, len(u), ctrl_params=params)
+            log = rig.run(name, exo, len(u), ctrl_params=params, columns=("F_m", "F_df", "x_sp"))
             sat[name].append(float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max)))
             return {"F_m": log["F_m"], "F_df": log["F_df"], "x_sp": log["x_sp"]}
 
@@ -107,7 +107,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict
             def sim_v(t, u, plant=plant, scale=scale, b=b):
                 nz, _ = noise(rig.sim("pd_force").exo_names, len(u), 7, scale)
                 log = rig.run("pd_force", {"F_d": u, "d": disturbance(t), **nz}, len(u),
-                              ctrl_params={"kp": b.kp, "kd": b.kd, "tau_d": b.tau_d}, plant_params=plant)
+                              ctrl_params={"kp": b.kp, "kd": b.kd, "tau_d": b.tau_d}, plant_params=plant,
+                              columns=("F_m",))
                 return {"F_m": log["F_m"]}
 
             sw = signals.frequency_sweep(sim_v, f, T, AMPLITUDE, settle_periods=s["settle_periods"],

@@ -3,7 +3,7 @@ generate.build_model provides: the force loops and the main-loop systems) plus t
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -57,25 +57,76 @@ class Rig:
         b = self._bufs.get(kind)
         if b is None or b.shape != shape:
             self._bufs[kind] = None          # freed before the next is allocated
-            b = self._bufs[kind] = np.empty(shape)
+            b = self._bufs[kind] = np.empty(shape, dtype=self.ext.dtype)
         return b
 
     def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
             ctrl_params: Mapping[str, float] | None = None,
             plant_params: Mapping[str, float] | None = None,
-            reuse: bool = False) -> dict[str, np.ndarray]:
+            reuse: bool = False, columns: Sequence[str] | None = None) -> dict[str, np.ndarray]:
         """Reset the loop (with parameters set first) and run n samples.
         Parameters not given take the block's configured defaults; exogenous
-        inputs not given are zero.  The exogenous record lies in a buffer reused by
-        the next run of its shape; reuse: the log too (overwritten by the next reuse
-        run of its shape: for runs read before the next, no fresh pages each run)."""
+        inputs not given are zero.  Log columns by full name ("ctrl.x_sp") or short
+        ("x_sp": the first column of that name).
+
+        columns: only these log columns are kept (names the loop does not log are
+        left out of the result); the loop then runs in chunks of CHUNK samples
+        through one chunk-sized exogenous record and log (in cache, no fresh pages),
+        with the same values as one call over the whole record (the loop's state
+        is all in its structs).  None: the whole log, in one call.
+        reuse: the result lies in a buffer overwritten by the next reuse run of its
+        shape (for runs read before the next: no fresh pages each run)."""
         sim = self.sim(name)
         sim.configure(ctrl_params, plant_params)
+        index = _log_index(sim.log_names)
+        if columns is not None:
+            return self._run_chunked(sim, exo, n, {c: index[c] for c in columns if c in index}, reuse)
         E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
         log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
-        return {ln.split(".", 1)[1] if ln.startswith(("plant.", "ctrl.")) else ln: log[:, i]
-                for i, ln in reversed(list(enumerate(sim.log_names)))} | \
-               {ln: log[:, i] for i, ln in enumerate(sim.log_names)}
+        return {k: log[:, i] for k, i in index.items()}
+
+    def _run_chunked(self, sim: binding.ClosedLoop, exo, n: int, keep: dict[str, int],
+                     reuse: bool) -> dict[str, np.ndarray]:
+        key = ("chunk", sim.loop.name)
+        if key not in self._bufs:
+            E = np.zeros((CHUNK, len(sim.exo_names)), dtype=self.ext.dtype)
+            L = np.empty((CHUNK, len(sim.log_names)), dtype=self.ext.dtype)
+            ffi = self.ext.ffi
+            self._bufs[key] = (E, L, ffi.cast(f"{sim.loop.name}_exo_t *", ffi.from_buffer(E)),
+                               ffi.cast(f"{sim.loop.name}_log_t *", ffi.from_buffer(L, require_writable=True)))
+        E, L, e_ptr, l_ptr = self._bufs[key]
+        shape = (len(keep), n)
+        G = self._buffer(shape, "columns") if reuse else np.empty(shape, dtype=self.ext.dtype)
+        cols = list(keep.values())
+        sig = [exo.get(en, 0.0) for en in sim.exo_names]
+        for j, v in enumerate(sig):
+            if np.ndim(v) == 0:
+                E[:, j] = v                  # constant: written once
+            elif len(v) != n:
+                raise ValueError(f"exogenous {sim.exo_names[j]!r} has {len(v)} samples, the run {n}")
+        arrays = [(j, v) for j, v in enumerate(sig) if np.ndim(v) != 0]
+        run = sim._run
+        pp, px, cp, cx = sim.plant._p, sim.plant._x, sim.controller._p, sim.controller._x
+        for a in range(0, n, CHUNK):
+            m = min(CHUNK, n - a)
+            for j, v in arrays:
+                E[:m, j] = v[a:a + m]
+            run(pp, px, cp, cx, e_ptr, l_ptr, m)
+            G[:, a:a + m] = L[:m, cols].T
+        return {k: G[r] for r, k in enumerate(keep)}
+
+
+CHUNK = 4096     # samples per call into C in Rig.run(columns=...): a chunk's record and log stay in cache
+
+
+def _log_index(log_names: Sequence[str]) -> dict[str, int]:
+    """{name: log column}: full names, and short ones (without "plant." / "ctrl.") for
+    the first column of that name."""
+    short = {}
+    for i, ln in enumerate(log_names):
+        if ln.startswith(("plant.", "ctrl.")):
+            short.setdefault(ln.split(".", 1)[1], i)
+    return short | {ln: i for i, ln in enumerate(log_names)}
 
 
 def noise(exo_names, n: int, seed: int, scale: float = 1.0) -> tuple[dict[str, np.ndarray], dict]:
