@@ -23,9 +23,15 @@ ROAD_COLUMNS = ("acc_c", "stroke", "tyre", "x_sp")     # what the indices read
 OUTPUTS = {"acc_c": "x_c'' / x_r' (dB, 1/s)", "tyre": "(x_r - x_w) / x_r' (dB, s)"}
 
 
+_K: dict = {}     # id(cfg) -> (cfg, K): designed once a configuration (both experiments use it)
+
+
 def lq_gain(cfg):
     """The gain the generated main loops use ([mainloop] gain: published or computed)."""
-    return [float(k) for k in lq.design(cfg)["K"].ravel()]
+    if _K.get(id(cfg), (None,))[0] is not cfg:
+        _K.clear()
+        _K[id(cfg)] = (cfg, [float(k) for k in lq.design(cfg)["K"].ravel()])
+    return list(_K[id(cfg)][1])
 
 
 def settings(quick: bool) -> dict:

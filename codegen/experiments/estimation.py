@@ -120,23 +120,34 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     base_plant = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": k_f,
                   "beta": float(cfg["rig"]["beta"])}
     roads = {}
+    d = disturbance(t)      # the same on every road
 
     def exo_for(s):
         if s not in roads:
             for k in [k for k in roads if k != seed]:     # the first seed's is used again
                 del roads[k]
             road = signals.paper_road_velocity(dur, T, seed=s)
-            roads[s] = {"xr_dot": road, "d": disturbance(t), "F_d": lq_ideal.simulate(road, T)["F"]}
+            roads[s] = {"xr_dot": road, "d": d, "F_d": lq_ideal.simulate(road, T)["F"]}
         return roads[s]
 
-    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
-        nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
+    drawn = {}      # the last noise drawn: runs of the same draw are run one after the other
+
+    def noise_for(name, s, noise_scale):
+        key = (tuple(rig.sim(name).exo_names), s, noise_scale)
+        if key not in drawn:
+            drawn.clear()
+            drawn[key] = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
+        return drawn[key]
+
+    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1, figure=False):
+        nz, used = noise_for(name, s, noise_scale)
         pp = base_plant | (plant or {})
         log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True,
                       columns=FIGURE_COLUMNS + SUMMARY_COLUMNS)
-        # the figures' columns copied out: the log's buffer is the next run's
-        return {k: log[k].copy() for k in FIGURE_COLUMNS if k in log}, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
-                             {k: (v * noise_scale if v else v) for k, v in used.items()})
+        # the figures' columns copied out (figure runs only): the log's buffer is the next run's
+        kept = {k: log[k].copy() for k in FIGURE_COLUMNS if k in log} if figure else None
+        return kept, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
+                              {k: (v * noise_scale if v else v) for k, v in used.items()})
 
     marc_p = {"theta_hat0": 0.5 * theta_1}
     pf_p = marc_p | PF_COVARIANCE
@@ -147,17 +158,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
                 "LQ-ARC same, cap on": ("lq_arc", c8_p | {"kappa": float(cfg["marc"]["kappa"])})}
     if quick:
         per_seed = {k: v for k, v in per_seed.items() if k in ("LQ-MARC", "LQ-ARC printed law (cap off)")}
-    logs, seeds_res = {}, {k: {} for k in per_seed}
-    for s in seeds:
-        for label, (name, params) in per_seed.items():
-            progress(f"  seed {s}: {label} ({name}), {dur:g} s")
-            log, r = one(name, s, params)
-            seeds_res[label][s] = r
-            if s == seed:
-                logs[label] = log
-
     # sensitivity and the paper's A.2 ARC, on the first seed
-    runs = {}
     extra = {"LQ-ARC A.2 (gamma_1 = 0.05, cap on)": ("lq_arc", arc_a2_params(cfg, 2.0 * theta_1), {}, 1.0, theta_1)}
     if not quick:
         for ms in TAU_ID_MS:
@@ -176,12 +177,31 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
         extra["LQ-MARC from 1.8 theta_1"] = ("lq_marc", {"theta_hat0": 1.8 * theta_1}, {}, 1.0, theta_1)
         extra["MARC two sensors, force loop alone"] = ("marc_pf", pf_p, {}, 1.0, theta_1)
         extra["MARC two sensors, force loop alone, one-sensor covariances"] = ("marc_pf", marc_p, {}, 1.0, theta_1)
-    for label, (name, params, plant, ns, th1) in extra.items():
-        progress(f"  {label} ({name}), {dur:g} s")
-        log, r = one(name, seed, params, plant, ns, th1)
-        runs[label] = r
-        if label.startswith("LQ-ARC A.2"):
+    # Every run starts from the configured defaults and depends only on its own road,
+    # noise and parameters, so the order of the runs changes nothing: they are run
+    # seed by seed and, within a seed, grouped by noise draw (each road and noise
+    # drawn once); the results are stored in the order of the lists above.
+    tasks = [(("seed", label), name, s, params, None, 1.0, theta_1)
+             for s in seeds for label, (name, params) in per_seed.items()]
+    tasks += [(("extra", label), name, seed, params, plant, ns, th1)
+              for label, (name, params, plant, ns, th1) in extra.items()]
+    draws, keys = {}, []
+    for _, name, s, _, _, ns, _ in tasks:     # (seed, first appearance of the draw)
+        keys.append((seeds.index(s), draws.setdefault((tuple(rig.sim(name).exo_names), s, ns), len(draws))))
+    order = sorted(range(len(tasks)), key=keys.__getitem__)
+    logs, seeds_res = {}, {k: dict.fromkeys(seeds) for k in per_seed}
+    runs = dict.fromkeys(extra)
+    for i in order:
+        (kind, label), name, s, params, plant, ns, th1 = tasks[i]
+        progress(f"  seed {s}: {label} ({name}), {dur:g} s" if kind == "seed" else f"  {label} ({name}), {dur:g} s")
+        figure = s == seed if kind == "seed" else label.startswith("LQ-ARC A.2")
+        log, r = one(name, s, params, plant, ns, th1, figure)
+        if figure:
             logs[label] = log
+        if kind == "seed":
+            seeds_res[label][s] = r
+        else:
+            runs[label] = r
 
     def stats(label, key):
         v = [seeds_res[label][s][key] for s in seeds]
