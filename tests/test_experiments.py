@@ -146,3 +146,13 @@ def test_rig_run_in_chunks_keeps_the_asked_columns_with_the_whole_runs_values(cf
     assert not np.array_equal(whole["theta_hat"][:100], whole["theta_hat"][-100:])  # it moved
     with pytest.raises(ValueError, match="xr_dot"):
         r.run("lq_marc", exo | {"xr_dot": exo["xr_dot"][:-1]}, n, columns=cols)
+
+
+def test_sweep_phasor_is_the_sine_fits_phasor_bit_for_bit():
+    """The sweep fits with signals._phasor (no residual); it must be sine_fit's phasor exactly."""
+    rng = np.random.default_rng(3)
+    T, f = 2e-4, 2.3
+    t = np.arange(4000) * T
+    y = 0.7 * np.sin(2 * np.pi * f * t + 0.4) - 0.1 + 0.05 * rng.standard_normal(t.size)
+    M = signals._design(t, f)
+    assert signals._phasor(M, y) == signals.sine_fit(t, y, f).complex

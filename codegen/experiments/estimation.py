@@ -139,13 +139,18 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
             drawn[key] = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale)
         return drawn[key]
 
-    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1, figure=False):
+    step = max(1, int(round(0.01 / T)))     # the figures' samples: every 10 ms
+
+    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1, figure=False, x_sp=False):
         nz, used = noise_for(name, s, noise_scale)
         pp = base_plant | (plant or {})
         log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True,
                       columns=FIGURE_COLUMNS + SUMMARY_COLUMNS)
-        # the figures' columns copied out (figure runs only): the log's buffer is the next run's
-        kept = {k: log[k].copy() for k in FIGURE_COLUMNS if k in log} if figure else None
+        # the figures' samples copied out (figure runs only; x_sp: all of it, for C9 before
+        # the onset): the log's buffer is the next run's
+        kept = {k: log[k][::step].copy() for k in FIGURE_COLUMNS if k in log} if figure else None
+        if x_sp:
+            kept["x_sp_all"] = log["x_sp"].copy()
         return kept, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
                               {k: (v * noise_scale if v else v) for k, v in used.items()})
 
@@ -195,7 +200,8 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
         (kind, label), name, s, params, plant, ns, th1 = tasks[i]
         progress(f"  seed {s}: {label} ({name}), {dur:g} s" if kind == "seed" else f"  {label} ({name}), {dur:g} s")
         figure = s == seed if kind == "seed" else label.startswith("LQ-ARC A.2")
-        log, r = one(name, s, params, plant, ns, th1, figure)
+        log, r = one(name, s, params, plant, ns, th1, figure,
+                     x_sp=figure and label in ("LQ-MARC", "LQ-ARC printed law (cap off)"))
         if figure:
             logs[label] = log
         if kind == "seed":
@@ -221,20 +227,19 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
           for lab in ("LQ-ARC printed law (cap off)", "LQ-ARC same, cap on", "LQ-MARC") if lab in seeds_res}
 
     # figures
-    step = max(1, int(round(0.01 / T)))
     ts = t[::step]
     m = cfg["marc"]
     bounds = {"truth": 1.0, "theta_1m": m["theta_1m"] / theta_1, "theta_1M": m["theta_1M"] / theta_1}
     c = logs["LQ-MARC"]
-    th_curves = {"LQ-MARC": c["theta_hat"][::step] / theta_1}
-    kf_curves = {"LQ-MARC": c["k_f_hat"][::step]}
+    th_curves = {"LQ-MARC": c["theta_hat"] / theta_1}
+    kf_curves = {"LQ-MARC": c["k_f_hat"]}
     if "LQ-MARC two sensors" in logs:
-        th_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["theta_hat"][::step] / theta_1
-        kf_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["k_f_hat"][::step]
+        th_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["theta_hat"] / theta_1
+        kf_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["k_f_hat"]
     x_lim = 1e3 * cfg["actuator"]["x_sp_max"]
     figs = [plots.histories(out / "fig11_marc_estimates.png", ts, {
         "theta_hat / theta_1": th_curves, "k_f_hat (N s/m)": kf_curves,
-        "x_sp (mm)": {"LQ-MARC": 1e3 * c["x_sp"][::step]}},
+        "x_sp (mm)": {"LQ-MARC": 1e3 * c["x_sp"]}},
         f"MARC from theta_hat(t0) = 0.5 theta_1, default rig, seed {seed} (Figure 11)",
         lines={"theta_hat / theta_1": bounds,
                "k_f_hat (N s/m)": {"true k_f": k_f, "k_f_M": m["k_f_M"]},
@@ -243,9 +248,9 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     a_lab = [k for k in ("LQ-ARC same, cap on", "LQ-ARC printed law (cap off)") if k in logs]
     onset = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
     figs.append(plots.histories(out / "fig12_arc_estimates.png", ts, {
-        "theta_hat / theta_1": {k: logs[k]["theta_hat"][::step] / theta_1 for k in a_lab},
-        "x_sp (mm), cap off": {"LQ-ARC printed law": 1e3 * a_off["x_sp"][::step]},
-        "z1 (N)": {k: logs[k]["z1"][::step] for k in a_lab}},
+        "theta_hat / theta_1": {k: logs[k]["theta_hat"] / theta_1 for k in a_lab},
+        "x_sp (mm), cap off": {"LQ-ARC printed law": 1e3 * a_off["x_sp"]},
+        "z1 (N)": {k: logs[k]["z1"] for k in a_lab}},
         f"LQ-ARC from 2 theta_1, Eq. (9) with gamma_1 = {C8_GAMMA_1:g}, seed {seed} (Figure 12)",
         lines={"theta_hat / theta_1": bounds, "x_sp (mm), cap off": {"+limit": x_lim, "-limit": -x_lim}},
         marks={"instability onset (cap off)": onset}))
@@ -253,7 +258,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     # C9 for the printed law: its spool effort over MARC's before it loses stability
     on_s = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
     k_on = n if on_s is None else max(1, int(round(on_s / T)))
-    pre = metrics.rms(a_off["x_sp"][:k_on]) / metrics.rms(c["x_sp"][:k_on])
+    pre = metrics.rms(a_off["x_sp_all"][:k_on]) / metrics.rms(c["x_sp_all"][:k_on])
     return {"mode": "main loop + force loop on the rig (lq_marc, lqg_marc, lq_marc_pf, lqg_marc_pf, lq_arc); "
                     "marc_pf alone with F_d the LQ-ideal force on the same road",
             "duration_s": dur, "theta_1": theta_1, "k_f": k_f, "seed": seed, "seeds": seeds,

@@ -45,9 +45,20 @@ def sine_fit(t: np.ndarray, y: np.ndarray, f: float, M: np.ndarray | None = None
                    float(np.sqrt(np.mean(res ** 2))))
 
 
-def _gain_phase(fu: SineFit, fy: SineFit) -> tuple[float, float]:
-    ratio = fy.complex / fu.complex
+def _phasor(M: np.ndarray, y: np.ndarray) -> complex:
+    """sine_fit(t, y, f, M).complex, without the residual (what a sweep needs).  One
+    lstsq per signal: a batch of right-hand sides differs in the last bits."""
+    (a, b, _c), *_ = np.linalg.lstsq(M, y, rcond=None)
+    return SineFit(float(math.hypot(a, b)), float(math.atan2(b, a)), 0.0, 0.0).complex
+
+
+def _ratio_gain_phase(pu: complex, py: complex) -> tuple[float, float]:
+    ratio = py / pu
     return abs(ratio), math.degrees(math.atan2(ratio.imag, ratio.real))
+
+
+def _gain_phase(fu: SineFit, fy: SineFit) -> tuple[float, float]:
+    return _ratio_gain_phase(fu.complex, fy.complex)
 
 
 def gain_phase(t, u, y, f: float) -> tuple[float, float]:
@@ -94,13 +105,13 @@ def frequency_sweep(simulate: Callable[[np.ndarray, np.ndarray], Mapping[str, np
         u = amplitude * np.sin(2 * np.pi * f * t)
         ys = simulate(t, u)
         M = _design(t[ns:], f)          # built and u fitted once for all outputs
-        fu = sine_fit(t[ns:], u[ns:], f, M)
+        pu = _phasor(M, u[ns:])
         for name, y in ys.items():
             y = np.asarray(y, float)
             if not np.all(np.isfinite(y[ns:])):
                 g, p = float("nan"), float("nan")
             else:
-                g, p = _gain_phase(fu, sine_fit(t[ns:], y[ns:], f, M))
+                g, p = _ratio_gain_phase(pu, _phasor(M, y[ns:]))
             gains.setdefault(name, []).append(g)
             phases.setdefault(name, []).append(p)
         if any(abs(f - k) < 1e-9 for k in keep):
