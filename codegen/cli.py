@@ -169,13 +169,15 @@ def cmd_experiments(args) -> int:
     seed = args.seed.strip()
     if not seed.isdigit() or int(seed) > 2 ** 32 - 6:
         raise config.ConfigError(f"seed: must be an integer 0..{2 ** 32 - 6}, got {args.seed!r}")
+    if args.jobs.strip() not in ("1", "2"):
+        raise config.ConfigError(f"jobs: must be 1 or 2, got {args.jobs!r}")
     if args.readme:
         readme.check(Path(args.readme), "experiments")
     cfg = _load_config(args)
     from .study.engine import executor_for
     with executor_for(args.scheduler, say=progress.note) as ex:
         res = run_all(Path(args.out), quick=args.quick, cfg=cfg, seed=int(seed),
-                      progress=progress.note, executor=ex)
+                      progress=progress.note, executor=ex, jobs=int(args.jobs))
     if args.readme:
         from .experiments import report
         readme.replace_section(Path(args.readme), "experiments", report.summary(res))
@@ -280,6 +282,10 @@ def parser() -> argparse.ArgumentParser:
     x.add_argument("--scheduler", default="serial", metavar="S",
                    help="where the PD gain searches run: serial, processes:K, local:K or tcp://HOST:PORT "
                         "(the results do not depend on it)")
+    x.add_argument("--jobs", default="2" if (os.cpu_count() or 1) > 1 else "1", metavar="N",
+                   help="2: the estimation experiment in a second process beside the other two; 1: one "
+                        "after the other (default: 2 on a machine with 2 or more CPUs; the results do "
+                        "not depend on it)")
     x.set_defaults(func=cmd_experiments)
     st = sub.add_parser("study", help="many closed-loop cases (Monte Carlo, grids) on Dask; "
                                       "`study replay --case I` reruns one")

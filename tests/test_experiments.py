@@ -156,3 +156,44 @@ def test_sweep_phasor_is_the_sine_fits_phasor_bit_for_bit():
     y = 0.7 * np.sin(2 * np.pi * f * t + 0.4) - 0.1 + 0.05 * rng.standard_normal(t.size)
     M = signals._design(t, f)
     assert signals._phasor(M, y) == signals.sine_fit(t, y, f).complex
+
+
+def test_quick_run_is_the_same_with_the_estimation_in_a_second_process(tmp_path, cfg):
+    """jobs=2 forks the estimation beside the other two experiments: the JSON, claims and
+    report (but the run times) must be those of jobs=1."""
+    import multiprocessing
+    from codegen.experiments.runner import run_all
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform: jobs=2 runs serially")
+    res = {}
+    for jobs in (1, 2):
+        r = run_all(tmp_path / str(jobs), quick=True, cfg=cfg, progress=lambda m: None, jobs=jobs)
+        r.pop("timing")
+        res[jobs] = r
+    assert json.dumps(res[1], sort_keys=True) == json.dumps(res[2], sort_keys=True)
+    assert (tmp_path / "1" / "claims.json").read_bytes() == (tmp_path / "2" / "claims.json").read_bytes()
+    for fig in res[2]["estimation"]["figures"]:      # written by the second process
+        assert (tmp_path / "2" / fig).stat().st_size > 1000
+
+
+def test_a_failure_in_the_second_process_is_raised_with_its_traceback(tmp_path, cfg, monkeypatch):
+    import multiprocessing
+    from codegen.experiments import estimation, runner
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+
+    def broken(*a, **k):
+        raise ValueError("estimation broke on purpose")
+
+    monkeypatch.setattr(estimation, "run", broken)
+    with pytest.raises(RuntimeError, match="estimation broke on purpose"):
+        runner.run_all(tmp_path, quick=True, cfg=cfg, progress=lambda m: None, jobs=2)
+
+
+def test_experiments_bad_jobs_is_one_line_and_writes_nothing(tmp_path, capsys):
+    from codegen.cli import main
+    out = tmp_path / "x"
+    assert main(["experiments", "--quick", "--jobs", "3", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("marc-codegen: error: jobs:") and "\n" not in err and len(err) <= 300
+    assert not out.exists()

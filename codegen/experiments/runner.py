@@ -2,8 +2,10 @@
 from __future__ import annotations
 
 import json
+import multiprocessing
 import platform
 import time
+import traceback
 from pathlib import Path
 
 import numpy as np
@@ -28,9 +30,12 @@ def _clean(x):
 
 
 def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int = 9,
-            executor=None) -> dict:
+            executor=None, jobs: int = 1) -> dict:
     """seed: the road and noise seed of the estimation runs (C7, C8 use seed .. seed + 4).
-    executor: runs the PD gain searches' cells (None: serial; results do not depend on it)."""
+    executor: runs the PD gain searches' cells (None: serial; results do not depend on it).
+    jobs: 2 runs the estimation experiment (it uses nothing of the other two) in a
+    forked process beside them, where fork exists; 1 runs the three one after the
+    other.  The results do not depend on it (the same code on the same inputs)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cfg = cfg or config_mod.load()
@@ -41,16 +46,31 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int 
     progress(f"  loops: {', '.join(rig.names())} ({t_load:.1f} s)")
     res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T, "seed": seed}
     timing = {"compile_s": t_load}
-    for key, title, fn in (
-            ("force_loop", "1/3 force loop (Section 4.1)", lambda: force_loop.run(rig, out, quick, progress, executor)),
-            ("complete_system", "2/3 complete system (Section 4.2)",
-             lambda: complete_system.run(rig, out, quick, {k: res["force_loop"]["pd_search"][k]
-                                                           for k in ("kp", "kd")}, progress)),
-            ("estimation", "3/3 parameter estimation (Section 4.3)", lambda: estimation.run(rig, out, quick, progress, seed))):
-        progress(title)
+
+    def estimation_part():
         t1 = time.perf_counter()
-        res[key] = fn()
-        timing[key + "_s"] = time.perf_counter() - t1
+        return estimation.run(rig, out, quick, progress, seed), time.perf_counter() - t1
+
+    beside = None
+    if jobs > 1 and "fork" in multiprocessing.get_all_start_methods():
+        progress("3/3 parameter estimation (Section 4.3), in a second process")
+        beside = _Forked(estimation_part)
+    try:
+        progress("1/3 force loop (Section 4.1)")
+        t1 = time.perf_counter()
+        res["force_loop"] = force_loop.run(rig, out, quick, progress, executor)
+        timing["force_loop_s"] = time.perf_counter() - t1
+        progress("2/3 complete system (Section 4.2)")
+        t1 = time.perf_counter()
+        res["complete_system"] = complete_system.run(
+            rig, out, quick, {k: res["force_loop"]["pd_search"][k] for k in ("kp", "kd")}, progress)
+        timing["complete_system_s"] = time.perf_counter() - t1
+        if beside is None:
+            progress("3/3 parameter estimation (Section 4.3)")
+        res["estimation"], timing["estimation_s"] = beside.result() if beside else estimation_part()
+    finally:
+        if beside is not None:
+            beside.stop()
     timing["total_s"] = time.perf_counter() - t0
     res["timing"] = timing
     res["machine"] = {"python": platform.python_version(), "machine": platform.machine(),
@@ -65,6 +85,43 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int 
     progress(f"wrote {out}/experiments.json, {out}/claims.json, {out}/REPORT.md and {len(list(out.glob('*.png')))} figures "
              f"in {timing['total_s']:.1f} s")
     return res
+
+
+class _Forked:
+    """fn() in a forked child (it inherits the compiled loops: nothing to rebuild);
+    result() is its value, or a RuntimeError with the child's traceback."""
+
+    def __init__(self, fn):
+        ctx = multiprocessing.get_context("fork")
+        self._recv, send = ctx.Pipe(duplex=False)
+
+        def child():
+            try:
+                value = ("ok", fn())
+            except BaseException:                  # noqa: BLE001 (reported in the parent)
+                value = ("error", traceback.format_exc())
+            send.send(value)
+            send.close()
+
+        self._proc = ctx.Process(target=child, daemon=True)
+        self._proc.start()
+        send.close()
+
+    def result(self):
+        try:
+            kind, value = self._recv.recv()
+        except EOFError:
+            raise RuntimeError(f"the estimation process ended with exit code {self._proc.exitcode}") from None
+        self._proc.join()
+        if kind != "ok":
+            raise RuntimeError(f"the estimation process failed:\n{value}")
+        return value
+
+    def stop(self) -> None:
+        if self._proc.is_alive():
+            self._proc.terminate()
+        self._proc.join()
+        self._recv.close()
 
 
 def c7_table(e: dict) -> list[str]:
