@@ -28,6 +28,7 @@ class Timing:
     force_loop_s: float
     complete_system_s: float
     estimation_s: float
+    jobs: int = 1     # 2: the estimation ran in a second process beside the other two
 
 
 @dataclass(frozen=True)

@@ -71,6 +71,7 @@ def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int 
     finally:
         if beside is not None:
             beside.stop()
+    timing["jobs"] = 1 if beside is None else 2
     timing["total_s"] = time.perf_counter() - t0
     res["timing"] = timing
     res["machine"] = {"python": platform.python_version(), "machine": platform.machine(),
