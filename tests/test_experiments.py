@@ -197,3 +197,16 @@ def test_experiments_bad_jobs_is_one_line_and_writes_nothing(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert err.startswith("marc-codegen: error: jobs:") and "\n" not in err and len(err) <= 300
     assert not out.exists()
+
+
+def test_a_second_process_that_dies_without_a_result_is_an_error(tmp_path):
+    import multiprocessing
+    import os
+    from codegen.experiments.runner import _Forked
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+    f = _Forked(lambda: os._exit(3))
+    with pytest.raises(RuntimeError, match="exit code 3"):
+        f.result()
+    f.stop()
+    assert _Forked(lambda: {"a": [1.5, None]}).result() == {"a": [1.5, None]}

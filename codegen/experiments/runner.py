@@ -111,7 +111,8 @@ class _Forked:
     def result(self):
         try:
             kind, value = self._recv.recv()
-        except EOFError:
+        except EOFError:             # it died without a word (killed, out of memory)
+            self._proc.join()
             raise RuntimeError(f"the estimation process ended with exit code {self._proc.exitcode}") from None
         self._proc.join()
         if kind != "ok":
