@@ -123,3 +123,90 @@ def test_claim_coverage_rule():
     assert _coverage([[0.1, 1.0]], 0.1, 10.0) == pytest.approx(0.5)
     assert _coverage([[0.1, 1.0], [3.0, 20.0]], 1.0, 10.0) == pytest.approx(1 - math.log10(3))
     assert _coverage([], 0.1, 10.0) == 0.0
+
+
+def test_rig_run_in_chunks_keeps_the_asked_columns_with_the_whole_runs_values(cfg):
+    """Rig.run(columns=...) runs the loop chunk by chunk through a chunk-sized record and
+    log; its columns must equal those of one call over the whole record, bit for bit
+    (also across the partial last chunk and when the buffers are reused)."""
+    from codegen.experiments import rig as rig_mod
+    r = rig_mod.Rig.load(cfg)
+    n = 2 * rig_mod.CHUNK + 123
+    t = np.arange(n) * r.T
+    nz, _ = rig_mod.noise(r.sim("lq_marc").exo_names, n, 5)
+    exo = {"xr_dot": signals.paper_road_velocity(n * r.T, r.T, seed=1), "d": rig_mod.disturbance(t), **nz}
+    params = {"theta_hat0": 0.6}
+    whole = r.run("lq_marc", exo, n, ctrl_params=params)
+    cols = ("theta_hat", "ctrl.x_sp", "stroke", "x.F_a", "fault", "no_such_column")
+    for reuse in (False, True, True):
+        part = r.run("lq_marc", exo, n, ctrl_params=params, columns=cols, reuse=reuse)
+        assert list(part) == list(cols[:-1])
+        for k in part:
+            np.testing.assert_array_equal(part[k], whole[k])
+    assert not np.array_equal(whole["theta_hat"][:100], whole["theta_hat"][-100:])  # it moved
+    with pytest.raises(ValueError, match="xr_dot"):
+        r.run("lq_marc", exo | {"xr_dot": exo["xr_dot"][:-1]}, n, columns=cols)
+
+
+def test_sweep_phasor_is_the_sine_fits_phasor_bit_for_bit():
+    """The sweep fits with signals._phasor (no residual); it must be sine_fit's phasor exactly."""
+    rng = np.random.default_rng(3)
+    T, f = 2e-4, 2.3
+    t = np.arange(4000) * T
+    y = 0.7 * np.sin(2 * np.pi * f * t + 0.4) - 0.1 + 0.05 * rng.standard_normal(t.size)
+    M = signals._design(t, f)
+    assert signals._phasor(M, y) == signals.sine_fit(t, y, f).complex
+
+
+def test_quick_run_is_the_same_with_the_estimation_in_a_second_process(tmp_path, cfg):
+    """jobs=2 forks the estimation beside the other two experiments: the JSON, claims and
+    report (but the run times) must be those of jobs=1."""
+    import multiprocessing
+    from codegen.experiments.runner import run_all
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform: jobs=2 runs serially")
+    res = {}
+    for jobs in (1, 2):
+        r = run_all(tmp_path / str(jobs), quick=True, cfg=cfg, progress=lambda m: None, jobs=jobs)
+        r.pop("timing")
+        res[jobs] = r
+    assert json.dumps(res[1], sort_keys=True) == json.dumps(res[2], sort_keys=True)
+    assert (tmp_path / "1" / "claims.json").read_bytes() == (tmp_path / "2" / "claims.json").read_bytes()
+    for fig in res[2]["estimation"]["figures"]:      # written by the second process
+        assert (tmp_path / "2" / fig).stat().st_size > 1000
+
+
+def test_a_failure_in_the_second_process_is_raised_with_its_traceback(tmp_path, cfg, monkeypatch):
+    import multiprocessing
+    from codegen.experiments import estimation, runner
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+
+    def broken(*a, **k):
+        raise ValueError("estimation broke on purpose")
+
+    monkeypatch.setattr(estimation, "run", broken)
+    with pytest.raises(RuntimeError, match="estimation broke on purpose"):
+        runner.run_all(tmp_path, quick=True, cfg=cfg, progress=lambda m: None, jobs=2)
+
+
+def test_experiments_bad_jobs_is_one_line_and_writes_nothing(tmp_path, capsys):
+    from codegen.cli import main
+    out = tmp_path / "x"
+    assert main(["experiments", "--quick", "--jobs", "3", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("marc-codegen: error: jobs:") and "\n" not in err and len(err) <= 300
+    assert not out.exists()
+
+
+def test_a_second_process_that_dies_without_a_result_is_an_error(tmp_path):
+    import multiprocessing
+    import os
+    from codegen.experiments.runner import _Forked
+    if "fork" not in multiprocessing.get_all_start_methods():
+        pytest.skip("no fork on this platform")
+    f = _Forked(lambda: os._exit(3))
+    with pytest.raises(RuntimeError, match="exit code 3"):
+        f.result()
+    f.stop()
+    assert _Forked(lambda: {"a": [1.5, None]}).result() == {"a": [1.5, None]}

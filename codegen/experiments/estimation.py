@@ -105,6 +105,7 @@ def _summary(log, params, pp, theta_1, k_f, cfg, T, used) -> dict:
 
 
 FIGURE_COLUMNS = ("theta_hat", "k_f_hat", "x_sp", "z1")
+SUMMARY_COLUMNS = ("F_m", "fault", "fault_id")     # with the figures' ones, what _summary reads
 
 
 def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict:
@@ -119,22 +120,39 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     base_plant = {"valve_lag": 1.0 if cfg["rig"]["valve_lag"] else 0.0, "k_f": k_f,
                   "beta": float(cfg["rig"]["beta"])}
     roads = {}
+    d = disturbance(t)      # the same on every road
 
     def exo_for(s):
         if s not in roads:
             for k in [k for k in roads if k != seed]:     # the first seed's is used again
                 del roads[k]
             road = signals.paper_road_velocity(dur, T, seed=s)
-            roads[s] = {"xr_dot": road, "d": disturbance(t), "F_d": lq_ideal.simulate(road, T)["F"]}
+            roads[s] = {"xr_dot": road, "d": d, "F_d": lq_ideal.simulate(road, T)["F"]}
         return roads[s]
 
-    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1):
-        nz, used = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale, cfg=rig.cfg)
+    drawn = {}      # the last noise drawn: runs of the same draw are run one after the other
+
+    def noise_for(name, s, noise_scale):
+        key = (tuple(rig.sim(name).exo_names), s, noise_scale)
+        if key not in drawn:
+            drawn.clear()
+            drawn[key] = noise(rig.sim(name).exo_names, n, s + NOISE_SEED_OFFSET, noise_scale, cfg=rig.cfg)
+        return drawn[key]
+
+    step = max(1, int(round(0.01 / T)))     # the figures' samples: every 10 ms
+
+    def one(name, s, params, plant=None, noise_scale=1.0, th1=theta_1, figure=False, x_sp=False):
+        nz, used = noise_for(name, s, noise_scale)
         pp = base_plant | (plant or {})
-        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True)
-        # the figures' columns copied out: the log's buffer is the next run's
-        return {k: log[k].copy() for k in FIGURE_COLUMNS if k in log}, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
-                             {k: (v * noise_scale if v else v) for k, v in used.items()})
+        log = rig.run(name, exo_for(s) | nz, n, ctrl_params=params, plant_params=pp, reuse=True,
+                      columns=FIGURE_COLUMNS + SUMMARY_COLUMNS)
+        # the figures' samples copied out (figure runs only; x_sp: all of it, for C9 before
+        # the onset): the log's buffer is the next run's
+        kept = {k: log[k][::step].copy() for k in FIGURE_COLUMNS if k in log} if figure else None
+        if x_sp:
+            kept["x_sp_all"] = log["x_sp"].copy()
+        return kept, _summary(log, params, pp, th1, pp["k_f"], cfg, T,
+                              {k: (v * noise_scale if v else v) for k, v in used.items()})
 
     marc_p = {"theta_hat0": 0.5 * theta_1}
     pf_p = marc_p | PF_COVARIANCE
@@ -145,17 +163,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
                 "LQ-ARC same, cap on": ("lq_arc", c8_p | {"kappa": float(cfg["marc"]["kappa"])})}
     if quick:
         per_seed = {k: v for k, v in per_seed.items() if k in ("LQ-MARC", "LQ-ARC printed law (cap off)")}
-    logs, seeds_res = {}, {k: {} for k in per_seed}
-    for s in seeds:
-        for label, (name, params) in per_seed.items():
-            progress(f"  seed {s}: {label} ({name}), {dur:g} s")
-            log, r = one(name, s, params)
-            seeds_res[label][s] = r
-            if s == seed:
-                logs[label] = log
-
     # sensitivity and the paper's A.2 ARC, on the first seed
-    runs = {}
     extra = {"LQ-ARC A.2 (gamma_1 = 0.05, cap on)": ("lq_arc", arc_a2_params(cfg, 2.0 * theta_1), {}, 1.0, theta_1)}
     if not quick:
         for ms in TAU_ID_MS:
@@ -174,12 +182,32 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
         extra["LQ-MARC from 1.8 theta_1"] = ("lq_marc", {"theta_hat0": 1.8 * theta_1}, {}, 1.0, theta_1)
         extra["MARC two sensors, force loop alone"] = ("marc_pf", pf_p, {}, 1.0, theta_1)
         extra["MARC two sensors, force loop alone, one-sensor covariances"] = ("marc_pf", marc_p, {}, 1.0, theta_1)
-    for label, (name, params, plant, ns, th1) in extra.items():
-        progress(f"  {label} ({name}), {dur:g} s")
-        log, r = one(name, seed, params, plant, ns, th1)
-        runs[label] = r
-        if label.startswith("LQ-ARC A.2"):
+    # Every run starts from the configured defaults and depends only on its own road,
+    # noise and parameters, so the order of the runs changes nothing: they are run
+    # seed by seed and, within a seed, grouped by noise draw (each road and noise
+    # drawn once); the results are stored in the order of the lists above.
+    tasks = [(("seed", label), name, s, params, None, 1.0, theta_1)
+             for s in seeds for label, (name, params) in per_seed.items()]
+    tasks += [(("extra", label), name, seed, params, plant, ns, th1)
+              for label, (name, params, plant, ns, th1) in extra.items()]
+    draws, keys = {}, []
+    for _, name, s, _, _, ns, _ in tasks:     # (seed, first appearance of the draw)
+        keys.append((seeds.index(s), draws.setdefault((tuple(rig.sim(name).exo_names), s, ns), len(draws))))
+    order = sorted(range(len(tasks)), key=keys.__getitem__)
+    logs, seeds_res = {}, {k: dict.fromkeys(seeds) for k in per_seed}
+    runs = dict.fromkeys(extra)
+    for i in order:
+        (kind, label), name, s, params, plant, ns, th1 = tasks[i]
+        progress(f"  seed {s}: {label} ({name}), {dur:g} s" if kind == "seed" else f"  {label} ({name}), {dur:g} s")
+        figure = s == seed if kind == "seed" else label.startswith("LQ-ARC A.2")
+        log, r = one(name, s, params, plant, ns, th1, figure,
+                     x_sp=figure and label in ("LQ-MARC", "LQ-ARC printed law (cap off)"))
+        if figure:
             logs[label] = log
+        if kind == "seed":
+            seeds_res[label][s] = r
+        else:
+            runs[label] = r
 
     def stats(label, key):
         v = [seeds_res[label][s][key] for s in seeds]
@@ -199,20 +227,19 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
           for lab in ("LQ-ARC printed law (cap off)", "LQ-ARC same, cap on", "LQ-MARC") if lab in seeds_res}
 
     # figures
-    step = max(1, int(round(0.01 / T)))
     ts = t[::step]
     m = cfg["marc"]
     bounds = {"truth": 1.0, "theta_1m": m["theta_1m"] / theta_1, "theta_1M": m["theta_1M"] / theta_1}
     c = logs["LQ-MARC"]
-    th_curves = {"LQ-MARC": c["theta_hat"][::step] / theta_1}
-    kf_curves = {"LQ-MARC": c["k_f_hat"][::step]}
+    th_curves = {"LQ-MARC": c["theta_hat"] / theta_1}
+    kf_curves = {"LQ-MARC": c["k_f_hat"]}
     if "LQ-MARC two sensors" in logs:
-        th_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["theta_hat"][::step] / theta_1
-        kf_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["k_f_hat"][::step]
+        th_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["theta_hat"] / theta_1
+        kf_curves["LQ-MARC two sensors"] = logs["LQ-MARC two sensors"]["k_f_hat"]
     x_lim = 1e3 * cfg["actuator"]["x_sp_max"]
     figs = [plots.histories(out / "fig11_marc_estimates.png", ts, {
         "theta_hat / theta_1": th_curves, "k_f_hat (N s/m)": kf_curves,
-        "x_sp (mm)": {"LQ-MARC": 1e3 * c["x_sp"][::step]}},
+        "x_sp (mm)": {"LQ-MARC": 1e3 * c["x_sp"]}},
         f"MARC from theta_hat(t0) = 0.5 theta_1, default rig, seed {seed} (Figure 11)",
         lines={"theta_hat / theta_1": bounds,
                "k_f_hat (N s/m)": {"true k_f": k_f, "k_f_M": m["k_f_M"]},
@@ -221,9 +248,9 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     a_lab = [k for k in ("LQ-ARC same, cap on", "LQ-ARC printed law (cap off)") if k in logs]
     onset = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
     figs.append(plots.histories(out / "fig12_arc_estimates.png", ts, {
-        "theta_hat / theta_1": {k: logs[k]["theta_hat"][::step] / theta_1 for k in a_lab},
-        "x_sp (mm), cap off": {"LQ-ARC printed law": 1e3 * a_off["x_sp"][::step]},
-        "z1 (N)": {k: logs[k]["z1"][::step] for k in a_lab}},
+        "theta_hat / theta_1": {k: logs[k]["theta_hat"] / theta_1 for k in a_lab},
+        "x_sp (mm), cap off": {"LQ-ARC printed law": 1e3 * a_off["x_sp"]},
+        "z1 (N)": {k: logs[k]["z1"] for k in a_lab}},
         f"LQ-ARC from 2 theta_1, Eq. (9) with gamma_1 = {C8_GAMMA_1:g}, seed {seed} (Figure 12)",
         lines={"theta_hat / theta_1": bounds, "x_sp (mm), cap off": {"+limit": x_lim, "-limit": -x_lim}},
         marks={"instability onset (cap off)": onset}))
@@ -231,7 +258,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
     # C9 for the printed law: its spool effort over MARC's before it loses stability
     on_s = seeds_res["LQ-ARC printed law (cap off)"][seed]["lost_stability_at_s"]
     k_on = n if on_s is None else max(1, int(round(on_s / T)))
-    pre = metrics.rms(a_off["x_sp"][:k_on]) / metrics.rms(c["x_sp"][:k_on])
+    pre = metrics.rms(a_off["x_sp_all"][:k_on]) / metrics.rms(c["x_sp_all"][:k_on])
     return {"mode": "main loop + force loop on the rig (lq_marc, lqg_marc, lq_marc_pf, lqg_marc_pf, lq_arc); "
                     "marc_pf alone with F_d the LQ-ideal force on the same road",
             "duration_s": dur, "theta_1": theta_1, "k_f": k_f, "seed": seed, "seeds": seeds,
