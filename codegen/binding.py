@@ -310,11 +310,8 @@ class Controller:
         # stale p->d cannot be reached through this API.
         self.params = _FieldView(self._p, self.block.names("params"), self._prepare)
         # step(): preallocated C structs and numpy views of them (no per-call allocation)
-        nu = len(self.block.inputs)
         self._u1 = ffi.new(f"{name}_inputs_t *")
-        self._u1v = self._s.array(self._u1, nu)[0]
-        self._nu = nu
-        self._k = self._BLOCK          # no block of output rows yet
+        self.step = self._stepper()
         if params:
             for k, v in params.items():
                 self.params[k] = v
@@ -343,20 +340,34 @@ class Controller:
 
     _BLOCK = 1024     # step(): output rows allocated together
 
-    def step(self, u) -> np.ndarray:
-        """One step; u has len(input_names) values.  Returns the outputs, an array of
-        its own (a row of a block of rows allocated together: one allocation per
-        _BLOCK steps instead of one per step)."""
-        k = self._k
-        if k == self._BLOCK:
-            self._rows = np.empty((self._BLOCK, len(self.block.outputs)), dtype=self.ext.dtype)
-            self._rows_c = self.ext.ffi.cast(f"{self.block.name}_outputs_t *",
-                                             self.ext.ffi.from_buffer(self._rows, require_writable=True))
-            k = 0
-        self._u1v[...] = u if len(u) == self._nu else np.reshape(u, self._nu)
-        self._step(self._p, self._x, self._u1, self._rows_c + k)
-        self._k = k + 1
-        return self._rows[k]
+    def _stepper(self):
+        """Controller.step(u): one step; u has len(input_names) values.  Returns the
+        outputs, an array of its own (a row of a block of rows allocated together:
+        one allocation per _BLOCK steps instead of one per step).  A closure over
+        its buffers: no attribute lookups per call (the bench's wrapper overhead)."""
+        ffi, dtype, B = self.ext.ffi, self.ext.dtype, self._BLOCK
+        cstep, p, x, u1 = self._step, self._p, self._x, self._u1
+        nu = len(self.block.inputs)
+        u1v = self._s.array(u1, nu)[0]
+        n_out, out_t = len(self.block.outputs), f"{self.block.name}_outputs_t *"
+        rows = rows_c = None
+        k = B                          # no block of output rows yet
+
+        def step(u) -> np.ndarray:
+            nonlocal rows, rows_c, k
+            if k == B:
+                rows = np.empty((B, n_out), dtype=dtype)
+                rows_c = ffi.cast(out_t, ffi.from_buffer(rows, require_writable=True))
+                k = 0
+            try:
+                u1v[...] = u
+            except ValueError:         # (nu, 1) and the like; a wrong count raises here
+                u1v[...] = np.reshape(u, nu)
+            cstep(p, x, u1, rows_c + k)
+            k += 1
+            return rows[k - 1]
+        step.__doc__ = Controller._stepper.__doc__
+        return step
 
     def run(self, U) -> np.ndarray:
         """Run len(U) steps inside C; U has one row per step, columns input_names."""

@@ -35,6 +35,23 @@ def test_step_and_batch_agree_with_casadi_step(model, ext, law):
         x = res[ny:]
 
 
+def test_step_rows_are_their_own_across_blocks(ext):
+    """step()'s rows come from blocks of _BLOCK rows: every returned row must keep its
+    value after later steps and across the block boundary, and equal run()'s."""
+    c = binding.Controller(ext, "marc")
+    n = binding.Controller._BLOCK + 37
+    t = np.arange(n) * 0.05
+    U = np.column_stack([1000 * np.sin(t), 900 * np.sin(t - 0.2), 0.1 * np.cos(t)])
+    Y_batch = c.run(U)
+    c.reset()
+    kept = [c.step(u) for u in U]
+    np.testing.assert_array_equal(np.array(kept), Y_batch)
+    c.reset()
+    np.testing.assert_array_equal(c.step(U[0].reshape(3, 1)), Y_batch[0])    # any shape of 3 values
+    with pytest.raises(ValueError):
+        c.step(U[0, :2])
+
+
 def test_parameters_are_runtime_values(ext):
     a, b = binding.Controller(ext, "arc"), binding.Controller(ext, "arc", params={"c1": 400.0})
     u = [50.0, 0.0, 0.0]
