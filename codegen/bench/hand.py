@@ -1,0 +1,69 @@
+"""The hand-written floor: bench/hand/<ctrl>_hand.c, a step written by hand with the
+generated step's API and semantics bit for bit (tests/test_hand_step.py).
+
+It reads the derived parameters of the generated <ctrl>_prepare and is linked next
+to the generated <ctrl>.c (init, reset, prepare); its step is <ctrl>_hand_step.
+The bench measures it as it measures the generated step and reports the ratios.
+"""
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+
+import numpy as np
+
+from .. import toolchain
+from .common import BENCH_DIR, run_cmd
+
+HAND_DIR = BENCH_DIR / "hand"
+
+
+def source(name: str) -> Path | None:
+    """bench/hand/<name>_hand.c, or None for a controller without a hand-written step."""
+    f = HAND_DIR / f"{name}_hand.c"
+    return f if f.is_file() else None
+
+
+def step_symbol(name: str) -> str:
+    return f"{name}_hand_step"
+
+
+def defines(precision: str) -> list[str]:
+    return ["-DMARC_HAND_FLOAT"] if precision == "float" else []
+
+
+def write_files(files: dict[str, str], gen: Path) -> Path:
+    gen.mkdir(parents=True, exist_ok=True)
+    for f, text in files.items():
+        if f.endswith((".c", ".h")):
+            (gen / f).write_text(text, encoding="utf-8")
+    return gen
+
+
+def pair_library(files: dict[str, str], name: str, precision: str, work: Path) -> ctypes.CDLL:
+    """A shared library of the generated <name>.c, the hand-written step and
+    bench/hand/hand_pair.c, compiled with the host flags of the binding."""
+    work = Path(work)
+    gen = write_files(files, work / f"gen_{precision}")
+    so = work / f"hand_pair_{name}_{precision}.so"
+    run_cmd(["gcc", *toolchain.HOST, "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
+             *defines(precision), f"-I{gen}", "-o", str(so), str(gen / f"{name}.c"),
+             str(source(name)), str(HAND_DIR / "hand_pair.c"), "-lm"])
+    lib = ctypes.CDLL(str(so))
+    lib.hand_pair.restype = None
+    return lib
+
+
+def pair(lib: ctypes.CDLL, dtype, n_y: int, n_x: int, U: np.ndarray,
+         X0: np.ndarray | None = None, unsealed: bool = False):
+    """(Yg, Yh, Xg, Xh): outputs and next states of the generated and the hand-written
+    step on the rows of U (from X0's rows, or one closed trajectory from init)."""
+    U = np.ascontiguousarray(U, dtype=dtype)
+    n = U.shape[0]
+    out = [np.zeros((n, k), dtype=dtype) for k in (n_y, n_y, n_x, n_x)]
+    x0 = None if X0 is None else np.ascontiguousarray(X0, dtype=dtype)
+
+    def ptr(a):
+        return None if a is None else a.ctypes.data_as(ctypes.c_void_p)
+    lib.hand_pair(ctypes.c_size_t(n), ptr(U), ptr(x0), ctypes.c_int(int(unsealed)), *map(ptr, out))
+    return tuple(out)
