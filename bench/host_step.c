@@ -42,7 +42,11 @@ typedef CAT(CTRL, _inputs_t) inputs_t;
 typedef CAT(CTRL, _outputs_t) outputs_t;
 #define CTRL_INIT CAT(CTRL, _init)
 #define CTRL_RESET CAT(CTRL, _reset)
+#ifndef CTRL_STEP   /* -DCTRL_STEP=marc_hand_step: the hand-written floor (bench/hand) */
 #define CTRL_STEP CAT(CTRL, _step)
+#else
+void CTRL_STEP(const params_t *p, state_t *x, const inputs_t *u_in, outputs_t *y);
+#endif
 
 static double now_ns(void)
 {

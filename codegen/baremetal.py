@@ -54,12 +54,14 @@ THETA_FILE = "m4_theta.bin"   # the bench's stress record: theta_hat set before 
 
 
 def controller_elf(files: dict[str, str], controller: str, work: Path, max_steps: int,
-                   cflags: tuple[str, ...] = (), theta_record: bool = False) -> Path:
+                   cflags: tuple[str, ...] = (), theta_record: bool = False,
+                   step: str | None = None, extra_sources: tuple[Path, ...] = ()) -> Path:
     """The one Cortex-M4F harness (templates/m4_main.c.jinja) for `controller`, with
     the generated float sources written to work/gen: work/build/<controller>_m4.elf.
     Run it with work/ as QEMU's working directory after writing work/m4_in.bin (and,
     with theta_record, work/m4_theta.bin: one float32 theta_hat per row, set into the
-    state before each step, so the projection's tails are driven)."""
+    state before each step, so the projection's tails are driven).  `step`, linked
+    from `extra_sources`, replaces <controller>_step (the bench's hand-written floor)."""
     from .render import render
     gen = Path(work) / "gen"
     gen.mkdir(parents=True, exist_ok=True)
@@ -68,8 +70,9 @@ def controller_elf(files: dict[str, str], controller: str, work: Path, max_steps
             (gen / name).write_text(text, encoding="utf-8")
     main = gen / "m4_main.c"
     main.write_text(render("m4_main.c.jinja", n=controller, max_steps=max_steps,
-                           theta_record=theta_record), encoding="utf-8")
-    return elf(f"{controller}_m4", [gen / f"{controller}.c", main], [f"-I{gen}", *cflags],
+                           theta_record=theta_record, step=step or f"{controller}_step"),
+                    encoding="utf-8")
+    return elf(f"{controller}_m4", [gen / f"{controller}.c", *extra_sources, main], [f"-I{gen}", *cflags],
                Path(work) / "build")
 
 

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import baremetal, toolchain
+from . import hand
 from .common import run_cmd
 from .results import CortexM4F, StackUse
 
@@ -27,21 +28,31 @@ def missing_tools() -> str | None:
 
 
 def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
-             work: Path, theta: np.ndarray | None = None, tag: str = "") -> CortexM4F:
+             work: Path, theta: np.ndarray | None = None, tag: str = "",
+             hand_written: bool = False) -> CortexM4F:
     """Instruction counts of the float step on the Cortex-M4F; `theta` (the stress
-    record) is the theta_hat the harness sets into the state before each step."""
+    record) is the theta_hat the harness sets into the state before each step.
+    hand_written: the step of bench/hand/<name>_hand.c instead of the generated one
+    (.text, stack and step size are then the hand-written object's)."""
     from ..harness.target.run_count import count_instructions
     rows = U.shape[0]
     m4 = work / f"m4_{name}{tag}"
-    elf = baremetal.controller_elf(files_f, name, m4, rows, ("-fstack-usage",),
-                                   theta_record=theta is not None)
+    step = hand.step_symbol(name) if hand_written else f"{name}_step"
+    extra = (hand.source(name),) if hand_written else ()
+    elf = baremetal.controller_elf(files_f, name, m4, rows,
+                                   ("-fstack-usage", *(hand.defines("float") if hand_written else ())),
+                                   theta_record=theta is not None, step=step, extra_sources=extra)
     (m4 / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
     if theta is not None:
         (m4 / baremetal.THETA_FILE).write_bytes(np.ascontiguousarray(theta, dtype="<f4").tobytes())
     obj = baremetal.object_of(m4, name)
+    if hand_written:
+        obj = obj.with_name(f"{extra[0].stem}.o")
     # .text of the controller object, and which helper calls it makes
     size_out = run_cmd(["arm-none-eabi-size", "-A", str(obj)]).stdout
     text = sum(int(m.group(1)) for m in re.finditer(r"^\.text\S*\s+(\d+)", size_out, re.M))
+    sizes = {m.group(2): int(m.group(1), 16) for m in re.finditer(
+        r"^[0-9a-f]+ ([0-9a-f]+) [tT] (\S+)$", run_cmd(["arm-none-eabi-nm", "-S", str(obj)]).stdout, re.M)}
     undef = run_cmd(["arm-none-eabi-nm", "-u", str(obj)]).stdout.split()
     undef = sorted(s for s in undef if s != "U")
     stack = {}
@@ -58,7 +69,7 @@ def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
 
     def load(insns, cpi):
         return insns * cpi / (M4_CLOCK_HZ * T)
-    step_stack = stack.get(f"{name}_step")
+    step_stack = stack.get(step)
     return CortexM4F(
         steps=rows, flags=M4_FLAGS + " (bench/target Makefile, newlib-nano, -g -fstack-usage)",
         harness="templates/m4_main.c.jinja (the PIL harness; inputs read through semihosting)",
@@ -69,4 +80,5 @@ def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
         stack=stack, step_stack_bytes=step_stack.bytes if step_stack else None,
         sample_period_s=T, clock_hz=M4_CLOCK_HZ, cpi_floor=CPI_FLOOR, cpi_assumed=CPI_ASSUMED,
         load_worst_cpi_floor=load(worst, CPI_FLOOR), load_worst_cpi_assumed=load(worst, CPI_ASSUMED),
-        load_mean_cpi_assumed=load(float(per.mean()), CPI_ASSUMED), console=r["stdout"].strip())
+        load_mean_cpi_assumed=load(float(per.mean()), CPI_ASSUMED), console=r["stdout"].strip(),
+        step_text_bytes=sizes.get(step), outputs=(m4 / baremetal.OUT_FILE).read_bytes())

@@ -5,6 +5,7 @@ import json
 from pathlib import Path
 
 from .. import toolchain
+from . import hand
 from .common import BENCH_DIR, run_cmd
 from .results import HarnessTiming
 
@@ -12,15 +13,25 @@ from .results import HarnessTiming
 HOST_CFLAGS = tuple(toolchain.HOST)
 
 
-def build_host_harness(files: dict[str, str], name: str, work: Path) -> Path:
+def build_host_harness(files: dict[str, str], name: str, work: Path,
+                       hand_written: bool = False) -> Path:
+    """The harness for the generated step, or (hand_written) for the step of
+    bench/hand/<name>_hand.c linked next to the generated <name>.c."""
     gen = work / "gen_double"
     gen.mkdir(parents=True, exist_ok=True)
     for f, text in files.items():
         (gen / f).write_text(text, encoding="utf-8")
-    exe = work / f"host_step_{name}"
+    exe = work / f"host_step_{name}{'_hand' if hand_written else ''}"
+    extra = ([f"-DCTRL_STEP={hand.step_symbol(name)}", str(hand.source(name))]
+             if hand_written else [])
     run_cmd(["gcc", *HOST_CFLAGS, "-g", f"-DCTRL={name}", f"-I{gen}", "-o", str(exe),
-             str(BENCH_DIR / "host_step.c"), str(gen / f"{name}.c"), "-lm"])
+             str(BENCH_DIR / "host_step.c"), str(gen / f"{name}.c"), *extra, "-lm"])
     return exe
+
+
+def host_checksum(exe: Path, inputs: Path, rows: int) -> float:
+    """The harness's checksum of one pass over the record (its 'count' mode)."""
+    return json.loads(run_cmd([str(exe), "count", str(inputs), str(rows), "1"]).stdout)["checksum"]
 
 
 def host_c_timing(exe: Path, inputs: Path, rows: int, passes: int,

@@ -81,11 +81,35 @@ def helpers(d) -> str:
     return status(d) or (", ".join(d.double_helpers) or "none")
 
 
+# (label, HandFloor field, the generated figure from a ControllerResult)
+HAND_ROWS = (
+    ("host x86-64, callgrind Ir per step (double)", "callgrind_ir_per_step",
+     lambda c: c.callgrind.instructions_per_step),
+    ("Cortex-M4F, mean (float)", "m4_mean", lambda c: c.cortex_m4f.insns_per_step_mean),
+    ("Cortex-M4F, stress record, mean", "m4_stress_mean", lambda c: c.cortex_m4f_stress.insns_per_step_mean),
+    ("Cortex-M4F, stress record, worst step", "m4_stress_worst", lambda c: c.cortex_m4f_stress.insns_per_step_max),
+    ("Cortex-M4F, step function [bytes]", "m4_step_text_bytes", lambda c: c.cortex_m4f.step_text_bytes),
+    ("Cortex-M4F, step stack [bytes]", "m4_step_stack_bytes", lambda c: c.cortex_m4f.step_stack_bytes),
+)
+
+
+def hand_cells(c, field: str, generated) -> list[str]:
+    """generated, hand-written, generated / hand-written; or the section's status."""
+    s = status(c.hand) or status(c.cortex_m4f) or status(c.cortex_m4f_stress) or status(c.callgrind)
+    if s:
+        return [s, "-", "-"]
+    g, h = generated(c), getattr(c.hand, field)
+    if g is None or h is None:
+        return ["-", fmt(h), "-"]
+    return [fmt(float(g), 5), fmt(float(h), 5), f"{g / h:.2f}"]
+
+
 def markdown(res: BenchResult) -> str:
     C = list(res.controllers.values())
+    hands = [(n, c) for n, c in res.controllers.items() if c.hand is not None]
     return render.render(
         "bench.md.jinja", r=res, m=res.machine, names=list(res.controllers), C=C,
         periods=sorted({c.sample_period_s for c in C}), timed_rows=TIMED_ROWS,
         value=value, timed=timed, ratio=ratio, min_max=min_max, stack=stack, helpers=helpers,
-        status=status, fmt=fmt, g=lambda x: format(x, "g"), workers=STUDY_WORKERS,
+        status=status, fmt=fmt, hands=hands, hand_rows=HAND_ROWS, hand_cells=hand_cells, g=lambda x: format(x, "g"), workers=STUDY_WORKERS,
         cpi_floor=CPI_FLOOR, cpi_assumed=CPI_ASSUMED, glibc_tunables=GLIBC_TUNABLES, m4_flags=M4_FLAGS)

@@ -109,9 +109,30 @@ class CortexM4F:
     load_worst_cpi_assumed: float
     load_mean_cpi_assumed: float
     console: str
+    step_text_bytes: int | None = _omit()   # the step function alone (arm-none-eabi-nm -S)
+    # the step's outputs on the record (m4_out.bin): compared, never written to the JSON
+    outputs: bytes | None = field(default=None, repr=False, compare=False, metadata={"omit": True})
 
     def step_stack(self) -> StackUse | None:
         return next((v for k, v in self.stack.items() if k.endswith("_step")), None)
+
+
+@dataclass(frozen=True)
+class HandFloor:
+    """The hand-written step (bench/hand/<ctrl>_hand.c) measured as the generated one
+    is, on the same records; `identical`: its outputs equal the generated step's
+    byte for byte (host double checksum, Cortex-M4F float outputs of both records)."""
+    source: str
+    callgrind_ir_per_step: float
+    m4_mean: float
+    m4_stress_mean: float
+    m4_stress_worst: float
+    m4_text_bytes: int          # the hand-written object's .text (the step alone)
+    m4_step_text_bytes: int
+    m4_step_stack_bytes: int
+    identical_host: bool
+    identical_m4: bool
+    identical_m4_stress: bool
 
 
 @dataclass(frozen=True)
@@ -140,7 +161,8 @@ TIMED_PATHS = ("cffi_step", "cffi_raw_step", "cffi_run", "casadi_call", "casadi_
 SECTION_TYPES = MappingProxyType({
     "c_harness": HarnessTiming, **{k: PathTiming for k in TIMED_PATHS},
     "closed_loop": ClosedLoop, "closed_loop_long": ClosedLoopLong,
-    "callgrind": Callgrind, "cortex_m4f": CortexM4F, "cortex_m4f_stress": CortexM4F})
+    "callgrind": Callgrind, "cortex_m4f": CortexM4F, "cortex_m4f_stress": CortexM4F,
+    "hand": HandFloor})
 
 
 @dataclass(frozen=True)
@@ -160,10 +182,11 @@ class ControllerResult:
     callgrind: object
     cortex_m4f: object
     cortex_m4f_stress: object
+    hand: object = _omit()  # HandFloor | Skipped | Failed; absent before it existed
 
     def sections(self):
         """(key, section) for every measured section."""
-        return [(k, getattr(self, k)) for k in SECTION_TYPES]
+        return [(k, getattr(self, k)) for k in SECTION_TYPES if getattr(self, k) is not None]
 
 
 @dataclass(frozen=True)
@@ -205,7 +228,8 @@ def to_json(x):
     """The JSON form: dataclasses as objects of their fields (optional ones left out when None)."""
     if dataclasses.is_dataclass(x):
         return {f.name: to_json(getattr(x, f.name)) for f in dataclasses.fields(x)
-                if not (f.metadata.get("omit_none") and getattr(x, f.name) is None)}
+                if not f.metadata.get("omit")
+                and not (f.metadata.get("omit_none") and getattr(x, f.name) is None)}
     if isinstance(x, dict):
         return {k: to_json(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

@@ -8,11 +8,12 @@ import time
 from pathlib import Path
 
 from .. import binding, config, generate, progress, toolchain
-from . import report
+from . import hand, report
 from .callgrind import callgrind_count
 from .casadi_paths import casadi_paths
 from .cffi_paths import cffi_paths
 from .closed_loop import closed_loop, closed_loop_long
+from .floor import hand_floor
 from .common import BENCH_DIR, SIZES, STUDY_WORKERS, Sections, machine_info
 from .cortex_m4f import m4_count, missing_tools
 from .host import HOST_CFLAGS, build_host_harness, host_c_timing
@@ -55,23 +56,27 @@ def _controller(sec: Sections, ext, files_d, files_f, block, sz, work: Path,
     base = harness.batch_ns if isinstance(harness, HarnessTiming) else None
     ratios = {k: v.ns_per_step / base for k, v in paths.items()
               if isinstance(v, PathTiming) and base}
+    cg_in = work / f"inputs_{name}_cg.bin"
     if exe is None:
         cg = Skipped("host harness not built (gcc not found or failed)")
     else:
-        cg_in = work / f"inputs_{name}_cg.bin"
         write_inputs(U[:sz["cg_rows"]], ext.dtype, cg_in)
         cg = sec(callgrind_count, exe, name, cg_in, sz["cg_rows"], work)
     # the worst cases: projection tails and fault samples (stress_record)
     Us, theta = stress_record(block, U[:sz["m4_rows"]])
+    m4 = Skipped(m4_missing) if m4_missing else sec(m4_count, files_f, name, U[:sz["m4_rows"]], T, work)
+    m4s = (Skipped(m4_missing) if m4_missing else
+           sec(m4_count, files_f, name, Us, T, work, theta=theta, tag="_stress"))
+    floor = (None if hand.source(name) is None else   # no hand-written step: no section
+             Skipped("host harness not built") if exe is None else
+             sec(hand_floor, files_d, files_f, name, T, exe, inputs, sz["rows"], cg_in, sz["cg_rows"],
+                 U[:sz["m4_rows"]], Us, theta, m4, m4s, work))
     return ControllerResult(
         sample_period_s=T, c_harness=harness, **paths, ratios_to_c=ratios,
         closed_loop=sec(closed_loop, ext, name, sz["cl_steps"]),
         closed_loop_long=sec(closed_loop_long, ext, name, sz["cl_long"]),
         callgrind=cg,
-        cortex_m4f=(Skipped(m4_missing) if m4_missing else
-                    sec(m4_count, files_f, name, U[:sz["m4_rows"]], T, work)),
-        cortex_m4f_stress=(Skipped(m4_missing) if m4_missing else
-                           sec(m4_count, files_f, name, Us, T, work, theta=theta, tag="_stress")))
+        cortex_m4f=m4, cortex_m4f_stress=m4s, hand=floor)
 
 
 def measure(quick: bool = False, cfg: config.Config | None = None) -> BenchResult:
