@@ -72,6 +72,7 @@ class _Node:
     args: tuple[int, ...] = ()
     value: float = 0.0        # OP_CONST
     index: int = -1           # OP_INPUT: which function input
+    boolean: bool = False     # its value is always +0 or 1 (set by _masks)
 
 
 _FUSED = -1                    # if_else_zero(c, a) + if_else_zero(!c, b), printed as one conditional
@@ -119,6 +120,69 @@ def _fuse_if_else(nodes: list[_Node]) -> None:
             n.op, n.args = _FUSED, (t.args[0], t.args[1], e.args[1])
         elif nodes[t.args[0]].op == ca.OP_NOT and nodes[t.args[0]].args[0] == e.args[0]:
             n.op, n.args = _FUSED, (e.args[0], e.args[1], t.args[1])
+
+
+def _is_bool_arg(nodes: list[_Node], k: int) -> bool:
+    n = nodes[k]
+    if n.op == ca.OP_CONST:
+        return n.value == 1.0 or (n.value == 0.0 and math.copysign(1.0, n.value) > 0)
+    return n.boolean
+
+
+def _is_bool(nodes: list[_Node], n: _Node) -> bool:
+    """n's value is always +0 or 1 (a test, a logical operation, a select or product
+    of such values, 1 - such a value): never -0, never NaN."""
+    op, a = n.op, n.args
+    if op in _COMPARE or op in (ca.OP_NOT, ca.OP_AND, ca.OP_OR):
+        return True
+    b = [_is_bool_arg(nodes, i) for i in a]
+    if op == ca.OP_IF_ELSE_ZERO:
+        return b[1]
+    if op == ca.OP_MUL:
+        return b[0] and b[1]
+    if op == ca.OP_SUB:
+        return nodes[a[0]].op == ca.OP_CONST and nodes[a[0]].value == 1.0 and b[1]
+    if op == _FUSED:
+        return b[1] and b[2]
+    return False
+
+
+def _compare(op: int, ab: tuple[float, float]) -> bool:
+    a, b = ab
+    return {ca.OP_LT: a < b, ca.OP_LE: a <= b, ca.OP_EQ: a == b, ca.OP_NE: a != b}[op]
+
+
+def _masks(nodes: list[_Node], printed: list[int], outs: set[int]) -> frozenset:
+    """The boolean nodes printed as unsigned char 0U/1U masks: every use is a
+    condition (of a select) or an operand of another boolean node (a comparison
+    only against a constant), and one use is such an operand or one argument a
+    mask.  Not an output; not in the parameter-only part."""
+    for n in nodes:                      # topological order: arguments first
+        n.boolean = _is_bool(nodes, n)
+    users: dict[int, list[tuple[int, int]]] = {}
+    for j in printed:
+        for pos, a in enumerate(nodes[j].args):
+            users.setdefault(a, []).append((j, pos))
+
+    def friendly(j: int, pos: int) -> bool:
+        n = nodes[j]
+        if n.op in (ca.OP_IF_ELSE_ZERO, _FUSED) and pos == 0:
+            return True
+        if not n.boolean:
+            return False
+        if n.op in _COMPARE:
+            return nodes[n.args[1 - pos]].op == ca.OP_CONST
+        return not (n.op == ca.OP_SUB and pos == 0)
+    printed_set = set(printed)
+    masks: set[int] = set()
+    for k in printed:
+        # a test used only as a select's condition stays real (a register of the FPU,
+        # which the float step has more of); a mask where tests combine
+        if nodes[k].boolean and k not in outs and users.get(k) \
+                and all(j in printed_set and friendly(j, pos) for j, pos in users[k]) \
+                and (any(nodes[j].boolean for j, _ in users[k]) or any(a in masks for a in nodes[k].args)):
+            masks.add(k)
+    return frozenset(masks)
 
 
 def _live(nodes: list[_Node], roots: Sequence[int]) -> list[bool]:
@@ -178,6 +242,8 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             prep_roots.append(k)
     prep_live = _live(nodes, prep_roots) if prep_roots else [False] * len(nodes)
 
+    masks: frozenset = frozenset()        # set below, for the step's statements
+
     def lit(v: float) -> str:
         text = literal(v, precision)
         return f"({text})" if text.startswith("-") else text
@@ -190,7 +256,44 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             return lit(n.value)
         return names[k]
 
+    def cond(a: int, names: dict[int, str]) -> str:
+        """The C condition `a != 0` (a mask or a real)."""
+        return f"({names[a]} != 0U)" if a in masks else f"({ref(a, names)} != {zero})"
+
+    def mask_of(a: int, names: dict[int, str]) -> str:
+        """a as a 0U/1U operand of a mask expression."""
+        if a in masks:
+            return names[a]
+        if nodes[a].op == ca.OP_CONST:
+            return "1U" if nodes[a].value != 0.0 else "0U"
+        return f"({cond(a, names)} ? 1U : 0U)"
+
+    def mask_rhs(n: _Node, names: dict[int, str]) -> str:
+        """A boolean node as a 0U/1U expression of unsigned char operands (one AND per
+        test, no branch; MISRA-clean, unlike & on C's Booleans)."""
+        op, a = n.op, n.args
+        m = [mask_of(i, names) for i in a]
+        if op in _COMPARE:
+            for i in (0, 1):
+                if a[i] in masks and nodes[a[1 - i]].op == ca.OP_CONST:
+                    # a mask against a constant: a function of the mask's two values
+                    c = nodes[a[1 - i]].value
+                    vals = [_compare(op, (b, c) if i == 0 else (c, b)) for b in (0.0, 1.0)]
+                    return {(False, True): m[i], (True, False): f"{m[i]} ^ 1U",
+                            (True, True): "1U", (False, False): "0U"}[tuple(vals)]
+            return f"({ref(a[0], names)} {_COMPARE[op]} {ref(a[1], names)}) ? 1U : 0U"
+        if op in (ca.OP_NOT, ca.OP_SUB):       # !x, 1 - b
+            return f"{m[-1]} ^ 1U"
+        if op in (ca.OP_AND, ca.OP_MUL, ca.OP_IF_ELSE_ZERO):
+            return f"{m[0]} & {m[1]}"
+        if op == ca.OP_OR:
+            return f"{m[0]} | {m[1]}"
+        return f"{cond(a[0], names)} ? {m[1]} : {m[2]}"    # _FUSED
+
     def rhs(n: _Node, names: dict[int, str]) -> str:
+        if any(a in masks for a in n.args) and _is_bool(nodes, n):
+            m = mask_rhs(n, names)
+            return f"({m if m.isidentifier() else '(' + m + ')'} != 0U) ? {one} : {zero}"
         r = [ref(a, names) for a in n.args]
         op = n.op
         if op in _BINARY_OP:
@@ -224,9 +327,9 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
         if op == ca.OP_OR:
             return f"(({r[0]} != {zero}) || ({r[1]} != {zero})) ? {one} : {zero}"
         if op == ca.OP_IF_ELSE_ZERO:
-            return f"({r[0]} != {zero}) ? {r[1]} : {zero}"
+            return f"{cond(n.args[0], names)} ? {r[1]} : {zero}"
         if op == _FUSED:
-            return f"({r[0]} != {zero}) ? {r[1]} : {r[2]}"
+            return f"{cond(n.args[0], names)} ? {r[1]} : {r[2]}"
         raise EmitError(f"{f.name()}: CasADi operation {op} has no C form here")
 
     def statements(which: list[bool], names: dict[int, str], skip: list[bool]) -> list[str]:
@@ -256,17 +359,21 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     in_step = [live[k] and not (hoist and slow[k]) for k in range(len(nodes))]
     printed = [k for k in range(len(nodes)) if in_step[k] and not hoisted[k]
                and nodes[k].op not in (ca.OP_INPUT, ca.OP_CONST)]
-    owner, branchy = _branches(nodes, printed, set(outs))
+    masks = _masks(nodes, printed, set(outs))
+    owner, branchy = _branches(nodes, printed, set(outs), masks)
 
     def put(k: int, pad: str, lines: list[str]) -> None:
         n = nodes[k]
         names[k] = f"{work}{k}"
+        if k in masks:
+            lines.append(f"{pad}const unsigned char {names[k]} = {mask_rhs(n, names)};")
+            return
         if k in branchy:
             # only the taken branch's own terms are computed (a projection tail's
             # tanh, say); the add of if_else's halves (+0 maps -0 to +0) kept
             arms = [(1, n.args[1]), (2, n.args[2] if n.op == _FUSED else None)]
             lines.append(f"{pad}{real} {names[k]};")
-            lines.append(f"{pad}if ({ref(n.args[0], names)} != {zero}) {{")
+            lines.append(f"{pad}if {cond(n.args[0], names)} {{")
             for i, (branch, arg) in enumerate(arms):
                 region(k, branch, pad + "    ", lines)
                 if arg is None:
@@ -278,9 +385,11 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
                 lines.append(f"{pad}    {names[k]} = {value};")
                 lines.append(f"{pad}}} else {{" if i == 0 else f"{pad}}}")
             return
-        if n.op == _FUSED and any(nodes[i].op != ca.OP_CONST for i in n.args[1:]):
+        if n.op == _FUSED and any(nodes[i].op != ca.OP_CONST for i in n.args[1:]) \
+                and not _is_bool(nodes, n):
             # the taken half's add maps -0 to +0: one add after the select
-            # (a separate statement: MISRA 12.1 as cppcheck reads it)
+            # (a separate statement: MISRA 12.1 as cppcheck reads it); a 0/1
+            # select is never -0
             lines.append(f"{pad}const {real} {names[k]}s = {rhs(n, names)};")
             lines.append(f"{pad}const {real} {names[k]} = {names[k]}s + {zero};")
             return
@@ -294,10 +403,34 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
         stored_at.setdefault(k, []).append(i)
     done: set[int] = set()
 
+    # A mask of the top level is printed just before its first use (the tests of a
+    # chain next to the chain): its core register is not held across the step.
+    pending: set[int] = set()
+
+    def flush(k: int | None, pad: str, lines: list[str]) -> None:
+        """Print the pending masks node k needs (all of them for None or a lazy select)."""
+        if k is None or k in branchy:
+            need = set(pending)
+        else:
+            need, todo = set(), [a for a in nodes[k].args if a in pending]
+            while todo:
+                m = todo.pop()
+                if m not in need:
+                    need.add(m)
+                    todo.extend(a for a in nodes[m].args if a in pending)
+        for m in sorted(need):
+            pending.discard(m)
+            put(m, pad, lines)
+
     def region(sel: int | None, branch: int, pad: str, lines: list[str]) -> None:
         want = None if sel is None else (sel, branch)
         for k in printed:
             if owner[k] == want:
+                if sel is None and k in masks:
+                    pending.add(k)
+                    continue
+                if sel is None:
+                    flush(k, pad, lines)
                 put(k, pad, lines)
                 if sel is None and early_stores:
                     for i in stored_at.get(k, ()):
@@ -306,6 +439,7 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
 
     lines: list[str] = []
     region(None, 0, "", lines)
+    flush(None, "", lines)
     used = {n.index for k, n in enumerate(nodes) if n.op == ca.OP_INPUT and (
         k in outs or any(in_step[j] and k in nodes[j].args for j in range(len(nodes))))}
     if prep_roots:
@@ -316,13 +450,14 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     return Emitted(lines=lines, n_work=0, used_inputs=used, prepare=prepare, derived=derived_names)
 
 
-def _branches(nodes: list[_Node], printed: list[int], outs: set[int]) -> tuple[dict, set[int]]:
+def _branches(nodes: list[_Node], printed: list[int], outs: set[int],
+              masks: frozenset = frozenset()) -> tuple[dict, set[int]]:
     """Where each printed node is computed: None (always) or (select node, branch 1|2)
     when only that branch of a select (if_else, if_else_zero) needs it.  A select
     gets branches only if one holds a library call or a division (else a branch
     costs more than computing both halves)."""
     costly = {ca.OP_DIV, ca.OP_SQRT, ca.OP_POW, ca.OP_CONSTPOW} | (set(_UNARY_FUN) - {ca.OP_FABS})
-    sel = {k for k in printed if nodes[k].op in (_FUSED, ca.OP_IF_ELSE_ZERO)}
+    sel = {k for k in printed if nodes[k].op in (_FUSED, ca.OP_IF_ELSE_ZERO) and k not in masks}
     while True:
         owner: dict[int, tuple | None] = {}
         users: dict[int, list[tuple[int, int]]] = {}

@@ -24,6 +24,14 @@ def _ops():
              ca.if_else(x > 0, ca.if_else(y > 0, ca.exp(x) * y, ca.log1p(ca.fabs(y))), ca.sin(y)),
              ca.if_else(x > 0, ca.exp(y), 0.0), ca.if_else(x > 0, 1.0, ca.cos(y) - x),
              ca.asinh(x), ca.acosh(ca.fabs(x) + 1), ca.atanh(ca.tanh(y))]
+    # tests that combine (printed as unsigned char masks): a finiteness chain as in the
+    # identifier, 1 - ok as a value, ok as a select's condition, with other tests
+    ok = 1.0
+    for v in (x, y, x * y, x / y, ca.exp(x)):
+        ok = ok * ca.if_else(ca.fabs(v) <= 1e30, 1.0, 0.0)
+    both = ca.logic_and(ok > 0.5, ca.logic_or(x < y, ca.logic_not(y > 0)))
+    exprs += [1.0 - ok, ca.if_else(ok > 0.5, x * y, y), ca.if_else(both, -x, y / 3),
+              ca.if_else(ok < 0.5, 1.0, 0.0) * 2.0, ca.if_else(both, ca.if_else(x > 0, 1.0, 0.0), 0.0)]
     return ca.Function("ops", [x, y], exprs), len(exprs)
 
 
@@ -41,6 +49,7 @@ def compiled(tmp_path_factory):
                     "-Wextra", "-Werror", str(d / "ops.c"), "-o", str(so), "-lm"], check=True)
     lib = ctypes.CDLL(str(so))
     lib.ops.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
+    assert any(line.startswith("const unsigned char ") and " & " in line for line in e.lines)
     return f, n, lib
 
 
@@ -50,7 +59,7 @@ def test_every_operation_evaluates_as_casadi_does(compiled):
     points = [(0.3, -1.7), (-2.5, 0.4), (1.0, 1.0), (0.0, 2.0), (-0.0, -3.0)]
     # signed zeros, NaN and infinities: fmin/fmax's NaN rule, the sign of a zero that
     # an if_else passes on, the tie of two zeros
-    special = [0.0, -0.0, float("nan"), float("inf"), -float("inf"), 1.5, -1.5]
+    special = [0.0, -0.0, float("nan"), float("inf"), -float("inf"), 1.5, -1.5, 1e30, 1e300, 800.0]
     points += [(a, b) for a in special for b in special]
     points += [tuple(v) for v in rng.normal(0, 2, (200, 2))]
     for x, y in points:
