@@ -147,6 +147,24 @@ def _is_bool(nodes: list[_Node], n: _Node) -> bool:
     return False
 
 
+def _nan_free(nodes: list[_Node]) -> list[bool]:
+    """Nodes that are never NaN: constants (finite), tests and logical values, fmin /
+    fmax with one such argument (C99: a NaN argument gives the other), selects of such
+    values.  Computed in the graph's (topological) order."""
+    free = [False] * len(nodes)
+    for k, n in enumerate(nodes):
+        op, a = n.op, n.args
+        if op == ca.OP_CONST or op in _COMPARE or op in (ca.OP_NOT, ca.OP_AND, ca.OP_OR):
+            free[k] = True
+        elif op in (ca.OP_FMIN, ca.OP_FMAX):
+            free[k] = free[a[0]] or free[a[1]]
+        elif op == ca.OP_IF_ELSE_ZERO:
+            free[k] = free[a[1]]
+        elif op == _FUSED:
+            free[k] = free[a[1]] and free[a[2]]
+    return free
+
+
 def _compare(op: int, ab: tuple[float, float]) -> bool:
     a, b = ab
     return {ca.OP_LT: a < b, ca.OP_LE: a <= b, ca.OP_EQ: a == b, ca.OP_NE: a != b}[op]
@@ -243,6 +261,7 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     prep_live = _live(nodes, prep_roots) if prep_roots else [False] * len(nodes)
 
     masks: frozenset = frozenset()        # set below, for the step's statements
+    nan_free = _nan_free(nodes)
 
     def lit(v: float) -> str:
         text = literal(v, precision)
@@ -304,6 +323,8 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             # C99 fmin/fmax inline: a NaN argument yields the other one; on a tie
             # (+0, -0) the first, as CasADi's evaluator (glibc's fmin gives the second).
             cmp = "<=" if op == ca.OP_FMIN else ">="
+            if nan_free[n.args[1]]:      # the NaN test of a second argument that is never NaN
+                return f"({r[0]} {cmp} {r[1]}) ? {r[0]} : {r[1]}"
             return f"(({r[0]} {cmp} {r[1]}) || (isnan({r[1]}) != 0)) ? {r[0]} : {r[1]}"
         if op in _BINARY_FUN:
             return f"{_BINARY_FUN[op]}{sfx}({r[0]}, {r[1]})"

@@ -223,8 +223,8 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w91 = w62 * p->d.d4;
     const marc_real_t w92 = p->c1 / w91;
     const marc_real_t w93 = p->d.d8 - w92;
-    const marc_real_t w95 = ((w93 >= 0.0) || (isnan(0.0) != 0)) ? w93 : 0.0;
-    const marc_real_t w96 = ((w86 <= w95) || (isnan(w95) != 0)) ? w86 : w95;
+    const marc_real_t w95 = (w93 >= 0.0) ? w93 : 0.0;
+    const marc_real_t w96 = (w86 <= w95) ? w86 : w95;
     const marc_real_t w97 = w34 * w96;
     const marc_real_t w98 = w71 + w97;
     const marc_real_t w100 = -w98;

@@ -275,8 +275,8 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w106 = w62 * p->d.d4;
     const marc_real_t w107 = p->c1 / w106;
     const marc_real_t w108 = p->d.d8 - w107;
-    const marc_real_t w110 = ((w108 >= 0.0) || (isnan(0.0) != 0)) ? w108 : 0.0;
-    const marc_real_t w111 = ((w101 <= w110) || (isnan(w110) != 0)) ? w101 : w110;
+    const marc_real_t w110 = (w108 >= 0.0) ? w108 : 0.0;
+    const marc_real_t w111 = (w101 <= w110) ? w101 : w110;
     const marc_real_t w112 = w34 * w111;
     const marc_real_t w113 = w86 - w112;
     y->u = w113;

@@ -316,8 +316,8 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     const marc_real_t w106 = w62 * p->d.d4;
     const marc_real_t w107 = p->c1 / w106;
     const marc_real_t w108 = p->d.d8 - w107;
-    const marc_real_t w110 = ((w108 >= 0.0) || (isnan(0.0) != 0)) ? w108 : 0.0;
-    const marc_real_t w111 = ((w101 <= w110) || (isnan(w110) != 0)) ? w101 : w110;
+    const marc_real_t w110 = (w108 >= 0.0) ? w108 : 0.0;
+    const marc_real_t w111 = (w101 <= w110) ? w101 : w110;
     const marc_real_t w112 = w34 * w111;
     const marc_real_t w113 = w86 - w112;
     y->u = w113;
@@ -369,7 +369,7 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     const marc_real_t w177 = w176 * u->F_p;
     const marc_real_t w178 = w177 / p->A_p;
     const marc_real_t w179 = p->P_s - w178;
-    const marc_real_t w180 = ((w179 >= 0.0) || (isnan(0.0) != 0)) ? w179 : 0.0;
+    const marc_real_t w180 = (w179 >= 0.0) ? w179 : 0.0;
     const marc_real_t w181 = sqrt(w180);
     const marc_real_t w182 = w175 * w181;
     const marc_real_t w183 = w78 + w182;

@@ -370,8 +370,8 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w106 = w62 * p->d.d4;
     const marc_real_t w107 = p->c1 / w106;
     const marc_real_t w108 = p->d.d8 - w107;
-    const marc_real_t w110 = ((w108 >= 0.0) || (isnan(0.0) != 0)) ? w108 : 0.0;
-    const marc_real_t w111 = ((w101 <= w110) || (isnan(w110) != 0)) ? w101 : w110;
+    const marc_real_t w110 = (w108 >= 0.0) ? w108 : 0.0;
+    const marc_real_t w111 = (w101 <= w110) ? w101 : w110;
     const marc_real_t w112 = w34 * w111;
     const marc_real_t w113 = w86 - w112;
     y->u = w113;
@@ -451,7 +451,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w210 = w72 - w209;
     const marc_real_t w211 = p->beta * w210;
     const marc_real_t w212 = p->d.d4 * w165;
-    const marc_real_t w213 = ((w174 >= 0.0) || (isnan(0.0) != 0)) ? w174 : 0.0;
+    const marc_real_t w213 = (w174 >= 0.0) ? w174 : 0.0;
     const marc_real_t w214 = sqrt(w213);
     const marc_real_t w215 = w212 * w214;
     const marc_real_t w216 = w211 + w215;

@@ -266,8 +266,8 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w91 = w62 * p->d.d4;
     const marc_real_t w92 = p->c1 / w91;
     const marc_real_t w93 = p->d.d8 - w92;
-    const marc_real_t w95 = ((w93 >= 0.0) || (isnan(0.0) != 0)) ? w93 : 0.0;
-    const marc_real_t w96 = ((w86 <= w95) || (isnan(w95) != 0)) ? w86 : w95;
+    const marc_real_t w95 = (w93 >= 0.0) ? w93 : 0.0;
+    const marc_real_t w96 = (w86 <= w95) ? w86 : w95;
     const marc_real_t w97 = w34 * w96;
     const marc_real_t w98 = w71 + w97;
     const marc_real_t w100 = -w98;
@@ -351,7 +351,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w198 = w8 - w197;
     const marc_real_t w199 = p->beta * w198;
     const marc_real_t w200 = p->d.d4 * w153;
-    const marc_real_t w201 = ((w162 >= 0.0) || (isnan(0.0) != 0)) ? w162 : 0.0;
+    const marc_real_t w201 = (w162 >= 0.0) ? w162 : 0.0;
     const marc_real_t w202 = sqrt(w201);
     const marc_real_t w203 = w200 * w202;
     const marc_real_t w204 = w199 + w203;

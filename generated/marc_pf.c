@@ -264,8 +264,8 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w91 = w62 * p->d.d4;
     const marc_real_t w92 = p->c1 / w91;
     const marc_real_t w93 = p->d.d8 - w92;
-    const marc_real_t w95 = ((w93 >= 0.0) || (isnan(0.0) != 0)) ? w93 : 0.0;
-    const marc_real_t w96 = ((w86 <= w95) || (isnan(w95) != 0)) ? w86 : w95;
+    const marc_real_t w95 = (w93 >= 0.0) ? w93 : 0.0;
+    const marc_real_t w96 = (w86 <= w95) ? w86 : w95;
     const marc_real_t w97 = w34 * w96;
     const marc_real_t w98 = w71 + w97;
     const marc_real_t w100 = -w98;
@@ -321,7 +321,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w165 = w164 * u->F;
     const marc_real_t w166 = w165 / p->A_p;
     const marc_real_t w167 = p->P_s - w166;
-    const marc_real_t w168 = ((w167 >= 0.0) || (isnan(0.0) != 0)) ? w167 : 0.0;
+    const marc_real_t w168 = (w167 >= 0.0) ? w167 : 0.0;
     const marc_real_t w169 = sqrt(w168);
     const marc_real_t w170 = w163 * w169;
     const marc_real_t w171 = w15 + w170;

@@ -153,7 +153,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w92 = 0.5 * w91;
     const marc_real_t w93 = w90 * w92;
     const marc_real_t w94 = p->P_s - w93;
-    const marc_real_t w96 = ((w94 >= 0.0) || (isnan(0.0) != 0)) ? w94 : 0.0;
+    const marc_real_t w96 = (w94 >= 0.0) ? w94 : 0.0;
     const marc_real_t w97 = sqrt(w96);
     const marc_real_t w98 = w87 * w97;
     const marc_real_t w99 = w69 + w98;
@@ -202,7 +202,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w144 = w143 * w104;
     const marc_real_t w145 = w144 * w92;
     const marc_real_t w146 = p->P_s - w145;
-    const marc_real_t w147 = ((w146 >= 0.0) || (isnan(0.0) != 0)) ? w146 : 0.0;
+    const marc_real_t w147 = (w146 >= 0.0) ? w146 : 0.0;
     const marc_real_t w148 = sqrt(w147);
     const marc_real_t w149 = w142 * w148;
     const marc_real_t w150 = w131 + w149;
@@ -254,7 +254,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w196 = w195 * w154;
     const marc_real_t w197 = w196 * w92;
     const marc_real_t w198 = p->P_s - w197;
-    const marc_real_t w199 = ((w198 >= 0.0) || (isnan(0.0) != 0)) ? w198 : 0.0;
+    const marc_real_t w199 = (w198 >= 0.0) ? w198 : 0.0;
     const marc_real_t w200 = sqrt(w199);
     const marc_real_t w201 = w194 * w200;
     const marc_real_t w202 = w186 + w201;
@@ -312,7 +312,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w254 = w253 * w206;
     const marc_real_t w255 = w254 * w92;
     const marc_real_t w256 = p->P_s - w255;
-    const marc_real_t w257 = ((w256 >= 0.0) || (isnan(0.0) != 0)) ? w256 : 0.0;
+    const marc_real_t w257 = (w256 >= 0.0) ? w256 : 0.0;
     const marc_real_t w258 = sqrt(w257);
     const marc_real_t w259 = w252 * w258;
     const marc_real_t w260 = w244 + w259;
@@ -365,7 +365,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w307 = w306 * w265;
     const marc_real_t w308 = w307 * w92;
     const marc_real_t w309 = p->P_s - w308;
-    const marc_real_t w310 = ((w309 >= 0.0) || (isnan(0.0) != 0)) ? w309 : 0.0;
+    const marc_real_t w310 = (w309 >= 0.0) ? w309 : 0.0;
     const marc_real_t w311 = sqrt(w310);
     const marc_real_t w312 = w305 * w311;
     const marc_real_t w313 = w292 + w312;
@@ -412,7 +412,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w354 = w353 * w317;
     const marc_real_t w355 = w354 * w92;
     const marc_real_t w356 = p->P_s - w355;
-    const marc_real_t w357 = ((w356 >= 0.0) || (isnan(0.0) != 0)) ? w356 : 0.0;
+    const marc_real_t w357 = (w356 >= 0.0) ? w356 : 0.0;
     const marc_real_t w358 = sqrt(w357);
     const marc_real_t w359 = w352 * w358;
     const marc_real_t w360 = w344 + w359;
@@ -464,7 +464,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w406 = w405 * w364;
     const marc_real_t w407 = w406 * w92;
     const marc_real_t w408 = p->P_s - w407;
-    const marc_real_t w409 = ((w408 >= 0.0) || (isnan(0.0) != 0)) ? w408 : 0.0;
+    const marc_real_t w409 = (w408 >= 0.0) ? w408 : 0.0;
     const marc_real_t w410 = sqrt(w409);
     const marc_real_t w411 = w404 * w410;
     const marc_real_t w412 = w396 + w411;
@@ -522,7 +522,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w464 = w463 * w416;
     const marc_real_t w465 = w464 * w92;
     const marc_real_t w466 = p->P_s - w465;
-    const marc_real_t w467 = ((w466 >= 0.0) || (isnan(0.0) != 0)) ? w466 : 0.0;
+    const marc_real_t w467 = (w466 >= 0.0) ? w466 : 0.0;
     const marc_real_t w468 = sqrt(w467);
     const marc_real_t w469 = w462 * w468;
     const marc_real_t w470 = w454 + w469;
@@ -575,7 +575,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w517 = w516 * w475;
     const marc_real_t w518 = w517 * w92;
     const marc_real_t w519 = p->P_s - w518;
-    const marc_real_t w520 = ((w519 >= 0.0) || (isnan(0.0) != 0)) ? w519 : 0.0;
+    const marc_real_t w520 = (w519 >= 0.0) ? w519 : 0.0;
     const marc_real_t w521 = sqrt(w520);
     const marc_real_t w522 = w515 * w521;
     const marc_real_t w523 = w502 + w522;
@@ -622,7 +622,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w564 = w563 * w527;
     const marc_real_t w565 = w564 * w92;
     const marc_real_t w566 = p->P_s - w565;
-    const marc_real_t w567 = ((w566 >= 0.0) || (isnan(0.0) != 0)) ? w566 : 0.0;
+    const marc_real_t w567 = (w566 >= 0.0) ? w566 : 0.0;
     const marc_real_t w568 = sqrt(w567);
     const marc_real_t w569 = w562 * w568;
     const marc_real_t w570 = w554 + w569;
@@ -674,7 +674,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w616 = w615 * w574;
     const marc_real_t w617 = w616 * w92;
     const marc_real_t w618 = p->P_s - w617;
-    const marc_real_t w619 = ((w618 >= 0.0) || (isnan(0.0) != 0)) ? w618 : 0.0;
+    const marc_real_t w619 = (w618 >= 0.0) ? w618 : 0.0;
     const marc_real_t w620 = sqrt(w619);
     const marc_real_t w621 = w614 * w620;
     const marc_real_t w622 = w606 + w621;
@@ -732,7 +732,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w674 = w673 * w626;
     const marc_real_t w675 = w674 * w92;
     const marc_real_t w676 = p->P_s - w675;
-    const marc_real_t w677 = ((w676 >= 0.0) || (isnan(0.0) != 0)) ? w676 : 0.0;
+    const marc_real_t w677 = (w676 >= 0.0) ? w676 : 0.0;
     const marc_real_t w678 = sqrt(w677);
     const marc_real_t w679 = w672 * w678;
     const marc_real_t w680 = w664 + w679;
@@ -785,7 +785,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w727 = w726 * w685;
     const marc_real_t w728 = w727 * w92;
     const marc_real_t w729 = p->P_s - w728;
-    const marc_real_t w730 = ((w729 >= 0.0) || (isnan(0.0) != 0)) ? w729 : 0.0;
+    const marc_real_t w730 = (w729 >= 0.0) ? w729 : 0.0;
     const marc_real_t w731 = sqrt(w730);
     const marc_real_t w732 = w725 * w731;
     const marc_real_t w733 = w712 + w732;
@@ -832,7 +832,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w774 = w773 * w737;
     const marc_real_t w775 = w774 * w92;
     const marc_real_t w776 = p->P_s - w775;
-    const marc_real_t w777 = ((w776 >= 0.0) || (isnan(0.0) != 0)) ? w776 : 0.0;
+    const marc_real_t w777 = (w776 >= 0.0) ? w776 : 0.0;
     const marc_real_t w778 = sqrt(w777);
     const marc_real_t w779 = w772 * w778;
     const marc_real_t w780 = w764 + w779;
@@ -885,7 +885,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w826 = w825 * w784;
     const marc_real_t w827 = w826 * w92;
     const marc_real_t w828 = p->P_s - w827;
-    const marc_real_t w829 = ((w828 >= 0.0) || (isnan(0.0) != 0)) ? w828 : 0.0;
+    const marc_real_t w829 = (w828 >= 0.0) ? w828 : 0.0;
     const marc_real_t w830 = sqrt(w829);
     const marc_real_t w831 = w824 * w830;
     const marc_real_t w832 = w816 + w831;
@@ -940,7 +940,7 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     const marc_real_t w878 = w877 * w836;
     const marc_real_t w879 = w878 * w92;
     const marc_real_t w880 = p->P_s - w879;
-    const marc_real_t w881 = ((w880 >= 0.0) || (isnan(0.0) != 0)) ? w880 : 0.0;
+    const marc_real_t w881 = (w880 >= 0.0) ? w880 : 0.0;
     const marc_real_t w882 = sqrt(w881);
     const marc_real_t w883 = w876 * w882;
     const marc_real_t w884 = w868 + w883;
@@ -1069,7 +1069,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w90 = 0.5 * w89;
     const marc_real_t w91 = w88 * w90;
     const marc_real_t w92 = p->P_s - w91;
-    const marc_real_t w94 = ((w92 >= 0.0) || (isnan(0.0) != 0)) ? w92 : 0.0;
+    const marc_real_t w94 = (w92 >= 0.0) ? w92 : 0.0;
     const marc_real_t w95 = sqrt(w94);
     const marc_real_t w96 = w85 * w95;
     const marc_real_t w97 = w67 + w96;
@@ -1118,7 +1118,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w142 = w141 * w102;
     const marc_real_t w143 = w142 * w90;
     const marc_real_t w144 = p->P_s - w143;
-    const marc_real_t w145 = ((w144 >= 0.0) || (isnan(0.0) != 0)) ? w144 : 0.0;
+    const marc_real_t w145 = (w144 >= 0.0) ? w144 : 0.0;
     const marc_real_t w146 = sqrt(w145);
     const marc_real_t w147 = w140 * w146;
     const marc_real_t w148 = w129 + w147;
@@ -1170,7 +1170,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w194 = w193 * w152;
     const marc_real_t w195 = w194 * w90;
     const marc_real_t w196 = p->P_s - w195;
-    const marc_real_t w197 = ((w196 >= 0.0) || (isnan(0.0) != 0)) ? w196 : 0.0;
+    const marc_real_t w197 = (w196 >= 0.0) ? w196 : 0.0;
     const marc_real_t w198 = sqrt(w197);
     const marc_real_t w199 = w192 * w198;
     const marc_real_t w200 = w184 + w199;
@@ -1228,7 +1228,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w252 = w251 * w204;
     const marc_real_t w253 = w252 * w90;
     const marc_real_t w254 = p->P_s - w253;
-    const marc_real_t w255 = ((w254 >= 0.0) || (isnan(0.0) != 0)) ? w254 : 0.0;
+    const marc_real_t w255 = (w254 >= 0.0) ? w254 : 0.0;
     const marc_real_t w256 = sqrt(w255);
     const marc_real_t w257 = w250 * w256;
     const marc_real_t w258 = w242 + w257;
@@ -1281,7 +1281,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w305 = w304 * w263;
     const marc_real_t w306 = w305 * w90;
     const marc_real_t w307 = p->P_s - w306;
-    const marc_real_t w308 = ((w307 >= 0.0) || (isnan(0.0) != 0)) ? w307 : 0.0;
+    const marc_real_t w308 = (w307 >= 0.0) ? w307 : 0.0;
     const marc_real_t w309 = sqrt(w308);
     const marc_real_t w310 = w303 * w309;
     const marc_real_t w311 = w290 + w310;
@@ -1328,7 +1328,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w352 = w351 * w315;
     const marc_real_t w353 = w352 * w90;
     const marc_real_t w354 = p->P_s - w353;
-    const marc_real_t w355 = ((w354 >= 0.0) || (isnan(0.0) != 0)) ? w354 : 0.0;
+    const marc_real_t w355 = (w354 >= 0.0) ? w354 : 0.0;
     const marc_real_t w356 = sqrt(w355);
     const marc_real_t w357 = w350 * w356;
     const marc_real_t w358 = w342 + w357;
@@ -1380,7 +1380,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w404 = w403 * w362;
     const marc_real_t w405 = w404 * w90;
     const marc_real_t w406 = p->P_s - w405;
-    const marc_real_t w407 = ((w406 >= 0.0) || (isnan(0.0) != 0)) ? w406 : 0.0;
+    const marc_real_t w407 = (w406 >= 0.0) ? w406 : 0.0;
     const marc_real_t w408 = sqrt(w407);
     const marc_real_t w409 = w402 * w408;
     const marc_real_t w410 = w394 + w409;
@@ -1438,7 +1438,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w462 = w461 * w414;
     const marc_real_t w463 = w462 * w90;
     const marc_real_t w464 = p->P_s - w463;
-    const marc_real_t w465 = ((w464 >= 0.0) || (isnan(0.0) != 0)) ? w464 : 0.0;
+    const marc_real_t w465 = (w464 >= 0.0) ? w464 : 0.0;
     const marc_real_t w466 = sqrt(w465);
     const marc_real_t w467 = w460 * w466;
     const marc_real_t w468 = w452 + w467;
@@ -1491,7 +1491,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w515 = w514 * w473;
     const marc_real_t w516 = w515 * w90;
     const marc_real_t w517 = p->P_s - w516;
-    const marc_real_t w518 = ((w517 >= 0.0) || (isnan(0.0) != 0)) ? w517 : 0.0;
+    const marc_real_t w518 = (w517 >= 0.0) ? w517 : 0.0;
     const marc_real_t w519 = sqrt(w518);
     const marc_real_t w520 = w513 * w519;
     const marc_real_t w521 = w500 + w520;
@@ -1538,7 +1538,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w562 = w561 * w525;
     const marc_real_t w563 = w562 * w90;
     const marc_real_t w564 = p->P_s - w563;
-    const marc_real_t w565 = ((w564 >= 0.0) || (isnan(0.0) != 0)) ? w564 : 0.0;
+    const marc_real_t w565 = (w564 >= 0.0) ? w564 : 0.0;
     const marc_real_t w566 = sqrt(w565);
     const marc_real_t w567 = w560 * w566;
     const marc_real_t w568 = w552 + w567;
@@ -1590,7 +1590,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w614 = w613 * w572;
     const marc_real_t w615 = w614 * w90;
     const marc_real_t w616 = p->P_s - w615;
-    const marc_real_t w617 = ((w616 >= 0.0) || (isnan(0.0) != 0)) ? w616 : 0.0;
+    const marc_real_t w617 = (w616 >= 0.0) ? w616 : 0.0;
     const marc_real_t w618 = sqrt(w617);
     const marc_real_t w619 = w612 * w618;
     const marc_real_t w620 = w604 + w619;
@@ -1648,7 +1648,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w672 = w671 * w624;
     const marc_real_t w673 = w672 * w90;
     const marc_real_t w674 = p->P_s - w673;
-    const marc_real_t w675 = ((w674 >= 0.0) || (isnan(0.0) != 0)) ? w674 : 0.0;
+    const marc_real_t w675 = (w674 >= 0.0) ? w674 : 0.0;
     const marc_real_t w676 = sqrt(w675);
     const marc_real_t w677 = w670 * w676;
     const marc_real_t w678 = w662 + w677;
@@ -1701,7 +1701,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w725 = w724 * w683;
     const marc_real_t w726 = w725 * w90;
     const marc_real_t w727 = p->P_s - w726;
-    const marc_real_t w728 = ((w727 >= 0.0) || (isnan(0.0) != 0)) ? w727 : 0.0;
+    const marc_real_t w728 = (w727 >= 0.0) ? w727 : 0.0;
     const marc_real_t w729 = sqrt(w728);
     const marc_real_t w730 = w723 * w729;
     const marc_real_t w731 = w710 + w730;
@@ -1748,7 +1748,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w772 = w771 * w735;
     const marc_real_t w773 = w772 * w90;
     const marc_real_t w774 = p->P_s - w773;
-    const marc_real_t w775 = ((w774 >= 0.0) || (isnan(0.0) != 0)) ? w774 : 0.0;
+    const marc_real_t w775 = (w774 >= 0.0) ? w774 : 0.0;
     const marc_real_t w776 = sqrt(w775);
     const marc_real_t w777 = w770 * w776;
     const marc_real_t w778 = w762 + w777;
@@ -1801,7 +1801,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w824 = w823 * w782;
     const marc_real_t w825 = w824 * w90;
     const marc_real_t w826 = p->P_s - w825;
-    const marc_real_t w827 = ((w826 >= 0.0) || (isnan(0.0) != 0)) ? w826 : 0.0;
+    const marc_real_t w827 = (w826 >= 0.0) ? w826 : 0.0;
     const marc_real_t w828 = sqrt(w827);
     const marc_real_t w829 = w822 * w828;
     const marc_real_t w830 = w814 + w829;
@@ -1856,7 +1856,7 @@ void plant_update(const plant_params_t *p, plant_state_t *x, const plant_inputs_
     const marc_real_t w876 = w875 * w834;
     const marc_real_t w877 = w876 * w90;
     const marc_real_t w878 = p->P_s - w877;
-    const marc_real_t w879 = ((w878 >= 0.0) || (isnan(0.0) != 0)) ? w878 : 0.0;
+    const marc_real_t w879 = (w878 >= 0.0) ? w878 : 0.0;
     const marc_real_t w880 = sqrt(w879);
     const marc_real_t w881 = w874 * w880;
     const marc_real_t w882 = w866 + w881;

@@ -30,6 +30,9 @@ def _ops():
     for v in (x, y, x * y, x / y, ca.exp(x)):
         ok = ok * ca.if_else(ca.fabs(v) <= 1e30, 1.0, 0.0)
     both = ca.logic_and(ok > 0.5, ca.logic_or(x < y, ca.logic_not(y > 0)))
+    # fmin/fmax whose second argument is never NaN (a constant, another fmin): no NaN test
+    exprs += [ca.fmin(x, 0.5), ca.fmax(x, ca.fmin(y, 2.0)), ca.fmin(y, ca.if_else(x > 0, 1.0, -0.0)),
+              ca.fmin(0.5, ca.fmax(x, y)), ca.fmax(ca.fmin(y, x), ca.fmax(x, 0.5) * y)]
     exprs += [1.0 - ok, ca.if_else(ok > 0.5, x * y, y), ca.if_else(both, -x, y / 3),
               ca.if_else(ok < 0.5, 1.0, 0.0) * 2.0, ca.if_else(both, ca.if_else(x > 0, 1.0, 0.0), 0.0)]
     return ca.Function("ops", [x, y], exprs), len(exprs)
