@@ -106,6 +106,29 @@ def test_bench_md_from_the_saved_json(saved):
     assert f"({sz['py_steps']} calls)" in md
 
 
+def test_bench_md_hand_written_floor(saved):
+    """The generated step beside the hand-written one: both figures and their ratio
+    (two decimals), worked out from the JSON; the outputs compared on both sides."""
+    hands = {n: c for n, c in saved["controllers"].items() if "hand" in c}
+    assert "marc" in hands, "the saved bench has the hand-written floor"
+    t = next(v[0] for k, v in tables(_render(saved)).items() if k.startswith("The generated step and the hand"))
+    assert t[""] == [x for n in hands for x in (f"{n} generated", f"{n} hand-written", "generated / hand-written")]
+    for i, (n, c) in enumerate(hands.items()):
+        h, cells = c["hand"], {k: v[3 * i:3 * i + 3] for k, v in t.items()}
+        for row, gen, hv in (
+                ("host x86-64, callgrind Ir per step (double)", c["callgrind"]["instructions_per_step"],
+                 h["callgrind_ir_per_step"]),
+                ("Cortex-M4F, mean (float)", c["cortex_m4f"]["insns_per_step_mean"], h["m4_mean"]),
+                ("Cortex-M4F, stress record, worst step", c["cortex_m4f_stress"]["insns_per_step_max"],
+                 h["m4_stress_worst"]),
+                ("Cortex-M4F, step function [bytes]", c["cortex_m4f"]["step_text_bytes"], h["m4_step_text_bytes"]),
+                ("Cortex-M4F, step stack [bytes]", c["cortex_m4f"]["stack"][n + "_step"]["bytes"],
+                 h["m4_step_stack_bytes"])):
+            assert cells[row] == [num(float(gen), 5), num(float(hv), 5), f"{gen / hv:.2f}"], row
+        assert h["identical_host"] and h["identical_m4"] and h["identical_m4_stress"]
+        assert cells["outputs identical (host record; M4F record; M4F stress record)"][0] == "yes; yes; yes"
+
+
 def test_bench_md_study_section(saved):
     s = saved.get("study_speedup")
     if s is None:   # a JSON saved before the section existed renders without it
