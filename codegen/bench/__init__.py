@@ -22,11 +22,16 @@ nothing is left out silently.  The harness sources (bench/*.c) and the
 bare-metal runtime (bench/target) are package data (codegen.harness), so a
 plain `pip install .` runs every section.
 
+floor         the hand-written step of bench/hand/<ctrl>_hand.c (marc), measured by
+              the same harnesses on the same records (callgrind, Cortex-M4F mean
+              and stress worst, step size, stack) beside the generated step, with
+              its outputs compared byte for byte (floor.py, hand.py).
+
 study         the study engine on the same cases serially and on 2 worker processes
               (bench/study_speedup.py's `measure`): wall times and their ratio.
 
 One module per job (host, cffi_paths, casadi_paths, closed_loop, callgrind,
-cortex_m4f, study); results.py holds their frozen result dataclasses (the JSON
+cortex_m4f, floor, study); results.py holds their frozen result dataclasses (the JSON
 keys are their field names), runner.py runs the jobs, report.py renders
 templates/bench.md.jinja from the results.
 """
