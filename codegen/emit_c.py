@@ -216,13 +216,19 @@ def _live(nodes: list[_Node], roots: Sequence[int]) -> list[bool]:
 
 def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precision: str = "double",
          real: str = "real_t", work: str = "w", hoist: Sequence[int] = (),
-         derived: str = "d", early_stores: bool = True) -> Emitted:
+         derived: str = "d", early_stores: bool = True, guard: str | None = None,
+         guarded: Sequence[int] = (), guard_head: Sequence[str] = (),
+         guard_tail: Sequence[str] = ()) -> Emitted:
     """Statements computing `outputs[i] = f(inputs)[i]` for a function of scalars.
 
     inputs: one C rvalue per function input; outputs: one C lvalue per output.
     hoist: indices of inputs that change rarely (parameters).  Every value computed
     from them alone is then computed by the `prepare` statements into the lvalues
     f"{derived}{j}" (listed in `derived`) and read back by `lines`.
+    guard: a C condition; the outputs listed in `guarded` (the next state) are then
+    stored only inside `if (guard) { ... }`, which starts with the lines guard_head
+    (declarations), ends with the lines guard_tail and
+    also computes every value only those outputs need (see _late).
     """
     if precision not in PRECISIONS:
         raise EmitError(f"precision must be one of {PRECISIONS}, got {precision!r}")
@@ -382,6 +388,9 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
                and nodes[k].op not in (ca.OP_INPUT, ca.OP_CONST)]
     masks = _masks(nodes, printed, set(outs))
     owner, branchy = _branches(nodes, printed, set(outs), masks)
+    cond_set = set(guarded) if guard is not None else set()
+    late = _late(nodes, printed, owner, {k for i, k in enumerate(outs) if i not in cond_set},
+                 {k for i, k in enumerate(outs) if i in cond_set})
 
     def put(k: int, pad: str, lines: list[str]) -> None:
         n = nodes[k]
@@ -443,10 +452,10 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
             pending.discard(m)
             put(m, pad, lines)
 
-    def region(sel: int | None, branch: int, pad: str, lines: list[str]) -> None:
+    def region(sel: int | None, branch: int, pad: str, lines: list[str], in_cond: bool = False) -> None:
         want = None if sel is None else (sel, branch)
         for k in printed:
-            if owner[k] == want:
+            if owner[k] == want and (sel is not None or (k in late) == in_cond):
                 if sel is None and k in masks:
                     pending.add(k)
                     continue
@@ -455,12 +464,29 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
                 put(k, pad, lines)
                 if sel is None and early_stores:
                     for i in stored_at.get(k, ()):
-                        lines.append(f"{outputs[i]} = {ref(k, names)};")
+                        if i in cond_set and not in_cond:
+                            continue           # stored under the guard
+                        lines.append(f"{pad}{outputs[i]} = {ref(k, names)};")
                         done.add(i)
 
     lines: list[str] = []
     region(None, 0, "", lines)
     flush(None, "", lines)
+    for i, k in enumerate(outs):
+        if i not in done and i not in cond_set:
+            lines.append(f"{outputs[i]} = {ref(k, names)};")
+            done.add(i)
+    if guard is not None:
+        lines.append(f"if ({guard}) {{")
+        lines.extend(f"    {t}" for t in guard_head)
+        region(None, 0, "    ", lines, in_cond=True)
+        flush(None, "    ", lines)
+        for i, k in enumerate(outs):
+            if i not in done:
+                lines.append(f"    {outputs[i]} = {ref(k, names)};")
+                done.add(i)
+        lines.extend(f"    {t}" for t in guard_tail)
+        lines.append("}")
     used = {n.index for k, n in enumerate(nodes) if n.op == ca.OP_INPUT and (
         k in outs or any(in_step[j] and k in nodes[j].args for j in range(len(nodes))))}
     if prep_roots:
@@ -469,6 +495,30 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
         if i not in done:
             lines.append(f"{outputs[i]} = {ref(k, names)};")
     return Emitted(lines=lines, n_work=0, used_inputs=used, prepare=prepare, derived=derived_names)
+
+
+def _late(nodes: list[_Node], printed: list[int], owner: dict, eager: set[int],
+          conditional: set[int]) -> set[int]:
+    """The top-level nodes that only the conditional outputs need (directly, through
+    other such nodes, or through the branches of a lazy select that is one).  They are
+    computed inside the `if`: else gcc sinks their arithmetic into the branch that
+    stores the next state but leaves the loads of p and x above it, all live at once
+    (the LQG observer's gains: lqg_arc 144 -> 104 bytes of stack)."""
+    def root(j: int) -> int:
+        while owner[j] is not None:
+            j = owner[j][0]
+        return j
+    users: dict[int, set[int]] = {}
+    for j in printed:
+        r = root(j)
+        for a in nodes[j].args:
+            users.setdefault(a, set()).add(r)
+    late: set[int] = set()
+    for k in reversed(printed):          # users first
+        if owner[k] is None and k not in eager and (k in conditional or users.get(k)) \
+                and all(u in late for u in users.get(k, ())):
+            late.add(k)
+    return late
 
 
 def _branches(nodes: list[_Node], printed: list[int], outs: set[int],

@@ -153,12 +153,19 @@ DERIVED = "p->d."
 
 
 def _emit_fn(f: ca.Function, groups: list[tuple[str, list[str]]], outputs: list[str],
-             precision: str, hoist_first: int = 0) -> _Fn:
+             precision: str, hoist_first: int = 0, held_from: int | None = None,
+             state_type: str = "") -> _Fn:
     """Emit f whose inputs are the concatenation of `groups` (C pointer, field names).
-    hoist_first: the first inputs (the parameters) whose terms go to NAME_prepare."""
+    hoist_first: the first inputs (the parameters) whose terms go to NAME_prepare.
+    held_from: outputs from this index on are the next state, computed and stored
+    only on a sample without fault (`bad == 0U`, the guarded step's mask), into a
+    local `xn` of type state_type declared in that block."""
     inputs = [f"{ptr}->{name}" for ptr, names in groups for name in names]
+    held = {} if held_from is None else dict(
+        guard="bad == 0U", guarded=range(held_from, len(outputs)),
+        guard_head=[f"{state_type} xn;"], guard_tail=["*x = xn;"])
     e = emit_c.emit(f, inputs, outputs, precision, real="marc_real_t",
-                    hoist=range(hoist_first), derived=DERIVED + "d")
+                    hoist=range(hoist_first), derived=DERIVED + "d", **held)
     fn = _Fn(prologue=emit_c.declarations(e.n_work, real="marc_real_t"), lines=e.lines,
              prepare=e.prepare, derived=[d[len(DERIVED):] for d in e.derived])
     # Silence nothing: a struct argument the maths does not read is cast to void.
@@ -178,7 +185,8 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
         # parameter-only terms of a controller's step are computed by NAME_prepare
         "step": _emit_fn(b.printed_step, [("p", P), ("x", X), ("u", U)],
                          [f"y->{n}" for n in Y] + [f"xn.{n}" for n in X], precision,
-                         hoist_first=0 if split else len(P)),
+                         hoist_first=0 if split else len(P),
+                         held_from=len(Y) if b.guarded else None, state_type=f"{b.name}_state_t"),
     }
     if split:
         fns["output"] = _emit_fn(b.output, [("p", P), ("x", X), ("u", U)], [f"y->{n}" for n in Y],

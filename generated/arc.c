@@ -156,7 +156,6 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     unsigned int bad = 0U;
     arc_inputs_t v = *u_in;
     const arc_inputs_t *const u = &v;
-    arc_state_t xn;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
         v.F_d = 0.0;
         bad |= 1U;
@@ -245,23 +244,25 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     y->i_sv = w116;
     const marc_real_t w117 = -w32;
     y->dF_df = w117;
-    const marc_real_t w119 = w29 - w31;
-    xn.x_f = w119;
-    const marc_real_t w124 = p->d.d10 * w34;
-    const marc_real_t w125 = w124 * w63;
-    const marc_real_t w126 = x->theta_hat - w125;
-    const marc_real_t w127 = ((w126 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w126 : p->theta_1m;
-    const marc_real_t w128 = ((w127 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w127 : p->theta_1M;
-    xn.theta_hat = w128;
     y->theta_hat = x->theta_hat;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        arc_state_t xn;
+        const marc_real_t w119 = w29 - w31;
+        xn.x_f = w119;
+        const marc_real_t w124 = p->d.d10 * w34;
+        const marc_real_t w125 = w124 * w63;
+        const marc_real_t w126 = x->theta_hat - w125;
+        const marc_real_t w127 = ((w126 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w126 : p->theta_1m;
+        const marc_real_t w128 = ((w127 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w127 : p->theta_1M;
+        xn.theta_hat = w128;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

@@ -174,7 +174,6 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     unsigned int bad = 0U;
     lq_arc_inputs_t v = *u_in;
     const lq_arc_inputs_t *const u = &v;
-    lq_arc_state_t xn;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
         v.stroke = 0.0;
         bad |= 1U;
@@ -293,23 +292,25 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     y->x_sp = w127;
     const marc_real_t w129 = w127 / p->K_sv;
     y->i_sv = w129;
-    const marc_real_t w131 = w28 + w30;
-    xn.x_f = w131;
-    const marc_real_t w136 = p->d.d10 * w34;
-    const marc_real_t w137 = w136 * w63;
-    const marc_real_t w138 = x->theta_hat + w137;
-    const marc_real_t w139 = ((w138 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w138 : p->theta_1m;
-    const marc_real_t w140 = ((w139 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w139 : p->theta_1M;
-    xn.theta_hat = w140;
     y->theta_hat = x->theta_hat;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        lq_arc_state_t xn;
+        const marc_real_t w131 = w28 + w30;
+        xn.x_f = w131;
+        const marc_real_t w136 = p->d.d10 * w34;
+        const marc_real_t w137 = w136 * w63;
+        const marc_real_t w138 = x->theta_hat + w137;
+        const marc_real_t w139 = ((w138 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w138 : p->theta_1m;
+        const marc_real_t w140 = ((w139 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w139 : p->theta_1M;
+        xn.theta_hat = w140;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

@@ -217,7 +217,6 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     unsigned int bad = 0U;
     lq_marc_inputs_t v = *u_in;
     const lq_marc_inputs_t *const u = &v;
-    lq_marc_state_t xn;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
         v.stroke = 0.0;
         bad |= 1U;
@@ -470,47 +469,49 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const unsigned char w291 = w154 & w290;
     const marc_real_t w292 = ((w291 ^ 1U) != 0U) ? 1.0 : 0.0;
     y->fault_id = w292;
-    const marc_real_t w293 = w28 + w30;
-    xn.x_f = w293;
-    const unsigned char w294 = w291;
-    const marc_real_t w298s = (w294 != 0U) ? w279 : x->theta_hat;
-    const marc_real_t w298 = w298s + 0.0;
-    xn.theta_hat = w298;
-    const marc_real_t w301s = (w294 != 0U) ? w257 : x->P1;
-    const marc_real_t w301 = w301s + 0.0;
-    xn.P1 = w301;
-    const marc_real_t w304s = (w294 != 0U) ? w220 : x->Omega;
-    const marc_real_t w304 = w304s + 0.0;
-    xn.Omega = w304;
-    const marc_real_t w307s = (w294 != 0U) ? w206 : x->Omega_0;
-    const marc_real_t w307 = w307s + 0.0;
-    xn.Omega_0 = w307;
-    const marc_real_t w310s = (w294 != 0U) ? w244 : x->k_f_hat;
-    const marc_real_t w310 = w310s + 0.0;
-    xn.k_f_hat = w310;
-    const marc_real_t w313s = (w294 != 0U) ? w230 : x->P2;
-    const marc_real_t w313 = w313s + 0.0;
-    xn.P2 = w313;
-    const marc_real_t w316s = (w294 != 0U) ? w198 : x->x_m;
-    const marc_real_t w316 = w316s + 0.0;
-    xn.x_m = w316;
-    const marc_real_t w319s = (w294 != 0U) ? w193 : x->psi;
-    const marc_real_t w319 = w319s + 0.0;
-    xn.psi = w319;
-    const marc_real_t w322s = (w294 != 0U) ? w188 : x->chi;
-    const marc_real_t w322 = w322s + 0.0;
-    xn.chi = w322;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        lq_marc_state_t xn;
+        const marc_real_t w293 = w28 + w30;
+        xn.x_f = w293;
+        const unsigned char w294 = w291;
+        const marc_real_t w298s = (w294 != 0U) ? w279 : x->theta_hat;
+        const marc_real_t w298 = w298s + 0.0;
+        xn.theta_hat = w298;
+        const marc_real_t w301s = (w294 != 0U) ? w257 : x->P1;
+        const marc_real_t w301 = w301s + 0.0;
+        xn.P1 = w301;
+        const marc_real_t w304s = (w294 != 0U) ? w220 : x->Omega;
+        const marc_real_t w304 = w304s + 0.0;
+        xn.Omega = w304;
+        const marc_real_t w307s = (w294 != 0U) ? w206 : x->Omega_0;
+        const marc_real_t w307 = w307s + 0.0;
+        xn.Omega_0 = w307;
+        const marc_real_t w310s = (w294 != 0U) ? w244 : x->k_f_hat;
+        const marc_real_t w310 = w310s + 0.0;
+        xn.k_f_hat = w310;
+        const marc_real_t w313s = (w294 != 0U) ? w230 : x->P2;
+        const marc_real_t w313 = w313s + 0.0;
+        xn.P2 = w313;
+        const marc_real_t w316s = (w294 != 0U) ? w198 : x->x_m;
+        const marc_real_t w316 = w316s + 0.0;
+        xn.x_m = w316;
+        const marc_real_t w319s = (w294 != 0U) ? w193 : x->psi;
+        const marc_real_t w319 = w319s + 0.0;
+        xn.psi = w319;
+        const marc_real_t w322s = (w294 != 0U) ? w188 : x->chi;
+        const marc_real_t w322 = w322s + 0.0;
+        xn.chi = w322;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

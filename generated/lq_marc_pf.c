@@ -211,7 +211,6 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     unsigned int bad = 0U;
     lq_marc_pf_inputs_t v = *u_in;
     const lq_marc_pf_inputs_t *const u = &v;
-    lq_marc_pf_state_t xn;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
         v.stroke = 0.0;
         bad |= 1U;
@@ -436,42 +435,44 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     const unsigned char w256 = w149 & w255;
     const marc_real_t w257 = ((w256 ^ 1U) != 0U) ? 1.0 : 0.0;
     y->fault_id = w257;
-    const marc_real_t w258 = w28 + w30;
-    xn.x_f = w258;
-    const unsigned char w259 = w256;
-    const marc_real_t w263s = (w259 != 0U) ? w246 : x->theta_hat;
-    const marc_real_t w263 = w263s + 0.0;
-    xn.theta_hat = w263;
-    const marc_real_t w266s = (w259 != 0U) ? w224 : x->P1;
-    const marc_real_t w266 = w266s + 0.0;
-    xn.P1 = w266;
-    const marc_real_t w269s = (w259 != 0U) ? w187 : x->Omega;
-    const marc_real_t w269 = w269s + 0.0;
-    xn.Omega = w269;
-    const marc_real_t w272s = (w259 != 0U) ? w167 : x->Omega_0;
-    const marc_real_t w272 = w272s + 0.0;
-    xn.Omega_0 = w272;
-    const marc_real_t w275s = (w259 != 0U) ? w211 : x->k_f_hat;
-    const marc_real_t w275 = w275s + 0.0;
-    xn.k_f_hat = w275;
-    const marc_real_t w278s = (w259 != 0U) ? w197 : x->P2;
-    const marc_real_t w278 = w278s + 0.0;
-    xn.P2 = w278;
-    const marc_real_t w281s = (w259 != 0U) ? w157 : x->x_m;
-    const marc_real_t w281 = w281s + 0.0;
-    xn.x_m = w281;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->zeta = u->v_rel;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        lq_marc_pf_state_t xn;
+        const marc_real_t w258 = w28 + w30;
+        xn.x_f = w258;
+        const unsigned char w259 = w256;
+        const marc_real_t w263s = (w259 != 0U) ? w246 : x->theta_hat;
+        const marc_real_t w263 = w263s + 0.0;
+        xn.theta_hat = w263;
+        const marc_real_t w266s = (w259 != 0U) ? w224 : x->P1;
+        const marc_real_t w266 = w266s + 0.0;
+        xn.P1 = w266;
+        const marc_real_t w269s = (w259 != 0U) ? w187 : x->Omega;
+        const marc_real_t w269 = w269s + 0.0;
+        xn.Omega = w269;
+        const marc_real_t w272s = (w259 != 0U) ? w167 : x->Omega_0;
+        const marc_real_t w272 = w272s + 0.0;
+        xn.Omega_0 = w272;
+        const marc_real_t w275s = (w259 != 0U) ? w211 : x->k_f_hat;
+        const marc_real_t w275 = w275s + 0.0;
+        xn.k_f_hat = w275;
+        const marc_real_t w278s = (w259 != 0U) ? w197 : x->P2;
+        const marc_real_t w278 = w278s + 0.0;
+        xn.P2 = w278;
+        const marc_real_t w281s = (w259 != 0U) ? w157 : x->x_m;
+        const marc_real_t w281 = w281s + 0.0;
+        xn.x_m = w281;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

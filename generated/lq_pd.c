@@ -101,7 +101,6 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     unsigned int bad = 0U;
     lq_pd_inputs_t v = *u_in;
     const lq_pd_inputs_t *const u = &v;
-    lq_pd_state_t xn;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
         v.stroke = 0.0;
         bad |= 1U;
@@ -154,13 +153,11 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
     const marc_real_t w28 = -w20;
     y->e = w28;
-    xn.e_prev = w28;
     const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
     const marc_real_t w30 = w30s + 0.0;
     const marc_real_t w31 = w21 - w30;
     const marc_real_t w34 = w31 / p->d.d0;
     y->de = w34;
-    xn.D = w34;
     const marc_real_t w35 = p->kd * w34;
     const marc_real_t w37 = p->kp * w20;
     const marc_real_t w38 = w35 - w37;
@@ -172,13 +169,17 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w45 = -w18;
     y->F_d = w45;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        lq_pd_state_t xn;
+        xn.started = 1.0;
+        xn.e_prev = w28;
+        xn.D = w34;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

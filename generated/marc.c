@@ -199,7 +199,6 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     unsigned int bad = 0U;
     marc_inputs_t v = *u_in;
     const marc_inputs_t *const u = &v;
-    marc_state_t xn;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
         v.F_d = 0.0;
         bad |= 1U;
@@ -422,47 +421,49 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const unsigned char w279 = w142 & w278;
     const marc_real_t w280 = ((w279 ^ 1U) != 0U) ? 1.0 : 0.0;
     y->fault_id = w280;
-    const marc_real_t w281 = w29 - w31;
-    xn.x_f = w281;
-    const unsigned char w282 = w279;
-    const marc_real_t w286s = (w282 != 0U) ? w267 : x->theta_hat;
-    const marc_real_t w286 = w286s + 0.0;
-    xn.theta_hat = w286;
-    const marc_real_t w289s = (w282 != 0U) ? w245 : x->P1;
-    const marc_real_t w289 = w289s + 0.0;
-    xn.P1 = w289;
-    const marc_real_t w292s = (w282 != 0U) ? w208 : x->Omega;
-    const marc_real_t w292 = w292s + 0.0;
-    xn.Omega = w292;
-    const marc_real_t w295s = (w282 != 0U) ? w194 : x->Omega_0;
-    const marc_real_t w295 = w295s + 0.0;
-    xn.Omega_0 = w295;
-    const marc_real_t w298s = (w282 != 0U) ? w232 : x->k_f_hat;
-    const marc_real_t w298 = w298s + 0.0;
-    xn.k_f_hat = w298;
-    const marc_real_t w301s = (w282 != 0U) ? w218 : x->P2;
-    const marc_real_t w301 = w301s + 0.0;
-    xn.P2 = w301;
-    const marc_real_t w304s = (w282 != 0U) ? w186 : x->x_m;
-    const marc_real_t w304 = w304s + 0.0;
-    xn.x_m = w304;
-    const marc_real_t w307s = (w282 != 0U) ? w181 : x->psi;
-    const marc_real_t w307 = w307s + 0.0;
-    xn.psi = w307;
-    const marc_real_t w310s = (w282 != 0U) ? w176 : x->chi;
-    const marc_real_t w310 = w310s + 0.0;
-    xn.chi = w310;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        marc_state_t xn;
+        const marc_real_t w281 = w29 - w31;
+        xn.x_f = w281;
+        const unsigned char w282 = w279;
+        const marc_real_t w286s = (w282 != 0U) ? w267 : x->theta_hat;
+        const marc_real_t w286 = w286s + 0.0;
+        xn.theta_hat = w286;
+        const marc_real_t w289s = (w282 != 0U) ? w245 : x->P1;
+        const marc_real_t w289 = w289s + 0.0;
+        xn.P1 = w289;
+        const marc_real_t w292s = (w282 != 0U) ? w208 : x->Omega;
+        const marc_real_t w292 = w292s + 0.0;
+        xn.Omega = w292;
+        const marc_real_t w295s = (w282 != 0U) ? w194 : x->Omega_0;
+        const marc_real_t w295 = w295s + 0.0;
+        xn.Omega_0 = w295;
+        const marc_real_t w298s = (w282 != 0U) ? w232 : x->k_f_hat;
+        const marc_real_t w298 = w298s + 0.0;
+        xn.k_f_hat = w298;
+        const marc_real_t w301s = (w282 != 0U) ? w218 : x->P2;
+        const marc_real_t w301 = w301s + 0.0;
+        xn.P2 = w301;
+        const marc_real_t w304s = (w282 != 0U) ? w186 : x->x_m;
+        const marc_real_t w304 = w304s + 0.0;
+        xn.x_m = w304;
+        const marc_real_t w307s = (w282 != 0U) ? w181 : x->psi;
+        const marc_real_t w307 = w307s + 0.0;
+        xn.psi = w307;
+        const marc_real_t w310s = (w282 != 0U) ? w176 : x->chi;
+        const marc_real_t w310 = w310s + 0.0;
+        xn.chi = w310;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

@@ -193,7 +193,6 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     unsigned int bad = 0U;
     marc_pf_inputs_t v = *u_in;
     const marc_pf_inputs_t *const u = &v;
-    marc_pf_state_t xn;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
         v.F_d = 0.0;
         bad |= 1U;
@@ -388,42 +387,44 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const unsigned char w244 = w137 & w243;
     const marc_real_t w245 = ((w244 ^ 1U) != 0U) ? 1.0 : 0.0;
     y->fault_id = w245;
-    const marc_real_t w246 = w29 - w31;
-    xn.x_f = w246;
-    const unsigned char w247 = w244;
-    const marc_real_t w251s = (w247 != 0U) ? w234 : x->theta_hat;
-    const marc_real_t w251 = w251s + 0.0;
-    xn.theta_hat = w251;
-    const marc_real_t w254s = (w247 != 0U) ? w212 : x->P1;
-    const marc_real_t w254 = w254s + 0.0;
-    xn.P1 = w254;
-    const marc_real_t w257s = (w247 != 0U) ? w175 : x->Omega;
-    const marc_real_t w257 = w257s + 0.0;
-    xn.Omega = w257;
-    const marc_real_t w260s = (w247 != 0U) ? w155 : x->Omega_0;
-    const marc_real_t w260 = w260s + 0.0;
-    xn.Omega_0 = w260;
-    const marc_real_t w263s = (w247 != 0U) ? w199 : x->k_f_hat;
-    const marc_real_t w263 = w263s + 0.0;
-    xn.k_f_hat = w263;
-    const marc_real_t w266s = (w247 != 0U) ? w185 : x->P2;
-    const marc_real_t w266 = w266s + 0.0;
-    xn.P2 = w266;
-    const marc_real_t w269s = (w247 != 0U) ? w145 : x->x_m;
-    const marc_real_t w269 = w269s + 0.0;
-    xn.x_m = w269;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->zeta = u->v_rel;
     y->fault = 0.0;
-    xn.started = 1.0;
+    if (bad == 0U) {
+        marc_pf_state_t xn;
+        const marc_real_t w246 = w29 - w31;
+        xn.x_f = w246;
+        const unsigned char w247 = w244;
+        const marc_real_t w251s = (w247 != 0U) ? w234 : x->theta_hat;
+        const marc_real_t w251 = w251s + 0.0;
+        xn.theta_hat = w251;
+        const marc_real_t w254s = (w247 != 0U) ? w212 : x->P1;
+        const marc_real_t w254 = w254s + 0.0;
+        xn.P1 = w254;
+        const marc_real_t w257s = (w247 != 0U) ? w175 : x->Omega;
+        const marc_real_t w257 = w257s + 0.0;
+        xn.Omega = w257;
+        const marc_real_t w260s = (w247 != 0U) ? w155 : x->Omega_0;
+        const marc_real_t w260 = w260s + 0.0;
+        xn.Omega_0 = w260;
+        const marc_real_t w263s = (w247 != 0U) ? w199 : x->k_f_hat;
+        const marc_real_t w263 = w263s + 0.0;
+        xn.k_f_hat = w263;
+        const marc_real_t w266s = (w247 != 0U) ? w185 : x->P2;
+        const marc_real_t w266 = w266s + 0.0;
+        xn.P2 = w266;
+        const marc_real_t w269s = (w247 != 0U) ? w145 : x->x_m;
+        const marc_real_t w269 = w269s + 0.0;
+        xn.x_m = w269;
+        xn.started = 1.0;
+        *x = xn;
+    }
     y->fault = (marc_real_t)bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;
-    } else {
-        *x = xn;
     }
 }
 

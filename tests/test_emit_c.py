@@ -89,3 +89,43 @@ def test_unsupported_function_is_refused():
     x = ca.MX.sym("x")
     with pytest.raises(emit_c.EmitError, match="only SX"):
         emit_c.emit(ca.Function("m", [x], [2 * x]), ["a"], ["b"])
+
+
+def test_guarded_outputs_are_computed_and_stored_only_under_the_guard(tmp_path):
+    """emit(guard=...): the guarded outputs (the next state) and every value only they
+    need are computed inside `if (guard) { ... }`; the other outputs are not affected."""
+    x, y = ca.SX.sym("x"), ca.SX.sym("y")
+    shared = x * y
+    ok = ca.logic_and(ca.fabs(x * y) <= 1e30, ca.fabs(x / y) <= 1e30)
+    eager = [shared + 1, ca.fmin(x, y)]
+    guarded = [shared * 3 - ca.exp(y), ca.if_else(x > 0, ca.tanh(x) / y, ca.sqrt(ca.fabs(y))) + shared,
+               ca.if_else(ok, x - 1, y), x, ca.SX(2.0)]
+    f = ca.Function("g", [x, y], eager + guarded)
+    n = len(eager) + len(guarded)
+    e = emit_c.emit(f, ["in[0]", "in[1]"], [f"out[{i}]" for i in range(n)], real="double",
+                    guard="in[2] != 0.0", guarded=range(len(eager), n), guard_tail=["out[7] = 7.0;"])
+    at = e.lines.index("if (in[2] != 0.0) {")
+    # the exp, the lazy select's tanh and the mask chain are only needed under the guard
+    assert any("exp(" in line for line in e.lines[at:]) and not any("exp(" in line for line in e.lines[:at])
+    assert any("tanh(" in line for line in e.lines[at:])
+    assert any("unsigned char" in line for line in e.lines[at:])
+    body = "\n    ".join(e.lines)
+    src = f"#include <math.h>\nvoid g(const double *in, double *out)\n{{\n    {body}\n}}\n"
+    (tmp_path / "g.c").write_text(src)
+    so = tmp_path / "g.so"
+    subprocess.run(["gcc", "-std=c99", "-O2", "-ffp-contract=off", "-fPIC", "-shared", "-Wall",
+                    "-Wextra", "-Werror", str(tmp_path / "g.c"), "-o", str(so), "-lm"], check=True)
+    lib = ctypes.CDLL(str(so))
+    lib.g.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]
+    special = [0.0, -0.0, float("nan"), float("inf"), 1.5, -1.5, 1e30]
+    for a in special:
+        for b in special:
+            ref = np.array([float(v) for v in f(a, b)])
+            for on in (1.0, 0.0):
+                out = (ctypes.c_double * (n + 1))(*([-5.0] * (n + 1)))
+                lib.g((ctypes.c_double * 3)(a, b, on), out)
+                got = np.array(out[:n])
+                want = ref.copy() if on else np.concatenate([ref[:len(eager)], [-5.0] * len(guarded)])
+                same = (got.view(np.int64) == want.view(np.int64)) | (np.isnan(got) & np.isnan(want))
+                assert same.all(), (a, b, on, got, want)
+                assert out[n] == (7.0 if on else -5.0)
