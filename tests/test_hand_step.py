@@ -1,5 +1,5 @@
-"""The hand-written MARC step (bench/hand/marc_hand.c), the bench's floor, is the
-generated step bit for bit (outputs and next states; signed zeros and NaN) in
+"""Every hand-written step (bench/hand/<ctrl>_hand.c: MARC, LQG-MARC), the bench's
+floor, is the generated step bit for bit (outputs and next states; signed zeros and NaN) in
 double and float: on the bench's closed-loop record, on its stress record (both
 projection tails, faults), and on fuzzed inputs and states (NaN, +-inf, the
 limits and just beyond, -0, subnormals, huge states that trip the identifier's
@@ -14,7 +14,11 @@ import pytest
 from codegen import bench, generate
 from codegen.bench import hand
 
-NAME = "marc"
+NAMES = sorted(f.name[:-len("_hand.c")] for f in hand.HAND_DIR.glob("*_hand.c"))
+
+
+def test_the_floor_covers_marc_and_lqg_marc():
+    assert {"marc", "lqg_marc"} <= set(NAMES)
 
 
 def _bits(a):
@@ -23,10 +27,15 @@ def _bits(a):
 
 
 @pytest.fixture(scope="module", params=["double", "float"])
-def lib(request, model, tmp_path_factory):
-    files = generate.render_files(model, generate.CBackend(precision=request.param))
-    dtype = np.float64 if request.param == "double" else np.float32
-    return hand.pair_library(files, NAME, request.param, tmp_path_factory.mktemp("hand")), dtype
+def files(request, model):
+    return request.param, generate.render_files(model, generate.CBackend(precision=request.param))
+
+
+@pytest.fixture(scope="module", params=NAMES)
+def lib(request, files, tmp_path_factory):
+    precision, f = files
+    dtype = np.float64 if precision == "double" else np.float32
+    return request.param, hand.pair_library(f, request.param, precision, tmp_path_factory.mktemp("hand")), dtype
 
 
 def _fuzz(block, X, rng, n):
@@ -56,7 +65,7 @@ def _fuzz(block, X, rng, n):
 
 
 def _same(lib, block, U, X0=None, unsealed=False):
-    so, dtype = lib
+    _, so, dtype = lib
     Yg, Yh, Xg, Xh = hand.pair(so, dtype, len(block.outputs), len(block.names("state")), U, X0, unsealed)
     for what, a, b in (("outputs", Yg, Yh), ("next state", Xg, Xh)):
         bad = np.argwhere(_bits(a) != _bits(b))
@@ -65,8 +74,9 @@ def _same(lib, block, U, X0=None, unsealed=False):
 
 
 def test_hand_step_is_the_generated_step_bit_for_bit(lib, ext, model):
-    block = model.block(NAME)
-    _, U = bench.controller_record(ext, NAME, 2000)
+    name = lib[0]
+    block = model.block(name)
+    _, U = bench.controller_record(ext, name, 2000)
     Y, X = _same(lib, block, U)                          # the closed-loop record
     assert np.isfinite(Y).all() and (Y[:, block.names("outputs").index("fault")] == 0).all()
     Us, theta = bench.stress_record(block, U)

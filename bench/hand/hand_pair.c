@@ -1,27 +1,36 @@
 /*
- * hand_pair.c - the generated marc_step and the hand-written marc_hand_step on the
- * same inputs (tests/test_hand_step.py, through ctypes).
+ * hand_pair.c - the generated CTRL_step and the hand-written CTRL_hand_step on the
+ * same inputs (tests/test_hand_step.py, through ctypes), for the controller
+ * HAND_CTRL (-DHAND_CTRL=marc -DHAND_H='"marc.h"'; codegen/bench/hand.py).
  *
- * x0 == NULL: one closed trajectory each, from marc_init (every step feeds its own
+ * x0 == NULL: one closed trajectory each, from CTRL_init (every step feeds its own
  * next state back); else every row k starts both steps from x0[k].  unsealed != 0
  * zeroes p.d.sealed (a parameter fault).  yg, xg: the generated step's outputs and
  * next states; yh, xh: the hand-written step's.
  */
 #include <stddef.h>
-#include "marc.h"
+#include HAND_H
 
-void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_in,
-                    marc_outputs_t *y);
-void hand_pair(size_t n, const marc_inputs_t *u, const marc_state_t *x0, int unsealed,
-               marc_outputs_t *yg, marc_outputs_t *yh, marc_state_t *xg, marc_state_t *xh);
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define FN(s) CAT(HAND_CTRL, s)
 
-void hand_pair(size_t n, const marc_inputs_t *u, const marc_state_t *x0, int unsealed,
-               marc_outputs_t *yg, marc_outputs_t *yh, marc_state_t *xg, marc_state_t *xh)
+typedef FN(_params_t) params_t;
+typedef FN(_state_t) state_t;
+typedef FN(_inputs_t) inputs_t;
+typedef FN(_outputs_t) outputs_t;
+
+void FN(_hand_step)(const params_t *p, state_t *x, const inputs_t *u_in, outputs_t *y);
+void hand_pair(size_t n, const inputs_t *u, const state_t *x0, int unsealed,
+               outputs_t *yg, outputs_t *yh, state_t *xg, state_t *xh);
+
+void hand_pair(size_t n, const inputs_t *u, const state_t *x0, int unsealed,
+               outputs_t *yg, outputs_t *yh, state_t *xg, state_t *xh)
 {
-    marc_params_t p;
-    marc_state_t a, b;
+    params_t p;
+    state_t a, b;
     size_t k;
-    marc_init(&p, &a);
+    FN(_init)(&p, &a);
     b = a;
     if (unsealed != 0) {
         p.d.sealed = 0U;
@@ -31,8 +40,8 @@ void hand_pair(size_t n, const marc_inputs_t *u, const marc_state_t *x0, int uns
             a = x0[k];
             b = x0[k];
         }
-        marc_step(&p, &a, &u[k], &yg[k]);
-        marc_hand_step(&p, &b, &u[k], &yh[k]);
+        FN(_step)(&p, &a, &u[k], &yg[k]);
+        FN(_hand_step)(&p, &b, &u[k], &yh[k]);
         xg[k] = a;
         xh[k] = b;
     }
