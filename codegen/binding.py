@@ -439,6 +439,7 @@ class ClosedLoop:
         self.plant = Controller(ext, self.loop.plant.name)
         self.controller = Controller(ext, controller)
         self._run = getattr(ext.lib, f"{self.loop.name}_run")
+        self._chunk = None           # run_columns' chunk record and log (allocated once)
 
     @property
     def exo_names(self) -> list[str]:
@@ -469,6 +470,41 @@ class ClosedLoop:
     def exogenous(self, signals, n: int, out: np.ndarray | None = None) -> np.ndarray:
         """The exogenous record E for run(): {name: samples or scalar}, absent names 0."""
         return exogenous_matrix(self.exo_names, signals, n, out, self.ext.dtype)
+
+    CHUNK = 4096     # run_columns: samples per call into C (a chunk's record and log stay in cache)
+
+    def run_columns(self, signals, n: int, cols, out: np.ndarray | None = None) -> np.ndarray:
+        """Simulate n samples and return only the log columns cols (indices into
+        log_names) as the rows of a (len(cols), n) array (out: one to fill, reused).
+        signals as for exogenous().  The loop runs in chunks of CHUNK samples through
+        one chunk-sized record and log (in cache, no fresh pages), with the same values
+        as run() over the whole record: the loop's state is all in its structs."""
+        if self._chunk is None:
+            E = np.zeros((self.CHUNK, len(self.exo_names)), dtype=self.ext.dtype)
+            L = np.empty((self.CHUNK, len(self.log_names)), dtype=self.ext.dtype)
+            ffi, name = self.ext.ffi, self.loop.name
+            self._chunk = (E, L, ffi.cast(f"{name}_exo_t *", ffi.from_buffer(E)),
+                           ffi.cast(f"{name}_log_t *", ffi.from_buffer(L, require_writable=True)))
+        E, L, e_ptr, l_ptr = self._chunk
+        cols = list(cols)
+        G = np.empty((len(cols), n), dtype=self.ext.dtype) if out is None else out
+        if G.shape != (len(cols), n):
+            raise ValueError(f"out must be ({len(cols)}, {n})")
+        sig = [signals.get(en, 0.0) for en in self.exo_names]
+        for j, v in enumerate(sig):
+            if np.ndim(v) == 0:
+                E[:, j] = v                  # constant: written once
+            elif len(v) != n:
+                raise ValueError(f"exogenous {self.exo_names[j]!r} has {len(v)} samples, the run {n}")
+        arrays = [(j, v) for j, v in enumerate(sig) if np.ndim(v) != 0]
+        pp, px, cp, cx = self.plant._p, self.plant._x, self.controller._p, self.controller._x
+        for a in range(0, n, self.CHUNK):
+            m = min(self.CHUNK, n - a)
+            for j, v in arrays:
+                E[:m, j] = v[a:a + m]
+            self._run(pp, px, cp, cx, e_ptr, l_ptr, m)
+            G[:, a:a + m] = L[:m, cols].T
+        return G
 
     def run(self, E, out: np.ndarray | None = None) -> np.ndarray:
         """Simulate len(E) samples; E has columns exo_names; returns rows of log_names.

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from codegen import linear
+from codegen import binding, linear
 from codegen.experiments import metrics, signals
 from codegen.mainloop import baselines
 
@@ -131,7 +131,7 @@ def test_rig_run_in_chunks_keeps_the_asked_columns_with_the_whole_runs_values(cf
     (also across the partial last chunk and when the buffers are reused)."""
     from codegen.experiments import rig as rig_mod
     r = rig_mod.Rig.load(cfg)
-    n = 2 * rig_mod.CHUNK + 123
+    n = 2 * binding.ClosedLoop.CHUNK + 123
     t = np.arange(n) * r.T
     nz, _ = rig_mod.noise(r.sim("lq_marc").exo_names, n, 5)
     exo = {"xr_dot": signals.paper_road_velocity(n * r.T, r.T, seed=1), "d": rig_mod.disturbance(t), **nz}

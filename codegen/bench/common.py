@@ -34,6 +34,15 @@ SIZES = MappingProxyType({
 STUDY_WORKERS = 2
 
 
+def write_sources(files: dict[str, str], gen: Path) -> Path:
+    """The C sources and headers of a render (file name -> text) written into gen."""
+    gen.mkdir(parents=True, exist_ok=True)
+    for f, text in files.items():
+        if f.endswith((".c", ".h")):
+            (gen / f).write_text(text, encoding="utf-8")
+    return gen
+
+
 def run_cmd(cmd, **kw) -> subprocess.CompletedProcess:
     kw.setdefault("timeout", 600)
     return subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import toolchain
-from .common import BENCH_DIR, run_cmd
+from .common import BENCH_DIR, run_cmd, write_sources
 
 HAND_DIR = BENCH_DIR / "hand"
 
@@ -32,19 +32,11 @@ def defines(precision: str) -> list[str]:
     return ["-DMARC_HAND_FLOAT"] if precision == "float" else []
 
 
-def write_files(files: dict[str, str], gen: Path) -> Path:
-    gen.mkdir(parents=True, exist_ok=True)
-    for f, text in files.items():
-        if f.endswith((".c", ".h")):
-            (gen / f).write_text(text, encoding="utf-8")
-    return gen
-
-
 def pair_library(files: dict[str, str], name: str, precision: str, work: Path) -> ctypes.CDLL:
     """A shared library of the generated <name>.c, the hand-written step and
     bench/hand/hand_pair.c, compiled with the host flags of the binding."""
     work = Path(work)
-    gen = write_files(files, work / f"gen_{precision}")
+    gen = write_sources(files, work / f"gen_{precision}")
     so = work / f"hand_pair_{name}_{precision}.so"
     run_cmd(["gcc", *toolchain.HOST, "-Wall", "-Wextra", "-Werror", "-shared", "-fPIC",
              *defines(precision), f"-DHAND_CTRL={name}", f'-DHAND_H="{name}.h"', f"-I{gen}", "-o", str(so), str(gen / f"{name}.c"),

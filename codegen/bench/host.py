@@ -6,7 +6,7 @@ from pathlib import Path
 
 from .. import toolchain
 from . import hand
-from .common import BENCH_DIR, run_cmd
+from .common import BENCH_DIR, run_cmd, write_sources
 from .results import HarnessTiming
 
 # The C harness is compiled exactly as the cffi binding is.
@@ -17,10 +17,7 @@ def build_host_harness(files: dict[str, str], name: str, work: Path,
                        hand_written: bool = False) -> Path:
     """The harness for the generated step, or (hand_written) for the step of
     bench/hand/<name>_hand.c linked next to the generated <name>.c."""
-    gen = work / "gen_double"
-    gen.mkdir(parents=True, exist_ok=True)
-    for f, text in files.items():
-        (gen / f).write_text(text, encoding="utf-8")
+    gen = write_sources(files, work / "gen_double")
     exe = work / f"host_step_{name}{'_hand' if hand_written else ''}"
     extra = ([f"-DCTRL_STEP={hand.step_symbol(name)}", str(hand.source(name))]
              if hand_written else [])

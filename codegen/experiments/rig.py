@@ -70,7 +70,7 @@ class Rig:
         ("x_sp": the first column of that name).
 
         columns: only these log columns are kept (names the loop does not log are
-        left out of the result); the loop then runs in chunks of CHUNK samples
+        left out of the result); the loop then runs in chunks (ClosedLoop.run_columns)
         through one chunk-sized exogenous record and log (in cache, no fresh pages),
         with the same values as one call over the whole record (the loop's state
         is all in its structs).  None: the whole log, in one call.
@@ -80,43 +80,13 @@ class Rig:
         sim.configure(ctrl_params, plant_params)
         index = _log_index(sim.log_names)
         if columns is not None:
-            return self._run_chunked(sim, exo, n, {c: index[c] for c in columns if c in index}, reuse)
+            keep = {c: index[c] for c in columns if c in index}
+            G = sim.run_columns(exo, n, keep.values(),
+                                out=self._buffer((len(keep), n), "columns") if reuse else None)
+            return {k: G[r] for r, k in enumerate(keep)}
         E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
         log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
         return {k: log[:, i] for k, i in index.items()}
-
-    def _run_chunked(self, sim: binding.ClosedLoop, exo, n: int, keep: dict[str, int],
-                     reuse: bool) -> dict[str, np.ndarray]:
-        key = ("chunk", sim.loop.name)
-        if key not in self._bufs:
-            E = np.zeros((CHUNK, len(sim.exo_names)), dtype=self.ext.dtype)
-            L = np.empty((CHUNK, len(sim.log_names)), dtype=self.ext.dtype)
-            ffi = self.ext.ffi
-            self._bufs[key] = (E, L, ffi.cast(f"{sim.loop.name}_exo_t *", ffi.from_buffer(E)),
-                               ffi.cast(f"{sim.loop.name}_log_t *", ffi.from_buffer(L, require_writable=True)))
-        E, L, e_ptr, l_ptr = self._bufs[key]
-        shape = (len(keep), n)
-        G = self._buffer(shape, "columns") if reuse else np.empty(shape, dtype=self.ext.dtype)
-        cols = list(keep.values())
-        sig = [exo.get(en, 0.0) for en in sim.exo_names]
-        for j, v in enumerate(sig):
-            if np.ndim(v) == 0:
-                E[:, j] = v                  # constant: written once
-            elif len(v) != n:
-                raise ValueError(f"exogenous {sim.exo_names[j]!r} has {len(v)} samples, the run {n}")
-        arrays = [(j, v) for j, v in enumerate(sig) if np.ndim(v) != 0]
-        run = sim._run
-        pp, px, cp, cx = sim.plant._p, sim.plant._x, sim.controller._p, sim.controller._x
-        for a in range(0, n, CHUNK):
-            m = min(CHUNK, n - a)
-            for j, v in arrays:
-                E[:m, j] = v[a:a + m]
-            run(pp, px, cp, cx, e_ptr, l_ptr, m)
-            G[:, a:a + m] = L[:m, cols].T
-        return {k: G[r] for r, k in enumerate(keep)}
-
-
-CHUNK = 4096     # samples per call into C in Rig.run(columns=...): a chunk's record and log stay in cache
 
 
 def _log_index(log_names: Sequence[str]) -> dict[str, int]:
