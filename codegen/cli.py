@@ -9,6 +9,7 @@ import warnings
 from pathlib import Path
 
 from . import binding, config, generate, progress, publish, readme, verify
+from .a2l import A2LError
 from .replay import LogError, replay
 
 EXIT_BAD_INPUT = 2
@@ -278,6 +279,11 @@ def parser() -> argparse.ArgumentParser:
     from . import pil as _pil
     _pil.add_arguments(pl)
     pl.set_defaults(func=cmd_pil)
+    from . import a2l as _a2l
+    a2 = sub.add_parser("a2l", help="NAME.a2l (ASAP2) with the addresses of a firmware's ELF, for "
+                                    "calibration and measurement tools")
+    _a2l.add_arguments(a2)
+    a2.set_defaults(func=_a2l.command)
     x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
                                                        "figures, JSON, Markdown report"))
     x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
@@ -343,7 +349,7 @@ def main(argv: list[str] | None = None) -> int:
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
             return 1
         except (config.ConfigError, LogError, readme.MarkerError, publish.PublishError,
-                binding.ToolchainError, FileExistsError) as exc:
+                binding.ToolchainError, FileExistsError, A2LError) as exc:
             return _error(str(exc))
         except OSError as exc:
             where = exc.filename if exc.filename else "file system"

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import __version__, emit_c, loops, publish, sample_check, spec, systems, toolchain
+from . import __version__, a2l, emit_c, loops, publish, sample_check, spec, systems, toolchain
 from .block import Block
 from .config import Config, toml_sections
 from .render import render
@@ -236,6 +236,7 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
     for template, name in backend.common_files:
         files[name] = render(template, banner=head, ctype=backend.ctype, loops=loop_ctx,
                              includes=includes, **target)
+    files.update(a2l.files(model, prec, head))   # NAME.a2l per controller (codegen/a2l.py)
     return files
 
 

@@ -43,11 +43,12 @@ endif()
 set(MARC_C_FLAGS -std=c99 -O2 -ffp-contract=off -fno-fast-math -ffunction-sections -fdata-sections
     CACHE STRING "C flags of the generated code (the bit-exact ones must stay)")
 set(MARC_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow CACHE STRING "warnings the generated code is clean under")
+set(MARC_DEBUG -g CACHE STRING "DWARF for `marc-codegen a2l --elf` (the A2L's addresses); no effect on the code")
 
 function(marc_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_options(${name} PRIVATE ${MARC_C_FLAGS} ${MARC_WARNINGS})
+  target_compile_options(${name} PRIVATE ${MARC_C_FLAGS} ${MARC_WARNINGS} ${MARC_DEBUG})
   if(NOT MSVC)
     target_link_libraries(${name} PUBLIC m)
   endif()
@@ -71,7 +72,7 @@ if(NOT MARC_CORTEX_M4F)
 endif()
 
 add_executable(example_main example_main.c)
-target_compile_options(example_main PRIVATE ${MARC_C_FLAGS} ${MARC_WARNINGS})
+target_compile_options(example_main PRIVATE ${MARC_C_FLAGS} ${MARC_WARNINGS} ${MARC_DEBUG})
 target_link_libraries(example_main PRIVATE marc)
 if(MARC_CORTEX_M4F)
   # newlib without a board: supply your startup code and linker script instead.

@@ -35,6 +35,8 @@ CSTD ?= -std=c99
 OPT ?= -O2
 # No FMA contraction: each statement rounds as the verified host build does.
 FPFLAGS ?= -ffp-contract=off -fno-fast-math
+# DWARF for `marc-codegen a2l --elf` (the A2L's addresses); -g does not change the code.
+DEBUG ?= -g
 
 ifeq ($(TARGET),cortex-m4f)
 ifeq ($(PRECISION),double)
@@ -64,7 +66,7 @@ ifneq ($(filter $(SRC_DIR) $(SRC_DIR)/%,$(BUILD)),)
 $(error BUILD_DIR=$(BUILD_DIR) is inside the generated folder $(SRC_DIR): out-of-tree builds only, the next `marc-codegen build` replaces the folder whole)
 endif
 CFLAGS ?= $(CSTD) $(OPT) $(WARN) $(FPFLAGS)
-ALL_CFLAGS := $(ARCH) $(CFLAGS) -ffunction-sections -fdata-sections -I$(SRC_DIR)
+ALL_CFLAGS := $(ARCH) $(CFLAGS) $(DEBUG) -ffunction-sections -fdata-sections -I$(SRC_DIR)
 LDLIBS ?= -lm
 OBJS := $(patsubst %.c,$(BUILD)/%.o,$(LIB_SRCS))
 

@@ -29,6 +29,19 @@
 #define VALVE_CHANNEL 3U
 static volatile marc_real_t io_regs[VALVE_CHANNEL + 1U];
 
+/* The application's instances of the controller's structs, at file scope with
+ * external linkage: marc.a2l names them, and a calibration tool (XCP, a
+ * debugger) reads and writes them at the addresses `marc-codegen a2l --elf` takes
+ * from this program's ELF.  A firmware of your own defines the same four objects. */
+extern marc_params_t marc_params;
+extern marc_state_t marc_state;
+extern marc_inputs_t marc_inputs;
+extern marc_outputs_t marc_outputs;
+marc_params_t marc_params;
+marc_state_t marc_state;
+marc_inputs_t marc_inputs;
+marc_outputs_t marc_outputs;
+
 static marc_real_t sensor_read(size_t channel)
 {
     return io_regs[channel];
@@ -41,22 +54,22 @@ static void valve_write(marc_real_t current)
 
 int main(void)
 {
-    marc_params_t p;
-    marc_state_t x;
-    marc_inputs_t u;
-    marc_outputs_t y;
+    marc_params_t *const p = &marc_params;
+    marc_state_t *const x = &marc_state;
+    marc_inputs_t *const u = &marc_inputs;
+    marc_outputs_t *const y = &marc_outputs;
     unsigned int k;
     unsigned int faulty = 0U;
     int status = 0;
 
-    marc_init(&p, &x);
+    marc_init(p, x);
     for (k = 0U; k < EXAMPLE_STEPS; ++k) {
-        u.F_d = sensor_read(0U);
-        u.F = sensor_read(1U);
-        u.v_rel = sensor_read(2U);
-        marc_step(&p, &x, &u, &y);
-        valve_write(y.i_sv);
-        if (y.fault != 0.0) {
+        u->F_d = sensor_read(0U);
+        u->F = sensor_read(1U);
+        u->v_rel = sensor_read(2U);
+        marc_step(p, x, u, y);
+        valve_write(y->i_sv);
+        if (y->fault != 0.0) {
             ++faulty;
             if (faulty >= EXAMPLE_FAULT_LIMIT) {
                 status = 1;        /* persistent fault: the application's decision */
