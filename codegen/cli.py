@@ -93,7 +93,7 @@ def cmd_replay(args) -> int:
         raise config.ConfigError(f"--controller: unknown controller {args.controller!r} "
                                  f"(known: {', '.join(known)})")
     ext = binding.load(model)
-    n = replay(ext, args.controller, Path(args.input), Path(args.output))
+    n = replay(ext, args.controller, Path(args.input), Path(args.output), resample=args.resample)
     print(f"replayed {n} samples through the generated {args.controller} controller -> {args.output}")
     return 0
 
@@ -181,7 +181,7 @@ def cmd_experiments(args) -> int:
     from .study.engine import executor_for
     with executor_for(args.scheduler, say=progress.note) as ex:
         res = run_all(Path(args.out), quick=args.quick, cfg=cfg, seed=int(seed),
-                      progress=progress.note, executor=ex, jobs=int(args.jobs))
+                      progress=progress.note, executor=ex, jobs=int(args.jobs), logs=args.logs)
     if args.readme:
         from .experiments import report
         readme.replace_section(Path(args.readme), "experiments", report.summary(res))
@@ -248,8 +248,11 @@ def parser() -> argparse.ArgumentParser:
                    help="arc, marc, marc_pf, or a full system (lq_arc, lqg_marc, ...); the log's "
                         "columns are the controller's inputs (arc/marc: F_d, F, v_rel; marc_pf: "
                         "F_d, F, F_m, v_rel)")
-    r.add_argument("--input", required=True, metavar="LOG.csv")
-    r.add_argument("--output", required=True, metavar="OUT.csv")
+    r.add_argument("--input", required=True, metavar="LOG.csv|LOG.mf4",
+                   help="CSV, or MDF4: channels named after the inputs, with their units")
+    r.add_argument("--output", required=True, metavar="OUT.csv|OUT.mf4")
+    r.add_argument("--resample", action="store_true",
+                   help="MF4 input: resample the channels to T (else a log at another rate is refused)")
     r.set_defaults(func=cmd_replay)
 
     f = with_config(sub.add_parser("fmu", help="an FMI 2.0 co-simulation FMU of a generated controller "
@@ -298,6 +301,7 @@ def parser() -> argparse.ArgumentParser:
                    help="2: the estimation experiment in a second process beside the other two; 1: one "
                         "after the other (default: 2 on a machine with 2 or more CPUs; the results do "
                         "not depend on it)")
+    x.add_argument("--logs", choices=("mf4",), help="also write every run's log as MDF4 into DIR/logs/")
     x.set_defaults(func=cmd_experiments)
     st = sub.add_parser("study", help="many closed-loop cases (Monte Carlo, grids) on Dask; "
                                       "`study replay --case I` reruns one")
@@ -311,6 +315,8 @@ def parser() -> argparse.ArgumentParser:
     st.add_argument("--resume", action="store_true", help="skip the cases already written in --out")
     st.add_argument("--no-plots", action="store_true", help="summary only, no figures")
     st.add_argument("--case", type=int, metavar="I", help="replay: the case to rerun")
+    st.add_argument("--log-format", choices=("parquet", "mf4"), default="parquet",
+                    help="replay: the logs' format (default parquet)")
     st.set_defaults(func=cmd_study)
     return ap
 

@@ -214,7 +214,10 @@ def _open_output(out: Path):
     return os.fdopen(fd, "wb"), Path(tmp)
 
 
-def replay(ext: Extension, controller: str, log: Path, out: Path) -> int:
+def replay(ext: Extension, controller: str, log: Path, out: Path, resample: bool = False) -> int:
+    from . import mdf4
+    if mdf4.is_mdf(log) or mdf4.is_mdf(out) or resample:   # MDF4 logs: codegen/mdf4.py
+        return mdf4.replay(ext, controller, Path(log), Path(out), resample)
     c = Controller(ext, controller)
     T = c.params["T"]
     reader = _Reader(Path(log), c.input_names)

@@ -91,8 +91,11 @@ def test_noise_names():
 
 def test_quick_experiments_end_to_end(tmp_path):
     from codegen.cli import main
-    assert main(["experiments", "--quick", "--out", str(tmp_path)]) == 0
+    assert main(["experiments", "--quick", "--out", str(tmp_path), "--logs", "mf4"]) == 0
     res = json.loads((tmp_path / "experiments.json").read_text())
+    # every run's log as MDF4 (not the PD search's cells): tests/test_mdf4.py checks the files
+    logs = sorted((tmp_path / "logs").glob("*.mf4"))
+    assert {p.name.rsplit("-", 1)[0] for p in logs} >= {"arc", "pd_force", "lq_arc", "lqg_pd", "lq_marc"}
     assert (tmp_path / "REPORT.md").read_text().startswith("# Experiments")
     for key in ("force_loop", "complete_system", "estimation"):
         for fig in res[key]["figures"]:

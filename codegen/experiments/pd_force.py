@@ -144,7 +144,7 @@ def cell_costs(p: Problem, cells) -> list[tuple[int, int, float]]:
     out = []
     for i, j, kp, kd in cells:
         log = rig.run(NAME, exo, p.n, ctrl_params={"kp": kp, "kd": kd, "tau_d": p.tau_d},
-                      plant_params=plant, reuse=True, columns=("F_m", "x_sp", "fault"))
+                      plant_params=plant, reuse=True, columns=("F_m", "x_sp", "fault"), record=False)
         F_m, x_sp = log["F_m"][p.m0:], log["x_sp"][p.m0:]
         cost = math.inf
         if (np.all(np.isfinite(F_m)) and not np.any(log["fault"] != 0)

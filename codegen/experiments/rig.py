@@ -35,6 +35,8 @@ class Rig:
     ext: binding.Extension
     _sims: dict = field(default_factory=dict)
     _bufs: dict = field(default_factory=dict)
+    # called with each run (mdf4.Recorder: `experiments --logs mf4`); None: no logs kept
+    recorder: object = None
 
     @classmethod
     def load(cls, cfg: Config) -> "Rig":
@@ -63,7 +65,8 @@ class Rig:
     def run(self, name: str, exo: Mapping[str, np.ndarray], n: int,
             ctrl_params: Mapping[str, float] | None = None,
             plant_params: Mapping[str, float] | None = None,
-            reuse: bool = False, columns: Sequence[str] | None = None) -> dict[str, np.ndarray]:
+            reuse: bool = False, columns: Sequence[str] | None = None,
+            record: bool = True) -> dict[str, np.ndarray]:
         """Reset the loop (with parameters set first) and run n samples.
         Parameters not given take the block's configured defaults; exogenous
         inputs not given are zero.  Log columns by full name ("ctrl.x_sp") or short
@@ -75,7 +78,8 @@ class Rig:
         with the same values as one call over the whole record (the loop's state
         is all in its structs).  None: the whole log, in one call.
         reuse: the result lies in a buffer overwritten by the next reuse run of its
-        shape (for runs read before the next: no fresh pages each run)."""
+        shape (for runs read before the next: no fresh pages each run).
+        record: False keeps the run out of the recorder's logs (a search's cells)."""
         sim = self.sim(name)
         sim.configure(ctrl_params, plant_params)
         index = _log_index(sim.log_names)
@@ -83,10 +87,14 @@ class Rig:
             keep = {c: index[c] for c in columns if c in index}
             G = sim.run_columns(exo, n, keep.values(),
                                 out=self._buffer((len(keep), n), "columns") if reuse else None)
-            return {k: G[r] for r, k in enumerate(keep)}
-        E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
-        log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
-        return {k: log[:, i] for k, i in index.items()}
+            res = {k: G[r] for r, k in enumerate(keep)}
+        else:
+            E = sim.exogenous(exo, n, out=self._buffer((n, len(sim.exo_names))))
+            log = sim.run(E, out=self._buffer((n, len(sim.log_names)), "log") if reuse else None)
+            res = {k: log[:, i] for k, i in index.items()}
+        if self.recorder is not None and record:
+            self.recorder(name, exo, n, ctrl_params, plant_params, res)
+        return res
 
 
 def _log_index(log_names: Sequence[str]) -> dict[str, int]:

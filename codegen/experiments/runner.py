@@ -30,18 +30,22 @@ def _clean(x):
 
 
 def run_all(out: Path, quick: bool = False, cfg=None, progress=print, seed: int = 9,
-            executor=None, jobs: int = 1) -> dict:
+            executor=None, jobs: int = 1, logs: str | None = None) -> dict:
     """seed: the road and noise seed of the estimation runs (C7, C8 use seed .. seed + 4).
     executor: runs the PD gain searches' cells (None: serial; results do not depend on it).
     jobs: 2 runs the estimation experiment (it uses nothing of the other two) in a
     forked process beside them, where fork exists; 1 runs the three one after the
-    other.  The results do not depend on it (the same code on the same inputs)."""
+    other.  The results do not depend on it (the same code on the same inputs).
+    logs: "mf4" also writes each run's log to out/logs/ (codegen/mdf4.py, Recorder)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cfg = cfg or config_mod.load()
     t0 = time.perf_counter()
     progress("compiling the generated C (cffi, cached after the first time) ...")
     rig = Rig.load(cfg)
+    if logs == "mf4":        # every run of the experiments (not the search cells): out/logs/*.mf4
+        from ..mdf4 import Recorder
+        rig.recorder = Recorder(out / "logs", rig.ext, rig.T)
     t_load = time.perf_counter() - t0
     progress(f"  loops: {', '.join(rig.names())} ({t_load:.1f} s)")
     res = {"quick": quick, "config": cfg.source, "sample_period_s": rig.T, "seed": seed}

@@ -46,9 +46,14 @@ def cmd_replay(args, study: spec.Study) -> int:
             raise ConfigError(f"--out: {out} holds results of another study")
     (out / "replay").mkdir(parents=True, exist_ok=True)
     ok = True
+    mf4 = getattr(args, "log_format", "parquet") == "mf4"
     for c, (row, log, names) in replay(study, args.case).items():
-        path = out / "replay" / f"case-{args.case:09d}-{c}.parquet"
-        _write_log(path, log, names)
+        path = out / "replay" / f"case-{args.case:09d}-{c}.{'mf4' if mf4 else 'parquet'}"
+        if mf4:                                  # units and t = k T (codegen/mdf4.py)
+            from ..mdf4 import write_study_log
+            write_study_log(path, study, args.case, c, log, names)
+        else:
+            _write_log(path, log, names)
         line = f"case {args.case} {c}: {len(log)} samples -> {path}; " + ", ".join(
             f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}" for k, v in row.items()
             if k not in ("case", "controller"))
