@@ -10,6 +10,7 @@ from pathlib import Path
 
 from . import binding, config, generate, progress, publish, readme, verify
 from .a2l import A2LError
+from .evidence import EvidenceError
 from .replay import LogError, replay
 
 EXIT_BAD_INPUT = 2
@@ -287,6 +288,11 @@ def parser() -> argparse.ArgumentParser:
                                     "calibration and measurement tools")
     _a2l.add_arguments(a2)
     a2.set_defaults(func=_a2l.command)
+    from . import evidence as _evidence
+    ev = with_config(sub.add_parser("evidence", help="the evidence report of a build: back-to-back, PIL, "
+                                                    "coverage, MISRA, Frama-C EVA, trace"))
+    _evidence.add_arguments(ev)
+    ev.set_defaults(func=_evidence.command)
     x = with_config(sub.add_parser("experiments", help="the paper's Section 4 experiments on the generated C: "
                                                        "figures, JSON, Markdown report"))
     x.add_argument("--out", default="experiments", metavar="DIR", help="output folder (default: experiments)")
@@ -355,7 +361,7 @@ def main(argv: list[str] | None = None) -> int:
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
             return 1
         except (config.ConfigError, LogError, readme.MarkerError, publish.PublishError,
-                binding.ToolchainError, FileExistsError, A2LError) as exc:
+                binding.ToolchainError, FileExistsError, A2LError, EvidenceError) as exc:
             return _error(str(exc))
         except OSError as exc:
             where = exc.filename if exc.filename else "file system"
