@@ -57,41 +57,47 @@ def instance(block: str, group: str) -> str:
 def config_key(cfg: config_mod.Config, b: Block, name: str) -> str | None:
     """The configuration key ("section.key") a parameter of a controller takes its
     value from, None for one computed from others (the main-loop gains, the sampled
-    observer)."""
+    observer).  The block's parameters are named after their keys, in the law's
+    section (ForceLaw.section) or in one of SECTIONS."""
     law = getattr(b.spec, "law", None)
-    sections = ((law,) if law in cfg.values and law != "mainloop" else ()) + SECTIONS
-    for s in sections:
+    own = getattr(law, "section", None)
+    for s in ((own,) if own in cfg.values else ()) + SECTIONS:
         if name in cfg[s]:
             return f"{s}.{name}"
     return None
 
 
-@lru_cache(maxsize=1)
-def _packaged():
-    return config_mod.load().values
+@lru_cache(maxsize=8)
+def _rules(laws: tuple) -> tuple[dict, dict, dict]:
+    """(defaults table, positive keys, non-negative keys) of the configuration with laws."""
+    positive, non_negative = config_mod._rule_sets(laws)
+    return config_mod._schema(laws)[1], positive, non_negative
 
 
-def rule_interval(dotted: str) -> tuple[float, float, str]:
-    """[lo, hi] the configuration's rules (config.py) allow a key, and the rule in words.
+def rule_interval(dotted: str, cfg: config_mod.Config | None = None) -> tuple[float, float, str]:
+    """[lo, hi] the configuration's rules (config.py, and each force law's) allow a key,
+    and the rule in words.
 
     The scalar rules only: RANGES, > 0 and >= 0, the factor MAX_FACTOR from the
     paper's value for the positive keys, MAX_ABS for every number.  The rules that
     relate two keys (theta_1m < theta_1M, theta_hat0 within them, dp_min < P_s) have
     no A2L form: NAME_check_params and the configuration check keep them."""
     section, key = dotted.split(".")
-    default = _packaged()[section][key]   # the paper's value: the factor's base
+    laws = tuple((cfg.laws if cfg is not None else None) or config_mod.packaged_laws())
+    defaults, positive, non_negative = _rules(laws)
+    default = defaults[section][key]   # the paper's value: the factor's base
     if isinstance(default, bool):
         return 0.0, 1.0, "flag: 0 or 1"
     if dotted in config_mod.RANGES:
         lo, hi = config_mod.RANGES[dotted]
         return float(lo), float(hi), f"{dotted} in [{lo:g}, {hi:g}]"
-    if key in config_mod.POSITIVE.get(section, ()):
+    if key in positive.get(section, ()):
         if not default:
             raise ValueError(f"{dotted}: a positive key with a zero default has no closed lower limit")
         f = config_mod.MAX_FACTOR
         return (default / f, min(default * f, config_mod.MAX_ABS),
                 f"> 0, within a factor {f:g} of the paper's {default:g}")
-    if key in config_mod.NON_NEGATIVE.get(section, ()):
+    if key in non_negative.get(section, ()):
         return 0.0, float(config_mod.MAX_ABS), f">= 0, at most {config_mod.MAX_ABS:g}"
     return -float(config_mod.MAX_ABS), float(config_mod.MAX_ABS), f"|value| <= {config_mod.MAX_ABS:g}"
 
@@ -147,7 +153,7 @@ def context(cfg: config_mod.Config, b: Block, precision: str) -> dict:
         if key is None:
             lo, hi, rule = -TYPE_MAX[precision], TYPE_MAX[precision], "computed by the design, no rule"
         else:
-            lo, hi, rule = rule_interval(key)
+            lo, hi, rule = rule_interval(key, cfg)
         chars.append(Item(f"{instance(b.name, 'params')}.{s.name}",
                           _doc(f"{s.doc} [{s.unit}] ({key or 'derived'}: {rule})"), s.unit,
                           cms[s.unit], dtype, _number(lo), _number(hi)))

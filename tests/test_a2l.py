@@ -161,7 +161,7 @@ def test_addresses_limits_and_units_from_the_elf_parsed_back(build, folders, elv
     for s in b.params:
         c = chars[f"marc_params.{s.name}"]
         key = a2l.config_key(cfg, b, s.name)
-        lo, hi, _ = a2l.rule_interval(key)
+        lo, hi, _ = a2l.rule_interval(key, cfg)
         assert (c.lowerLimit, c.upperLimit) == (lo, hi), s.name
     # the same ELF, the same file
     again = tmp_path / "again"
@@ -172,7 +172,7 @@ def test_addresses_limits_and_units_from_the_elf_parsed_back(build, folders, elv
 def test_every_parameter_maps_to_the_configuration_key_that_sets_it(cfg):
     """config_key names the key whose value the parameter takes: changing that key (within
     its rules) changes that parameter's configured value and no other."""
-    for system in ("marc", "arc", "lqg_marc", "lq_pd"):
+    for system in ("marc", "arc", "pd", "lqg_marc", "lq_pd"):
         base = systems.controller_block(cfg, system)
         for s in base.params:
             key = a2l.config_key(cfg, base, s.name)
@@ -216,7 +216,7 @@ def test_limits_are_the_configurations_rules(cfg, model):
             if key is None or key in seen:
                 continue
             seen.add(key)
-            lo, hi, _ = a2l.rule_interval(key)
+            lo, hi, _ = a2l.rule_interval(key, cfg)
             if isinstance(cfg.get(key), bool):
                 assert (lo, hi) == (0.0, 1.0)
                 continue

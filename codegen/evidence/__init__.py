@@ -29,7 +29,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from .. import __version__, binding, config, eva, generate, progress, publish, spec, toolchain
+from .. import __version__, config, eva, extension, generate, progress, publish, spec, toolchain
 from ..render import render
 from . import b2b, coverage, misra, trace
 
@@ -118,7 +118,7 @@ def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, box
         say(f"processor in the loop: {len(chosen.controllers)} controllers on QEMU ...")
         res["pil"] = b2b.processor_in_the_loop(chosen, cfg, pil_steps)
         say("coverage of each step under the verification vectors (gcov, gcovr) ...")
-        ext = binding.load(model, files=files["double"])
+        ext = extension.load(model, files=files["double"])
         res["coverage"] = [coverage.measure(ext, files["double"], c.name, work / "cov" / c.name, gcovr)
                            for c in chosen.controllers]
         say("MISRA C:2012 (cppcheck) over the double and float builds ...")

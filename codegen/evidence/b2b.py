@@ -4,13 +4,13 @@ and processor in the loop (codegen/pil.py): the float step on an emulated Cortex
 against the host float build, in ULP."""
 from __future__ import annotations
 
-from .. import binding, generate, pil, verify
+from .. import extension, generate, pil, verify
 
 
 def closed_loop(model, precision: str, files: dict[str, str]) -> list[dict]:
     """One row per controller: steps, worst |C - CasADi| and relative, the tolerance."""
     backend = generate.CBackend(precision)
-    ext = binding.load(model, backend, files=files)
+    ext = extension.load(model, backend, files=files)
     rows = []
     for c in model.controllers:
         rep = verify.verify_loop(ext, c.name)
