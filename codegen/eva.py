@@ -51,6 +51,7 @@ from .block import Block
 PIECES = 4                 # pieces of a state's own interval per sub-analysis
 GROWTH = 3.0               # a box that does not hold becomes GROWTH x the hull EVA found
 MAX_ROUNDS = 16
+MAX_BOX = 1e100             # a state whose box would pass this has none (reported)
 HULL_ROUNDS = 2            # rounds a failing box takes the plain hull before it is widened
 OPTIONS = ("-eva", "-eva-no-show-progress", "-eva-subdivide-non-linear", "16")
 LIBM_SPEC = """\
@@ -258,23 +259,23 @@ def affine_subsystems(b: Block) -> dict[str, tuple[np.ndarray, np.ndarray, list[
 
 def reachable_bound(A: np.ndarray, Bu: np.ndarray, steps: int = 2_000_000) -> tuple[np.ndarray, str]:
     """Componentwise bound on x_k = sum_j A^j B u_{k-1-j}, |u| <= 1 (Bu: B scaled by
-    u_max), from x_0 = 0: sum_j |A^j| |B| 1, summed until ||A^j||_inf < 1 allows a
-    geometric tail bound.  Returns (bound, how)."""
-    c = np.abs(Bu).sum(axis=1)
-    total = np.zeros_like(c)
+    u_max), from x_0 = 0: sum_j |A^j B| 1 (what the worst input sequence reaches),
+    summed over N steps until q = ||A^N||_inf < 1e-6, plus the tail
+    q / (1 - q) * sum_{j<N} ||A^j B||_inf."""
+    total = np.zeros(A.shape[0])
+    S = 0.0
     M = np.eye(A.shape[0])
-    Mabs_sum = np.zeros_like(A)
     for j in range(steps):
-        total += np.abs(M) @ c
-        Mabs_sum += np.abs(M)
+        MB = M @ Bu
+        total += np.abs(MB).sum(axis=1)
+        S += np.abs(MB).sum(axis=1).max()
         M = M @ A
         if j % 1024 == 1023:
             q = np.abs(M).sum(axis=1).max()
-            if q < 0.5:
-                # tail: sum_{i>=0} |A^{j+1+i}| c <= q / (1 - q) * (sum of the first j+1 terms' bound)
-                tail = q / (1 - q) * np.abs(Mabs_sum).sum(axis=1).max() * c.max()
-                return total * (1 + 1e-9) + tail, (f"sum of |A^j| |B| u_max over {j + 1} steps "
-                                                   f"(||A^{j + 1}||_inf = {q:.3g}) plus a geometric tail bound")
+            if q < 1e-6:
+                tail = q / (1 - q) * S
+                return total + tail, (f"sum of |A^j B| u_max over {j + 1} steps plus the tail bound "
+                                      f"{tail:.3g} (||A^{j + 1}||_inf = {q:.3g})")
     raise EvaError("the affine subsystem's reachable set did not converge (spectral radius >= 1?)")
 
 
@@ -554,6 +555,7 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     start = {k: (v.lo, v.hi) for k, v in boxes.items()}
     rounds, grown, out, cmd = 0, True, "", ""
     failed: dict[str, int] = {}
+    diverged: set[str] = set()
     for rounds in range(1, MAX_ROUNDS + 1):
         # EVA's own verdict on each box (its assertion), EVA's printed hull for the next one
         text, _ = harness(b, precision, params, boxes, assertions=True)
@@ -571,12 +573,16 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
                 # the hull twice (a clamped state lands in it), then, for a state that still
                 # grows, widened (a contracting filter's box, reached in a few rounds)
                 failed[s.name] = failed.get(s.name, 0) + 1
-                boxes[s.name] = bx.grown(lo, hi, widen=failed[s.name] > HULL_ROUNDS)
+                new = bx.grown(lo, hi, widen=failed[s.name] > HULL_ROUNDS)
+                if not (math.isfinite(new.lo) and math.isfinite(new.hi) and abs(new.lo) < MAX_BOX
+                        and abs(new.hi) < MAX_BOX):
+                    diverged.add(s.name)          # no box: its assertion stays open, reported
+                    continue
+                boxes[s.name] = new
                 grown = True
         say(f"  {b.name} ({precision}): box round {rounds}: " + ("grown " + ", ".join(
-            f"{k} [{v.lo:.3g}, {v.hi:.3g}]" for k, v in boxes.items() if v.kind == "invariant") if grown else "holds"))
-        if any(not math.isfinite(v.lo) or not math.isfinite(v.hi) for v in boxes.values()):
-            raise EvaError(f"{b.name}: no box found: a state's bound is infinite after round {rounds}")
+            f"{k} [{v.lo:.3g}, {v.hi:.3g}]" for k, v in boxes.items() if v.kind == "invariant") if grown else
+            "holds" if not diverged else f"no box for {', '.join(sorted(diverged))}"))
         if not grown:
             break
     # the last round (its boxes held) is the main run; a search that did not converge
