@@ -6,7 +6,7 @@ NAME_params_t (never the derived terms `d` nor their seal), with its unit, its
 limits from the configuration's rules (a2l.rule_interval), its description and
 the record layout of the precision built; a MEASUREMENT for each field of the
 state, the inputs and the outputs.  The objects are the application's instances
-(INSTANCES: NAME_params, NAME_state, NAME_inputs, NAME_outputs), which the
+(INSTANCES: NAME_cal.working, NAME_state, NAME_inputs, NAME_outputs), which the
 generated example_main.c defines; their addresses are 0 until
 
     marc-codegen a2l --elf FIRMWARE.elf --out DIR [--from GENERATED] [--controller NAME]
@@ -37,7 +37,9 @@ from .block import Block, Signal
 from .render import render
 
 # The application's instances the A2L names, by struct group of the block.
-INSTANCES = (("params", "params"), ("state", "state"), ("inputs", "inputs"), ("outputs", "outputs"))
+# params: the working page of the calibration pages (NAME_cal_t, docs/embedded.md), the
+# page a calibration tool writes; the step reads a prepared copy of it.
+INSTANCES = (("params", "cal.working"), ("state", "state"), ("inputs", "inputs"), ("outputs", "outputs"))
 # Configuration sections a controller parameter can come from, searched in order
 # after the law's own section (the block's parameters are named after their keys).
 SECTIONS = ("actuator", "limits", "sample", "mainloop")
@@ -50,7 +52,8 @@ class A2LError(ValueError):
 
 
 def instance(block: str, group: str) -> str:
-    """The application's object of `group` ("params", "state", "inputs", "outputs")."""
+    """The application's object of `group` ("params", "state", "inputs", "outputs"): a
+    variable, or a member path in one (NAME_cal.working)."""
     return f"{block}_{dict(INSTANCES)[group]}"
 
 
@@ -188,7 +191,7 @@ def files(model, precision: str, banner: str) -> dict[str, str]:
 # --- the addresses, from the user's ELF ------------------------------------------
 
 SIZES = {"FLOAT64_IEEE": 8, "FLOAT32_IEEE": 4, "ULONG": 4, "UBYTE": 1}
-_OBJECT = re.compile(r"^\s*/begin (CHARACTERISTIC|MEASUREMENT) (\w+)\.(\w+) .*? "
+_OBJECT = re.compile(r"^\s*/begin (CHARACTERISTIC|MEASUREMENT) ([\w.]+)\.(\w+) .*? "
                      r"(?:VALUE 0x0 RL_(\w+?) |(FLOAT64_IEEE|FLOAT32_IEEE|ULONG|UBYTE) )", re.M)
 
 
@@ -214,8 +217,9 @@ def _elf_error(elf: Path, why: str) -> A2LError:
 
 
 def read_elf(elf: Path, wanted: set[str]) -> dict[str, tuple[str, list[Member]]]:
-    """{variable: (its struct type's name, members)} for the wanted global variables the
-    ELF's DWARF defines (a variable with a location, i.e. storage in this program)."""
+    """{path: (its struct type's name, members)} for the wanted paths ("var" or
+    "var.member") whose global variable the ELF's DWARF defines (with a location, i.e.
+    storage in this program)."""
     try:
         from elftools.common.exceptions import ELFError, DWARFError
         from elftools.elf.elffile import ELFFile
@@ -230,6 +234,7 @@ def read_elf(elf: Path, wanted: set[str]) -> dict[str, tuple[str, list[Member]]]
         raise _elf_error(elf, "no such file") from None
     except OSError as exc:
         raise _elf_error(elf, f"cannot read it ({exc.strerror or exc})") from None
+    tops = {w.split(".")[0]: w for w in wanted}
     with fh:
         try:
             ef = ELFFile(fh)
@@ -245,12 +250,14 @@ def read_elf(elf: Path, wanted: set[str]) -> dict[str, tuple[str, list[Member]]]
                     decl = (die.get_DIE_from_attribute("DW_AT_specification")
                             if "DW_AT_specification" in die.attributes else die)
                     name = _name(decl)
-                    if name in wanted and name not in found:
-                        found[name] = _struct(decl if "DW_AT_type" in decl.attributes else die)
+                    for path in [w for w in wanted if w.split(".")[0] == name and w not in found]:
+                        typed = decl if "DW_AT_type" in decl.attributes else die
+                        found[path] = _struct(typed.get_DIE_from_attribute("DW_AT_type"), path.split(".")[1:])
         except A2LError:
             raise
         except (ELFError, DWARFError, ValueError, KeyError, IndexError, EOFError) as exc:
             raise _elf_error(elf, f"not a readable ELF file ({_short(exc)})") from None
+    del tops
     return found
 
 
@@ -275,8 +282,17 @@ def _strip(die):
     return die, name
 
 
-def _struct(var) -> tuple[str, list[Member]]:
-    t, tname = _strip(var.get_DIE_from_attribute("DW_AT_type")) if "DW_AT_type" in var.attributes else (None, None)
+def _struct(type_die, path: list[str]) -> tuple[str, list[Member]]:
+    """(type name, members) of the struct a DWARF type is, after following the member
+    names of `path` (["working"]: the struct of its member `working`)."""
+    t, tname = _strip(type_die)
+    for step in path:
+        if t is None or t.tag != "DW_TAG_structure_type":
+            return tname or "?", []
+        m = next((m for m in t.iter_children() if m.tag == "DW_TAG_member" and _name(m) == step), None)
+        if m is None:
+            return tname or "?", []
+        t, tname = _strip(m.get_DIE_from_attribute("DW_AT_type"))
     if t is None or t.tag != "DW_TAG_structure_type":
         return tname or "?", []
     members = []
@@ -330,8 +346,8 @@ def _a2ltool_message(elf: Path, text: str) -> str:
         m = _A2LTOOL_ERROR.search(line)
         if m:
             kind, name, why = m.groups()
-            if "does not exist" in why:
-                return f"--elf: {elf}: symbol {name.split('.')[0]} not found ({kind} {name})"
+            if "does not exist" in why or "There is no member" in why:
+                return f"--elf: {elf}: symbol {name.rsplit('.', 1)[0]} not found ({kind} {name})"
             if "data type has changed" in why:
                 return f"--elf: {elf}: {name} has another data type in the ELF: an ELF of another build"
             return f"--elf: {elf}: {name}: {why} (a2ltool)"
@@ -381,8 +397,8 @@ def fill(src: Path, elf: Path, out: Path, controllers: list[str] | None = None) 
             a2l_name = f"{src}/{c}.a2l"
             for inst, want in layouts[c].items():
                 if inst not in found:
-                    raise _elf_error(elf, f"symbol {inst} not found (the {c} controller's "
-                                          f"{inst.rsplit('_', 1)[1]}, which {c}.a2l names)")
+                    raise _elf_error(elf, f"symbol {inst.split('.')[0]} not found (the {c} controller's "
+                                          f"{inst[len(c) + 1:]}, which {c}.a2l names)")
                 extra = ("d",) if inst == instance(c, "params") else ()
                 _check_layout(elf, a2l_name, inst, want, extra, found[inst])
             i, o = Path(tmp) / f"{c}.a2l", Path(tmp) / f"{c}.out.a2l"
@@ -419,7 +435,7 @@ def _stamp(text: str, elf: Path, src: Path, controller: str) -> str:
 def add_arguments(p) -> None:
     p.add_argument("--elf", required=True, metavar="FIRMWARE.elf",
                    help="the firmware built from the generated C with -g (DWARF), defining the "
-                        "instances NAME_params, NAME_state, NAME_inputs, NAME_outputs as example_main.c does")
+                        "instances NAME_cal, NAME_state, NAME_inputs, NAME_outputs as example_main.c does")
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the NAME.a2l with addresses")
     p.add_argument("--from", dest="src", default="generated", metavar="GENERATED",
                    help="the generated folder the firmware was built from (default: generated)")

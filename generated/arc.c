@@ -265,6 +265,34 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
         y->i_sv = 0.0;
     }
 }
+void arc_cal_init(arc_cal_t *c)
+{
+    arc_state_t scratch;
+    arc_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int arc_cal_switch(arc_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = arc_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const arc_params_t *arc_cal_active(const arc_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y, size_t count)
 {

@@ -120,6 +120,27 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_outputs_t *y, size_t count);
 
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page arc.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) arc_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without arc_prepare, and a write out of range never reaches it. */
+typedef struct {
+    arc_params_t working;  /* written by the calibration tool */
+    arc_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by arc_cal_switch */
+} arc_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void arc_cal_init(arc_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if arc_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int arc_cal_switch(arc_cal_t *c);
+/* The page the step reads now. */
+const arc_params_t *arc_cal_active(const arc_cal_t *c);
+
 
 #ifdef __cplusplus
 }

@@ -20,6 +20,9 @@
 #ifndef EXAMPLE_STEPS
 #define EXAMPLE_STEPS 5000U          /* 1 s at the configured sample period */
 #endif
+#ifndef EXAMPLE_CAL_EVERY
+#define EXAMPLE_CAL_EVERY 100U       /* steps between calibration page switches */
+#endif
 #ifndef EXAMPLE_FAULT_LIMIT
 #define EXAMPLE_FAULT_LIMIT 50U      /* consecutive faulty samples before giving up */
 #endif
@@ -32,12 +35,14 @@ static volatile marc_real_t io_regs[VALVE_CHANNEL + 1U];
 /* The application's instances of the controller's structs, at file scope with
  * external linkage: marc.a2l names them, and a calibration tool (XCP, a
  * debugger) reads and writes them at the addresses `marc-codegen a2l --elf` takes
- * from this program's ELF.  A firmware of your own defines the same four objects. */
-extern marc_params_t marc_params;
+ * from this program's ELF.  The tool writes marc_cal.working; the step reads the
+ * active page, which only marc_cal_switch (prepare, then switch) changes.  A
+ * firmware of your own defines the same four objects. */
+extern marc_cal_t marc_cal;
 extern marc_state_t marc_state;
 extern marc_inputs_t marc_inputs;
 extern marc_outputs_t marc_outputs;
-marc_params_t marc_params;
+marc_cal_t marc_cal;
 marc_state_t marc_state;
 marc_inputs_t marc_inputs;
 marc_outputs_t marc_outputs;
@@ -54,20 +59,22 @@ static void valve_write(marc_real_t current)
 
 int main(void)
 {
-    marc_params_t *const p = &marc_params;
+    marc_cal_t *const cal = &marc_cal;
     marc_state_t *const x = &marc_state;
     marc_inputs_t *const u = &marc_inputs;
     marc_outputs_t *const y = &marc_outputs;
     unsigned int k;
     unsigned int faulty = 0U;
+    unsigned int refused = 0U;
     int status = 0;
 
-    marc_init(p, x);
+    marc_cal_init(cal);
+    marc_reset(&cal->page[cal->active], x);
     for (k = 0U; k < EXAMPLE_STEPS; ++k) {
         u->F_d = sensor_read(0U);
         u->F = sensor_read(1U);
         u->v_rel = sensor_read(2U);
-        marc_step(p, x, u, y);
+        marc_step(marc_cal_active(cal), x, u, y);
         valve_write(y->i_sv);
         if (y->fault != 0.0) {
             ++faulty;
@@ -78,7 +85,15 @@ int main(void)
         } else {
             faulty = 0U;
         }
+        /* Between two steps: what the calibration tool wrote to cal->working takes
+         * effect, prepared, or (out of range) not at all; a firmware does this in its
+         * background task (the step's ISR only ever reads the active page). */
+        if ((k % EXAMPLE_CAL_EVERY) == (EXAMPLE_CAL_EVERY - 1U)) {
+            if (marc_cal_switch(cal) != 0U) {
+                ++refused;         /* the application's decision: report it, keep the page */
+            }
+        }
     }
     valve_write(0.0);
-    return status;
+    return (status != 0) ? status : ((refused != 0U) ? 2 : 0);
 }

@@ -313,6 +313,34 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
         y->i_sv = 0.0;
     }
 }
+void lq_arc_cal_init(lq_arc_cal_t *c)
+{
+    lq_arc_state_t scratch;
+    lq_arc_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lq_arc_cal_switch(lq_arc_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lq_arc_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lq_arc_params_t *lq_arc_cal_active(const lq_arc_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lq_arc_run(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u, lq_arc_outputs_t *y, size_t count)
 {

@@ -475,6 +475,34 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
         y->i_sv = 0.0;
     }
 }
+void lq_marc_pf_cal_init(lq_marc_pf_cal_t *c)
+{
+    lq_marc_pf_state_t scratch;
+    lq_marc_pf_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lq_marc_pf_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lq_marc_pf_params_t *lq_marc_pf_cal_active(const lq_marc_pf_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lq_marc_pf_run(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const lq_marc_pf_inputs_t *u, lq_marc_pf_outputs_t *y, size_t count)
 {

@@ -162,6 +162,27 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lq_marc_pf_run(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const lq_marc_pf_inputs_t *u, lq_marc_pf_outputs_t *y, size_t count);
 
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page lq_marc_pf.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) lq_marc_pf_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without lq_marc_pf_prepare, and a write out of range never reaches it. */
+typedef struct {
+    lq_marc_pf_params_t working;  /* written by the calibration tool */
+    lq_marc_pf_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by lq_marc_pf_cal_switch */
+} lq_marc_pf_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void lq_marc_pf_cal_init(lq_marc_pf_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if lq_marc_pf_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c);
+/* The page the step reads now. */
+const lq_marc_pf_params_t *lq_marc_pf_cal_active(const lq_marc_pf_cal_t *c);
+
 
 #ifdef __cplusplus
 }

@@ -185,6 +185,34 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
         y->i_sv = 0.0;
     }
 }
+void lq_pd_cal_init(lq_pd_cal_t *c)
+{
+    lq_pd_state_t scratch;
+    lq_pd_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lq_pd_cal_switch(lq_pd_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lq_pd_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lq_pd_params_t *lq_pd_cal_active(const lq_pd_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lq_pd_run(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *u, lq_pd_outputs_t *y, size_t count)
 {

@@ -433,6 +433,34 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
         y->i_sv = 0.0;
     }
 }
+void lqg_arc_cal_init(lqg_arc_cal_t *c)
+{
+    lqg_arc_state_t scratch;
+    lqg_arc_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lqg_arc_cal_switch(lqg_arc_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lqg_arc_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lqg_arc_params_t *lqg_arc_cal_active(const lqg_arc_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lqg_arc_run(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_inputs_t *u, lqg_arc_outputs_t *y, size_t count)
 {

@@ -595,6 +595,34 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
         y->i_sv = 0.0;
     }
 }
+void lqg_marc_pf_cal_init(lqg_marc_pf_cal_t *c)
+{
+    lqg_marc_pf_state_t scratch;
+    lqg_marc_pf_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lqg_marc_pf_cal_switch(lqg_marc_pf_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lqg_marc_pf_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lqg_marc_pf_params_t *lqg_marc_pf_cal_active(const lqg_marc_pf_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lqg_marc_pf_run(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, const lqg_marc_pf_inputs_t *u, lqg_marc_pf_outputs_t *y, size_t count)
 {

@@ -198,6 +198,27 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lqg_marc_pf_run(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, const lqg_marc_pf_inputs_t *u, lqg_marc_pf_outputs_t *y, size_t count);
 
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page lqg_marc_pf.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) lqg_marc_pf_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without lqg_marc_pf_prepare, and a write out of range never reaches it. */
+typedef struct {
+    lqg_marc_pf_params_t working;  /* written by the calibration tool */
+    lqg_marc_pf_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by lqg_marc_pf_cal_switch */
+} lqg_marc_pf_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void lqg_marc_pf_cal_init(lqg_marc_pf_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if lqg_marc_pf_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int lqg_marc_pf_cal_switch(lqg_marc_pf_cal_t *c);
+/* The page the step reads now. */
+const lqg_marc_pf_params_t *lqg_marc_pf_cal_active(const lqg_marc_pf_cal_t *c);
+
 
 #ifdef __cplusplus
 }

@@ -305,6 +305,34 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
         y->i_sv = 0.0;
     }
 }
+void lqg_pd_cal_init(lqg_pd_cal_t *c)
+{
+    lqg_pd_state_t scratch;
+    lqg_pd_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int lqg_pd_cal_switch(lqg_pd_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = lqg_pd_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const lqg_pd_params_t *lqg_pd_cal_active(const lqg_pd_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void lqg_pd_run(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y, size_t count)
 {

@@ -140,6 +140,27 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lqg_pd_run(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_inputs_t *u, lqg_pd_outputs_t *y, size_t count);
 
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page lqg_pd.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) lqg_pd_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without lqg_pd_prepare, and a write out of range never reaches it. */
+typedef struct {
+    lqg_pd_params_t working;  /* written by the calibration tool */
+    lqg_pd_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by lqg_pd_cal_switch */
+} lqg_pd_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void lqg_pd_cal_init(lqg_pd_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if lqg_pd_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int lqg_pd_cal_switch(lqg_pd_cal_t *c);
+/* The page the step reads now. */
+const lqg_pd_params_t *lqg_pd_cal_active(const lqg_pd_cal_t *c);
+
 
 #ifdef __cplusplus
 }

@@ -466,6 +466,34 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
         y->i_sv = 0.0;
     }
 }
+void marc_cal_init(marc_cal_t *c)
+{
+    marc_state_t scratch;
+    marc_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int marc_cal_switch(marc_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = marc_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const marc_params_t *marc_cal_active(const marc_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void marc_run(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, marc_outputs_t *y, size_t count)
 {

@@ -427,6 +427,34 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
         y->i_sv = 0.0;
     }
 }
+void marc_pf_cal_init(marc_pf_cal_t *c)
+{
+    marc_pf_state_t scratch;
+    marc_pf_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int marc_pf_cal_switch(marc_pf_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = marc_pf_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const marc_pf_params_t *marc_pf_cal_active(const marc_pf_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void marc_pf_run(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_inputs_t *u, marc_pf_outputs_t *y, size_t count)
 {

@@ -133,6 +133,34 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
         y->i_sv = 0.0;
     }
 }
+void pd_cal_init(pd_cal_t *c)
+{
+    pd_state_t scratch;
+    pd_init(&c->working, &scratch);
+    c->page[0] = c->working;
+    c->page[1] = c->working;
+    c->active = 0U;
+}
+
+unsigned int pd_cal_switch(pd_cal_t *c)
+{
+    unsigned int next = 0U;
+    unsigned int bad;
+    if (c->active == 0U) {
+        next = 1U;
+    }
+    c->page[next] = c->working;
+    bad = pd_prepare(&c->page[next]);
+    if (bad == 0U) {
+        c->active = next;
+    }
+    return bad;
+}
+
+const pd_params_t *pd_cal_active(const pd_cal_t *c)
+{
+    return &c->page[(c->active == 0U) ? 0U : 1U];
+}
 
 void pd_run(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u, pd_outputs_t *y, size_t count)
 {

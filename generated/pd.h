@@ -89,6 +89,27 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void pd_run(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u, pd_outputs_t *y, size_t count);
 
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page pd.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) pd_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without pd_prepare, and a write out of range never reaches it. */
+typedef struct {
+    pd_params_t working;  /* written by the calibration tool */
+    pd_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by pd_cal_switch */
+} pd_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void pd_cal_init(pd_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if pd_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int pd_cal_switch(pd_cal_t *c);
+/* The page the step reads now. */
+const pd_params_t *pd_cal_active(const pd_cal_t *c);
+
 
 #ifdef __cplusplus
 }

@@ -74,9 +74,26 @@ def test_a_broken_a2l_is_caught_by_the_checker(folders, tmp_path):
 
 
 def _elf_addresses(elf: Path) -> dict[str, int]:
-    """{instance.member: address} from the ELF, independently of a2l.py: the symbol
-    table's value of each instance plus DWARF's member offset."""
+    """{variable.member[.member]: address} from the ELF, independently of a2l.py: the
+    symbol table's value of each variable plus DWARF's member offsets, nested structs
+    followed."""
     from elftools.elf.elffile import ELFFile
+
+    def strip(t):
+        while t.tag in ("DW_TAG_typedef", "DW_TAG_const_type", "DW_TAG_volatile_type"):
+            t = t.get_DIE_from_attribute("DW_AT_type")
+        return t
+
+    def walk(t, prefix, base, out):
+        t = strip(t)
+        if t.tag != "DW_TAG_structure_type":
+            return
+        for m in t.iter_children():
+            name = f"{prefix}.{m.attributes['DW_AT_name'].value.decode()}"
+            addr = base + m.attributes["DW_AT_data_member_location"].value
+            out[name] = addr
+            walk(m.get_DIE_from_attribute("DW_AT_type"), name, addr, out)
+
     with elf.open("rb") as fh:
         ef = ELFFile(fh)
         syms = {s.name: s["st_value"] for s in ef.get_section_by_name(".symtab").iter_symbols()
@@ -89,14 +106,8 @@ def _elf_addresses(elf: Path) -> dict[str, int]:
                 spec = die.get_DIE_from_attribute("DW_AT_specification") \
                     if "DW_AT_specification" in die.attributes else die
                 name = spec.attributes["DW_AT_name"].value.decode()
-                t = spec.get_DIE_from_attribute("DW_AT_type")
-                while t.tag == "DW_TAG_typedef":
-                    t = t.get_DIE_from_attribute("DW_AT_type")
-                if t.tag != "DW_TAG_structure_type" or name not in syms:
-                    continue
-                for m in t.iter_children():
-                    off = m.attributes["DW_AT_data_member_location"].value
-                    out[f"{name}.{m.attributes['DW_AT_name'].value.decode()}"] = syms[name] + off
+                if name in syms:
+                    walk(spec.get_DIE_from_attribute("DW_AT_type"), name, syms[name], out)
     return out
 
 
@@ -136,7 +147,7 @@ def test_addresses_limits_and_units_from_the_elf_parsed_back(build, folders, elv
     chars, meas, cms, layouts = _parse(filled)
     addr = _elf_addresses(elf)
     b = model.block("marc")
-    assert sorted(chars) == sorted(f"marc_params.{s.name}" for s in b.params)       # no d, no seal
+    assert sorted(chars) == sorted(f"marc_cal.working.{s.name}" for s in b.params)   # no d, no seal
     assert sorted(meas) == sorted(f"marc_{g}.{s.name}" for g in ("state", "inputs", "outputs")
                                   for s in getattr(b, g))
     for name, c in chars.items():
@@ -150,16 +161,16 @@ def test_addresses_limits_and_units_from_the_elf_parsed_back(build, folders, elv
     for group, objs in (("params", chars), ("state", meas), ("inputs", meas), ("outputs", meas)):
         units = _header_units(header, f"marc_{group}_t")
         for f, unit in units.items():
-            o = objs[f"marc_{group}.{f}"]
+            o = objs[f"marc_{'cal.working' if group == 'params' else group}.{f}"]
             assert o.phys_unit.unit == unit and cms[o.conversion].unit == unit, (group, f)
     for s in b.params:
         key = a2l.config_key(cfg, b, s.name)
         if key is not None and not isinstance(cfg.get(key), bool):
             sec, k = key.split(".")
-            assert chars[f"marc_params.{s.name}"].phys_unit.unit == cfg.units[sec][k], key
+            assert chars[f"marc_cal.working.{s.name}"].phys_unit.unit == cfg.units[sec][k], key
     # limits: the configuration's rules (test below); here, as the parse gives them back
     for s in b.params:
-        c = chars[f"marc_params.{s.name}"]
+        c = chars[f"marc_cal.working.{s.name}"]
         key = a2l.config_key(cfg, b, s.name)
         lo, hi, _ = a2l.rule_interval(key, cfg)
         assert (c.lowerLimit, c.upperLimit) == (lo, hi), s.name
@@ -255,15 +266,16 @@ def test_bad_elves_are_one_line_exit_2_nothing_written(folders, elves, tmp_path,
     _bad(["--elf", str(junk), "--from", str(gen_d)], capsys, out, "junk.elf", "not a readable ELF")
     # symbol not found: a controller the ELF has no instance of, or an ELF with none at all
     _bad(["--elf", str(host), "--from", str(gen_d), "--controller", "arc"], capsys, out,
-         "symbol arc_params not found")
+         "symbol arc_cal not found")
     src = tmp_path / "other.c"
     src.write_text("int main(void) { return 0; }\n")
     other = tmp_path / "other.elf"
     subprocess.run(["cc", "-g", "-o", str(other), str(src)], check=True)
     _bad(["--elf", str(other), "--from", str(gen_d)], capsys, out, "other.elf", "symbol not found")
     # an ELF of another build: the same names with other members, or the other precision
-    src.write_text("typedef struct { double c1; double T; } marc_params_t;\nmarc_params_t marc_params;\n"
-                   "int main(void) { return (int)marc_params.c1; }\n")
+    src.write_text("typedef struct { double c1; double T; } marc_params_t;\n"
+                   "typedef struct { marc_params_t working; } marc_cal_t;\nmarc_cal_t marc_cal;\n"
+                   "int main(void) { return (int)marc_cal.working.c1; }\n")
     subprocess.run(["cc", "-g", "-o", str(other), str(src)], check=True)
     _bad(["--elf", str(other), "--from", str(gen_d)], capsys, out, "other.elf", "another build")
     if "m4f" in elves:
