@@ -104,39 +104,40 @@ unsigned int arc_prepare(arc_params_t *p)
     return bad;
 }
 
+/* The configured parameters (d: filled by prepare), a linkable calibration symbol. */
+const arc_params_t arc_defaults = {
+    15000.0, /* F_max */
+    3.0, /* v_max */
+    0.0011, /* A_p */
+    0.000116, /* V */
+    44000000.0, /* beta */
+    0.7, /* k_as */
+    0.0, /* k_p */
+    0.0012, /* K_xd */
+    6894757.0, /* P_s */
+    0.0157, /* K_sv */
+    0.001, /* x_sp_max */
+    68947.57, /* dp_min */
+    140.0, /* c1 */
+    15000.0, /* eps11 */
+    15000.0, /* eps12 */
+    50.0, /* d_M */
+    0.9, /* theta_1m */
+    1.1, /* theta_1M */
+    62.0, /* a_f */
+    0.05, /* gamma_1 */
+    0.05, /* pi_delta */
+    0.5, /* kappa */
+    0.0002, /* T */
+    0.0, /* adapt */
+    0.20000000000000007, /* Pi_1 */
+    1.1, /* theta_hat0 */
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
+};
+
 void arc_init(arc_params_t *p, arc_state_t *x)
 {
-    /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
-    static const arc_params_t configured = {
-        15000.0, /* F_max */
-        3.0, /* v_max */
-        0.0011, /* A_p */
-        0.000116, /* V */
-        44000000.0, /* beta */
-        0.7, /* k_as */
-        0.0, /* k_p */
-        0.0012, /* K_xd */
-        6894757.0, /* P_s */
-        0.0157, /* K_sv */
-        0.001, /* x_sp_max */
-        68947.57, /* dp_min */
-        140.0, /* c1 */
-        15000.0, /* eps11 */
-        15000.0, /* eps12 */
-        50.0, /* d_M */
-        0.9, /* theta_1m */
-        1.1, /* theta_1M */
-        62.0, /* a_f */
-        0.05, /* gamma_1 */
-        0.05, /* pi_delta */
-        0.5, /* kappa */
-        0.0002, /* T */
-        0.0, /* adapt */
-        0.20000000000000007, /* Pi_1 */
-        1.1, /* theta_hat0 */
-        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
-    };
-    *p = configured;
+    *p = arc_defaults;
     arc_reset(p, x);
 }
 

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define ARC_VERSION 100U
+#define ARC_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -104,6 +110,9 @@ unsigned int arc_check_params(const arc_params_t *p);
  * While the mask is not 0 (or p was never prepared), arc_step sets bit 8
  * of fault: a fault (see arc_step). */
 unsigned int arc_prepare(arc_params_t *p);
+/* The configured parameters, as arc_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const arc_params_t arc_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void arc_init(arc_params_t *p, arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

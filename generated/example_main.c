@@ -17,6 +17,12 @@
 #include <stddef.h>
 #include "marc.h"
 
+/* The header must be the one this example was generated with: a firmware that mixes
+ * files of two generations (another version, another configuration) does not build. */
+#if (MARC_VERSION != 100U) || (MARC_CONFIG_DIGEST != 0x6cc057e3U)
+#error "marc.h is from another marc-codegen version or configuration than example_main.c"
+#endif
+
 #ifndef EXAMPLE_STEPS
 #define EXAMPLE_STEPS 5000U          /* 1 s at the configured sample period */
 #endif

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQ_ARC_VERSION 100U
+#define LQ_ARC_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -119,6 +125,9 @@ unsigned int lq_arc_check_params(const lq_arc_params_t *p);
  * While the mask is not 0 (or p was never prepared), lq_arc_step sets bit 512
  * of fault: a fault (see lq_arc_step). */
 unsigned int lq_arc_prepare(lq_arc_params_t *p);
+/* The configured parameters, as lq_arc_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lq_arc_params_t lq_arc_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lq_arc_init(lq_arc_params_t *p, lq_arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

@@ -141,55 +141,56 @@ unsigned int lq_marc_prepare(lq_marc_params_t *p)
     return bad;
 }
 
+/* The configured parameters (d: filled by prepare), a linkable calibration symbol. */
+const lq_marc_params_t lq_marc_defaults = {
+    15000.0, /* F_max */
+    3.0, /* v_max */
+    0.3, /* x_max */
+    300.0, /* a_max */
+    70740.0, /* K1 */
+    -1192.0, /* K2 */
+    4876.0, /* K3 */
+    48540.0, /* K4 */
+    0.0011, /* A_p */
+    0.000116, /* V */
+    44000000.0, /* beta */
+    0.7, /* k_as */
+    0.0, /* k_p */
+    0.0012, /* K_xd */
+    6894757.0, /* P_s */
+    0.0157, /* K_sv */
+    0.001, /* x_sp_max */
+    68947.57, /* dp_min */
+    100.0, /* c1 */
+    80000.0, /* eps11 */
+    80000.0, /* eps12 */
+    0.0, /* d_M */
+    0.1, /* theta_1m */
+    2.0, /* theta_1M */
+    62.0, /* a_f */
+    0.05, /* gamma_1 */
+    0.05, /* pi_delta */
+    0.5, /* kappa */
+    0.0002, /* T */
+    1.0, /* adapt */
+    1.9, /* Pi_1 */
+    800.0, /* gamma_2 */
+    0.0005, /* p_1 */
+    0.01, /* p_2 */
+    200000.0, /* m_1 */
+    0.0, /* k_f_m */
+    30000.0, /* k_f_M */
+    0.5, /* theta_hat0 */
+    0.001, /* P1_0 */
+    150.0, /* P2_0 */
+    3000.0, /* k_f_hat0 */
+    0.0046, /* tau */
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
+};
+
 void lq_marc_init(lq_marc_params_t *p, lq_marc_state_t *x)
 {
-    /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
-    static const lq_marc_params_t configured = {
-        15000.0, /* F_max */
-        3.0, /* v_max */
-        0.3, /* x_max */
-        300.0, /* a_max */
-        70740.0, /* K1 */
-        -1192.0, /* K2 */
-        4876.0, /* K3 */
-        48540.0, /* K4 */
-        0.0011, /* A_p */
-        0.000116, /* V */
-        44000000.0, /* beta */
-        0.7, /* k_as */
-        0.0, /* k_p */
-        0.0012, /* K_xd */
-        6894757.0, /* P_s */
-        0.0157, /* K_sv */
-        0.001, /* x_sp_max */
-        68947.57, /* dp_min */
-        100.0, /* c1 */
-        80000.0, /* eps11 */
-        80000.0, /* eps12 */
-        0.0, /* d_M */
-        0.1, /* theta_1m */
-        2.0, /* theta_1M */
-        62.0, /* a_f */
-        0.05, /* gamma_1 */
-        0.05, /* pi_delta */
-        0.5, /* kappa */
-        0.0002, /* T */
-        1.0, /* adapt */
-        1.9, /* Pi_1 */
-        800.0, /* gamma_2 */
-        0.0005, /* p_1 */
-        0.01, /* p_2 */
-        200000.0, /* m_1 */
-        0.0, /* k_f_m */
-        30000.0, /* k_f_M */
-        0.5, /* theta_hat0 */
-        0.001, /* P1_0 */
-        150.0, /* P2_0 */
-        3000.0, /* k_f_hat0 */
-        0.0046, /* tau */
-        { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
-    };
-    *p = configured;
+    *p = lq_marc_defaults;
     lq_marc_reset(p, x);
 }
 

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQ_MARC_PF_VERSION 100U
+#define LQ_MARC_PF_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -146,6 +152,9 @@ unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p);
  * While the mask is not 0 (or p was never prepared), lq_marc_pf_step sets bit 1024
  * of fault: a fault (see lq_marc_pf_step). */
 unsigned int lq_marc_pf_prepare(lq_marc_pf_params_t *p);
+/* The configured parameters, as lq_marc_pf_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lq_marc_pf_params_t lq_marc_pf_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lq_marc_pf_init(lq_marc_pf_params_t *p, lq_marc_pf_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

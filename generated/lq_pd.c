@@ -60,27 +60,28 @@ unsigned int lq_pd_prepare(lq_pd_params_t *p)
     return bad;
 }
 
+/* The configured parameters (d: filled by prepare), a linkable calibration symbol. */
+const lq_pd_params_t lq_pd_defaults = {
+    15000.0, /* F_max */
+    3.0, /* v_max */
+    0.3, /* x_max */
+    300.0, /* a_max */
+    70740.0, /* K1 */
+    -1192.0, /* K2 */
+    4876.0, /* K3 */
+    48540.0, /* K4 */
+    5.477e-07, /* kp */
+    3.162e-09, /* kd */
+    0.0, /* tau_d */
+    0.001, /* x_sp_max */
+    0.0157, /* K_sv */
+    0.0002, /* T */
+    { 0.0, 0.0, 0U } /* d: filled by prepare */
+};
+
 void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x)
 {
-    /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
-    static const lq_pd_params_t configured = {
-        15000.0, /* F_max */
-        3.0, /* v_max */
-        0.3, /* x_max */
-        300.0, /* a_max */
-        70740.0, /* K1 */
-        -1192.0, /* K2 */
-        4876.0, /* K3 */
-        48540.0, /* K4 */
-        5.477e-07, /* kp */
-        3.162e-09, /* kd */
-        0.0, /* tau_d */
-        0.001, /* x_sp_max */
-        0.0157, /* K_sv */
-        0.0002, /* T */
-        { 0.0, 0.0, 0U } /* d: filled by prepare */
-    };
-    *p = configured;
+    *p = lq_pd_defaults;
     lq_pd_reset(p, x);
 }
 

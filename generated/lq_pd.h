@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQ_PD_VERSION 100U
+#define LQ_PD_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -88,6 +94,9 @@ unsigned int lq_pd_check_params(const lq_pd_params_t *p);
  * While the mask is not 0 (or p was never prepared), lq_pd_step sets bit 512
  * of fault: a fault (see lq_pd_step). */
 unsigned int lq_pd_prepare(lq_pd_params_t *p);
+/* The configured parameters, as lq_pd_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lq_pd_params_t lq_pd_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lq_pd_init(lq_pd_params_t *p, lq_pd_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

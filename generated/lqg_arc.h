@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQG_ARC_VERSION 100U
+#define LQG_ARC_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -155,6 +161,9 @@ unsigned int lqg_arc_check_params(const lqg_arc_params_t *p);
  * While the mask is not 0 (or p was never prepared), lqg_arc_step sets bit 32
  * of fault: a fault (see lqg_arc_step). */
 unsigned int lqg_arc_prepare(lqg_arc_params_t *p);
+/* The configured parameters, as lqg_arc_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lqg_arc_params_t lqg_arc_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lqg_arc_init(lqg_arc_params_t *p, lqg_arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

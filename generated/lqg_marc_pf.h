@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQG_MARC_PF_VERSION 100U
+#define LQG_MARC_PF_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -182,6 +188,9 @@ unsigned int lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p);
  * While the mask is not 0 (or p was never prepared), lqg_marc_pf_step sets bit 64
  * of fault: a fault (see lqg_marc_pf_step). */
 unsigned int lqg_marc_pf_prepare(lqg_marc_pf_params_t *p);
+/* The configured parameters, as lqg_marc_pf_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lqg_marc_pf_params_t lqg_marc_pf_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lqg_marc_pf_init(lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

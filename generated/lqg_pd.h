@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQG_PD_VERSION 100U
+#define LQG_PD_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -124,6 +130,9 @@ unsigned int lqg_pd_check_params(const lqg_pd_params_t *p);
  * While the mask is not 0 (or p was never prepared), lqg_pd_step sets bit 32
  * of fault: a fault (see lqg_pd_step). */
 unsigned int lqg_pd_prepare(lqg_pd_params_t *p);
+/* The configured parameters, as lqg_pd_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lqg_pd_params_t lqg_pd_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lqg_pd_init(lqg_pd_params_t *p, lqg_pd_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define MARC_PF_VERSION 100U
+#define MARC_PF_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -131,6 +137,9 @@ unsigned int marc_pf_check_params(const marc_pf_params_t *p);
  * While the mask is not 0 (or p was never prepared), marc_pf_step sets bit 16
  * of fault: a fault (see marc_pf_step). */
 unsigned int marc_pf_prepare(marc_pf_params_t *p);
+/* The configured parameters, as marc_pf_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const marc_pf_params_t marc_pf_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

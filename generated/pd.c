@@ -48,21 +48,22 @@ unsigned int pd_prepare(pd_params_t *p)
     return bad;
 }
 
+/* The configured parameters (d: filled by prepare), a linkable calibration symbol. */
+const pd_params_t pd_defaults = {
+    15000.0, /* F_max */
+    3.0, /* v_max */
+    5.477e-07, /* kp */
+    3.162e-09, /* kd */
+    0.0, /* tau_d */
+    0.001, /* x_sp_max */
+    0.0157, /* K_sv */
+    0.0002, /* T */
+    { 0.0, 0.0, 0U } /* d: filled by prepare */
+};
+
 void pd_init(pd_params_t *p, pd_state_t *x)
 {
-    /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
-    static const pd_params_t configured = {
-        15000.0, /* F_max */
-        3.0, /* v_max */
-        5.477e-07, /* kp */
-        3.162e-09, /* kd */
-        0.0, /* tau_d */
-        0.001, /* x_sp_max */
-        0.0157, /* K_sv */
-        0.0002, /* T */
-        { 0.0, 0.0, 0U } /* d: filled by prepare */
-    };
-    *p = configured;
+    *p = pd_defaults;
     pd_reset(p, x);
 }
 

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define PD_VERSION 100U
+#define PD_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -73,6 +79,9 @@ unsigned int pd_check_params(const pd_params_t *p);
  * While the mask is not 0 (or p was never prepared), pd_step sets bit 8
  * of fault: a fault (see pd_step). */
 unsigned int pd_prepare(pd_params_t *p);
+/* The configured parameters, as pd_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const pd_params_t pd_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void pd_init(pd_params_t *p, pd_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

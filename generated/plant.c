@@ -42,31 +42,32 @@ unsigned int plant_prepare(plant_params_t *p)
     return bad;
 }
 
+/* The configured parameters (d: filled by prepare), a linkable calibration symbol. */
+const plant_params_t plant_defaults = {
+    285.0, /* m_s */
+    40.8, /* m_us */
+    17756.0, /* k_s */
+    535.0, /* c_s */
+    190125.0, /* k_us */
+    747.0, /* c_us */
+    0.0011, /* A_p */
+    0.000116, /* V */
+    0.7, /* k_as */
+    0.0, /* k_p */
+    0.0012, /* K_xd */
+    6894757.0, /* P_s */
+    0.0046, /* tau */
+    0.001, /* x_sp_max */
+    44000000.0, /* beta */
+    10000.0, /* k_f */
+    1.0, /* valve_lag */
+    0.0002, /* T */
+    { 0U } /* d: filled by prepare */
+};
+
 void plant_init(plant_params_t *p, plant_state_t *x)
 {
-    /* The configured parameters (block scope: MISRA C:2012 rule 8.9). */
-    static const plant_params_t configured = {
-        285.0, /* m_s */
-        40.8, /* m_us */
-        17756.0, /* k_s */
-        535.0, /* c_s */
-        190125.0, /* k_us */
-        747.0, /* c_us */
-        0.0011, /* A_p */
-        0.000116, /* V */
-        0.7, /* k_as */
-        0.0, /* k_p */
-        0.0012, /* K_xd */
-        6894757.0, /* P_s */
-        0.0046, /* tau */
-        0.001, /* x_sp_max */
-        44000000.0, /* beta */
-        10000.0, /* k_f */
-        1.0, /* valve_lag */
-        0.0002, /* T */
-        { 0U } /* d: filled by prepare */
-    };
-    *p = configured;
+    *p = plant_defaults;
     plant_reset(p, x);
 }
 

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define PLANT_VERSION 100U
+#define PLANT_CONFIG_DIGEST 0x6cc057e3U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -80,6 +86,9 @@ typedef struct {
 unsigned int plant_check_params(const plant_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns plant_check_params(p). */
 unsigned int plant_prepare(plant_params_t *p);
+/* The configured parameters, as plant_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const plant_params_t plant_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void plant_init(plant_params_t *p, plant_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */

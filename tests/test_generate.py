@@ -93,7 +93,7 @@ def test_no_heap_no_mutable_globals_no_recursion(tmp_path, files):
         # File-scope objects that are not const.
         depth = 0
         for line in code.splitlines():
-            if depth == 0 and re.match(r"^\s*(?!typedef|static const|#|extern|void|\}|\{)\w[\w\s\*]*\s+\w+\s*(=|;|\[)", line) \
+            if depth == 0 and re.match(r"^\s*(?!typedef|static const|const|#|extern|void|\}|\{)\w[\w\s\*]*\s+\w+\s*(=|;|\[)", line) \
                     and "(" not in line:
                 pytest.fail(f"{name}: file-scope variable {line.strip()!r}")
             depth += line.count("{") - line.count("}")
