@@ -179,7 +179,8 @@ def package(model: Model, b: Block, precision: str = "double",
     src[WRAPPER] = render(f"{WRAPPER}.jinja", n=b.name, vars=vs, guid=guid, command=command,
                           version=__version__)
     T = float(b.defaults()["T"])
-    units = sorted({v.unit for v in vs if v.unit})
+    from .units import base_unit      # <BaseUnit> (SI exponents) where the unit has one
+    units = [(u, base_unit(u)) for u in sorted({v.unit for v in vs if v.unit})]
     cfg = model.config
     xml = render("modelDescription.xml.jinja", n=b.name, guid=guid, vars=vs, units=units,
                  attr=_attr, doc=_attr(b.doc), T=repr(T), precision=precision,

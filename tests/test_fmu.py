@@ -151,6 +151,29 @@ def test_model_description_is_valid_and_carries_the_block(built, model, name):
         assert f'<File name="{f}"/>' in xml
 
 
+# SI exponents written out by hand (kg, m, s, A, rad), independent of codegen/units.py
+BASE_UNITS = {"N": {"kg": 1, "m": 1, "s": -2}, "Pa": {"kg": 1, "m": -1, "s": -2}, "m/s": {"m": 1, "s": -1},
+              "m^5/(N s)": {"m": 4, "kg": -1, "s": 1}, "1/(N^2 s)": {"kg": -2, "m": -2, "s": 3},
+              "N/(m/s)": {"kg": 1, "s": -1}, "rad/s": {"rad": 1, "s": -1}, "m/A": {"m": 1, "A": -1},
+              "s/m^2": {"s": 1, "m": -2}, "1": {}, "-": {}}
+
+
+def test_unit_definitions_carry_their_si_base_units(built):
+    md = fmpy.read_model_description(str(built("marc")), validate=True)
+    units = {u.name: u for u in md.unitDefinitions}
+    seen = 0
+    for name, want in BASE_UNITS.items():
+        if name not in units:
+            continue
+        b = units[name].baseUnit
+        got = {k: getattr(b, k) for k in ("kg", "m", "s", "A", "K", "mol", "cd", "rad") if getattr(b, k)}
+        assert got == want and float(b.factor) == 1.0, (name, got)
+        seen += 1
+    assert seen >= 8
+    # whole exponents only: N^0.5 (the virtual control u) and m^3/(s N^0.5) have no base unit
+    assert units["N^0.5"].baseUnit is None and units["m^3/(s N^0.5)"].baseUnit is None
+
+
 def test_tunable_where_the_step_reads_it(built):
     md = fmpy.read_model_description(str(built("marc")), validate=True)
     by = {v.name: v for v in md.modelVariables}
