@@ -10,20 +10,22 @@ For a controller NAME the generator writes a harness (eva_NAME.c) and runs
 * the inputs: each over its whole plausibility box |u_i| <= limit_i;
 * the state: each field over a stated box.  A state whose update is a constant
   (`started`) takes its two values; every other state's box is found by iterating
-  EVA on one step (the box grown to twice the hull EVA computes, until one step
-  from the box lands in it), each state's own interval cut into PIECES pieces
-  (`split`), since intervals forget that x and x' are the same x (the command
-  filter's x' = x + a (F_d - x) is a convex combination only for one x);
+  EVA on one step from the initial state: a box EVA does not show invariant (its
+  assertion `box_<state>` after the step) takes the hull EVA computed, and after
+  HULL_ROUNDS such rounds GROWTH times more (Box.grown), until one step from the
+  box lands in it.  Each state's own interval is cut into PIECES pieces (`split`)
+  in its own sub-analysis, since intervals forget that x and x' are the same x (the
+  command filter's x' = x + a (F_d - x) is a convex combination only for one x);
+  `stated` boxes (a previous run's eva_boxes.json) are the start instead;
 * a state of an affine subsystem whose |A| has spectral radius >= 1 (the LQG
-  observer: no box is invariant under one step) gets the bound of every state
-  reachable from the reset instead, sum_j |A^j| (|B| u_max) (numpy), stated as such;
-* the assertions `box_<state>` after the step: one step from the box lands in the
-  box (the invariant), each one's status reported;
-* a second run with non-finite and out-of-box inputs (one input at a time NaN,
-  +inf, -inf, beyond +limit, beyond -limit, the others in their box, and all NaN),
+  observer: then no box is invariant under one step) gets the bound of every state
+  reachable from the reset instead, sum_j |A^j B| u_max (numpy), stated as such;
+* a second run with infinite and out-of-box inputs (one input at a time +inf, -inf,
+  beyond +limit, beyond -limit, the others in their box; then every input +inf),
   under -warn-special-float none: the assertions say that the guards absorb them
-  (every output finite, the spool command 0, the input's fault bit set, the state in
-  its box).
+  (the input's fault bit, every output finite, the spool command 0, the state in
+  its box).  NaN: EVA keeps both branches of the guard on a NaN (nan_probe measures
+  it), so the NaN case is argued from C99 Annex F, not by EVA.
 
 libm: EVA has no builtin for tanh and expm1; the harness gives them an ACSL
 contract (finite in, finite out, tanh in [-1, 1], expm1 >= -1), an assumption on
@@ -127,13 +129,16 @@ class Box:
         """The box grown to hold [lo, hi].  An outer bound (moving away from zero): to the
         hull, or (widen) GROWTH times further out, so that a contracting filter's box is
         reached in a few rounds.  An inner bound (a positive lower bound moving towards
-        zero): to the hull, which a clamped state reaches at once (theta_hat stays
-        positive), or to zero when it fell by more than a factor 1e3 in one round (a
-        covariance P / (1 + ...) tends to zero and never reaches it)."""
+        zero): to the hull, which a clamped state reaches at once, or (widen) GROWTH
+        times nearer zero, never across it (theta_hat stays positive), or to zero when it
+        fell by more than a factor 1e3 in one round (a covariance P / (1 + ...) tends to
+        zero and never reaches it)."""
         def side(v: float, old: float, up: bool) -> float:
             if (v > 0) == up or v == 0.0:          # outer
                 return v * GROWTH if widen and v != 0.0 else v
-            return 0.0 if abs(v) < abs(old) * 1e-3 else v
+            if abs(v) < abs(old) * 1e-3:
+                return 0.0
+            return v / GROWTH if widen else v      # inner: towards zero, never across it
         return Box(side(lo, self.lo, False) if lo < self.lo else self.lo,
                    side(hi, self.hi, True) if hi > self.hi else self.hi, self.kind)
 
