@@ -400,9 +400,10 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
                       f"            x.{s.name} = {interval}(e[k], e[k + 1]);", "        }",
                       f"        {n}_step(&p, &x, &u, &y);"]
             lines += [f"        Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
-            if assertions:      # the invariant of s where s is cut: its own case (the flags: the first)
-                own = [s.name] + (list(flags) if cases == 1 else [])
-                lines += [a for a in box_asserts("        ", "") if any(f"box_{o}:" in a for o in own)]
+            if assertions:
+                # every case covers the whole box: a state's box holds if its assertion is
+                # valid in one case (usually its own); the flags are cut in every case
+                lines += box_asserts("        ", f"c{cases}_")
             lines += ["    }"]
     else:
         # one input at a time infinite or beyond its limit, the others in their box; then
@@ -504,6 +505,20 @@ def _hulls(out: str) -> dict[str, tuple[float, float]]:
     return best
 
 
+_CASE_BOX = re.compile(r"assertion 'c(\d+)_box_(\w+)' got status")
+
+
+def _open_boxes(raw: list[Finding], n_cases: int) -> dict[str, Finding]:
+    """{state: one of its findings} for each state whose box assertion is not valid in
+    any of the n_cases cases (every case asserts every box after the step)."""
+    failed: dict[str, list[Finding]] = {}
+    for f in raw:
+        m = _CASE_BOX.search(f.text)
+        if m:
+            failed.setdefault(m.group(2), []).append(f)
+    return {name: fs[-1] for name, fs in failed.items() if len(fs) >= n_cases}
+
+
 def _findings(out: str, work: Path) -> tuple[list[Finding], list[Finding]]:
     """(alarms, assertions not proven valid) from EVA's log."""
     lines = _joined(out)
@@ -563,11 +578,11 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     diverged: set[str] = set()
     for rounds in range(1, MAX_ROUNDS + 1):
         # EVA's own verdict on each box (its assertion), EVA's printed hull for the next one
-        text, _ = harness(b, precision, params, boxes, assertions=True)
+        text, cases = harness(b, precision, params, boxes, assertions=True)
         out, cmd = _run(work, b, text, nonfinite=False)
         hull = _hulls(out)
-        _, unproven = _findings(out, work)
-        open_ = {f.text.split("'")[1][len("box_"):] for f in unproven if f.text.startswith("assertion 'box_")}
+        _, raw = _findings(out, work)
+        open_ = set(_open_boxes(raw, cases))
         grown = False
         for s in b.state:
             bx = boxes[s.name]
@@ -595,7 +610,8 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     text, cases = harness(b, precision, params, boxes, assertions=True)
     if grown:
         out, cmd = _run(work, b, text, nonfinite=False)
-    alarms, unproven = _findings(out, work)
+    alarms, raw = _findings(out, work)
+    unproven = list(_open_boxes(raw, cases).values()) + [f for f in raw if not _CASE_BOX.search(f.text)]
     gtext, gcases = harness(b, precision, params, boxes, assertions=True, nonfinite=True)
     gout, _ = _run(work, b, gtext, nonfinite=True)
     galarms, gunproven = _findings(gout, work)
