@@ -234,6 +234,7 @@ def test_study_replay_writes_the_case_log_as_mf4(tmp_path, capsys):
     f = tmp_path / "s.toml"
     f.write_text(T_STUDY)
     out = tmp_path / "out"
+    assert cli.main(["study", "run", "--config", str(f), "--out", str(out), "--no-plots"]) == 0
     for fmt in ("parquet", "mf4"):
         assert cli.main(["study", "replay", "--config", str(f), "--out", str(out), "--case", "1",
                          "--log-format", fmt]) == 0
