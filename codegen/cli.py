@@ -143,7 +143,7 @@ def cmd_replay(args) -> int:
         raise config.ConfigError(f"--controller: unknown controller {config.show(args.controller)} "
                                  f"(known: {', '.join(known)})")
     ext = extension.load(model)
-    n = replay(ext, args.controller, Path(args.input), Path(args.output))
+    n = replay(ext, args.controller, Path(args.input), Path(args.output), resample=args.resample)
     print(f"replayed {n} samples through the generated {args.controller} controller -> {args.output}")
     return 0
 
@@ -233,7 +233,8 @@ def cmd_experiments(args) -> int:
     from .study.engine import executor_for
     with executor_for(args.scheduler, say=progress.note) as ex:
         res = run_all(Path(args.out), quick=args.quick, cfg=cfg, seed=int(seed),
-                      progress=progress.note, executor=ex, jobs=int(args.jobs), figures=not args.no_plots)
+                      progress=progress.note, executor=ex, jobs=int(args.jobs), figures=not args.no_plots,
+                      logs=args.logs)
     print(results_text(res))              # the results: stdout (progress went to stderr)
     if args.readme:
         readme.replace_section(Path(args.readme), "experiments", report.summary(res))
@@ -260,6 +261,16 @@ def cmd_study_run(args) -> int:
     extras.for_scheduler(args.scheduler)
     from .study import command   # Dask, pyarrow and tqdm only when asked for
     return command.cmd_run(args)
+
+
+def cmd_a2l(args) -> int:
+    from . import a2l
+    return a2l.command(args)
+
+
+def cmd_evidence(args) -> int:
+    from . import evidence
+    return evidence.command(args)
 
 
 def cmd_study_replay(args) -> int:
@@ -355,13 +366,17 @@ def parser() -> argparse.ArgumentParser:
                    help="arc, marc, marc_pf, or a full system (lq_arc, lqg_marc, ...); the log's "
                         "columns are the controller's inputs (arc/marc: F_d, F, v_rel; marc_pf: "
                         "F_d, F, F_m, v_rel)")
-    r.add_argument("--input", required=True, metavar="LOG.csv",
+    r.add_argument("--input", required=True, metavar="LOG.csv|LOG.mf4",
                    help="the log: a header row naming at least the controller's inputs (SI units: N, "
                         "m/s, m; each listed in the generated NAME.h), an optional t column (s), one "
-                        "row per sample period")
-    r.add_argument("--output", required=True, metavar="OUT.csv",
+                        "row per sample period; or MDF4 (.mf4): channels named after the inputs, with "
+                        "their units, at T (docs/trust.md)")
+    r.add_argument("--output", required=True, metavar="OUT.csv|OUT.mf4",
                    help="written when the whole log has run: t (s) and every controller output, in the "
-                        "units of the generated NAME.h (docs/README 'The generated C API')")
+                        "units of the generated NAME.h (docs/README 'The generated C API'); .mf4: MDF4 "
+                        "with the master time and units")
+    r.add_argument("--resample", action="store_true",
+                   help="MF4 input: resample the channels to T (else a log at another rate is refused)")
     r.set_defaults(func=cmd_replay)
 
     f = with_config(command("fmu", "an FMI 2.0 co-simulation FMU of a generated controller (or, --rig, "
@@ -402,6 +417,28 @@ def parser() -> argparse.ArgumentParser:
                              setup=pil_options))
     pl.set_defaults(func=cmd_pil)
 
+    def a2l_options(p):
+        from . import a2l
+        a2l.add_arguments(p)
+
+    a2 = command("a2l", "NAME.a2l (ASAP2) with the addresses of a firmware's ELF, for calibration and "
+                        "measurement tools (docs/embedded.md)",
+                 [f"{PROG} a2l --elf gen_float-build/cortex-m4f/example_main.elf --from gen_float --out cal"],
+                 setup=a2l_options)
+    a2.set_defaults(func=cmd_a2l)
+
+    def evidence_options(p):
+        from . import evidence
+        evidence.add_arguments(p)
+
+    ev = with_config(command("evidence", "the evidence report of a build: back-to-back, PIL, coverage, "
+                                         "MISRA, Frama-C EVA, trace (docs/evidence/evidence.md)",
+                             [f"{PROG} evidence --out evidence",
+                              f"{PROG} evidence --out /tmp/ev --boxes docs/evidence/eva_boxes.json "
+                              "--against docs/evidence/evidence.json"],
+                             setup=evidence_options))
+    ev.set_defaults(func=cmd_evidence)
+
     x = with_config(command("experiments", "the paper's Section 4 experiments on the generated C: figures, "
                                            "JSON, claims.json, Markdown report; the results table on stdout",
                             [f"{PROG} experiments --quick --out /tmp/exp",
@@ -421,6 +458,7 @@ def parser() -> argparse.ArgumentParser:
                    help="2: the estimation experiment in a second process beside the other two; 1: one "
                         "after the other (default: 2 on a machine with 2 or more CPUs; the results do "
                         "not depend on it)")
+    x.add_argument("--logs", choices=("mf4",), help="also write every run's log as MDF4 into DIR/logs/")
     x.set_defaults(func=cmd_experiments)
 
     st = command("study", "many closed-loop cases (Monte Carlo, grids) on Dask: `study run`, and "
@@ -463,6 +501,8 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", default="study-results", metavar="DIR",
                     help="the folder of the study's `study run` (its rows are the reference; the logs go "
                          "to DIR/replay/) (default: study-results)")
+    sp.add_argument("--log-format", choices=("parquet", "mf4"), default="parquet",
+                    help="the logs' format: Parquet, or MDF4 with units and t = k T (default: parquet)")
     sp.set_defaults(func=cmd_study_replay)
     ap.commands = {**{n: p for n, p in sub.choices.items() if n != "study"},
                    "study run": sr, "study replay": sp}
@@ -500,7 +540,8 @@ def _error(msg: str) -> int:
 # The errors that are the user's input, by module: a module not imported raised none.
 _USER_ERRORS = (("codegen.config", "ConfigError"), ("codegen.replay", "LogError"),
                 ("codegen.readme", "MarkerError"), ("codegen.publish", "PublishError"),
-                ("codegen.toolchain", "ToolchainError"))
+                ("codegen.toolchain", "ToolchainError"), ("codegen.a2l", "A2LError"),
+                ("codegen.evidence", "EvidenceError"))
 
 
 def _user_errors() -> tuple[type[BaseException], ...]:

@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define LQ_ARC_VERSION 100U
+#define LQ_ARC_CONFIG_DIGEST 0x7393dcd0U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -119,6 +125,9 @@ unsigned int lq_arc_check_params(const lq_arc_params_t *p);
  * While the mask is not 0 (or p was never prepared), lq_arc_step sets bit 512
  * of fault: a fault (see lq_arc_step). */
 unsigned int lq_arc_prepare(lq_arc_params_t *p);
+/* The configured parameters, as lq_arc_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const lq_arc_params_t lq_arc_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void lq_arc_init(lq_arc_params_t *p, lq_arc_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
@@ -134,6 +143,27 @@ void lq_arc_reset(lq_arc_params_t *p, lq_arc_state_t *x);
 void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u_in, lq_arc_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void lq_arc_run(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs_t *u, lq_arc_outputs_t *y, size_t count);
+
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page lq_arc.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) lq_arc_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without lq_arc_prepare, and a write out of range never reaches it. */
+typedef struct {
+    lq_arc_params_t working;  /* written by the calibration tool */
+    lq_arc_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by lq_arc_cal_switch */
+} lq_arc_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void lq_arc_cal_init(lq_arc_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if lq_arc_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int lq_arc_cal_switch(lq_arc_cal_t *c);
+/* The page the step reads now. */
+const lq_arc_params_t *lq_arc_cal_active(const lq_arc_cal_t *c);
 
 
 #ifdef __cplusplus

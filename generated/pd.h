@@ -8,6 +8,12 @@
 #include <stddef.h>
 #include "marc_real.h"
 
+/* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
+ * minor * 100 + patch) and the first 32 bits of the configuration's sha256.  A
+ * firmware checks them at build time (example_main.c does). */
+#define PD_VERSION 100U
+#define PD_CONFIG_DIGEST 0x7393dcd0U
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -73,6 +79,9 @@ unsigned int pd_check_params(const pd_params_t *p);
  * While the mask is not 0 (or p was never prepared), pd_step sets bit 8
  * of fault: a fault (see pd_step). */
 unsigned int pd_prepare(pd_params_t *p);
+/* The configured parameters, as pd_init loads them (the derived terms not yet filled:
+ * prepare a copy before stepping with it). */
+extern const pd_params_t pd_defaults;
 /* Load the configured parameters into p, prepare them and reset x. */
 void pd_init(pd_params_t *p, pd_state_t *x);
 /* Prepare p and put x in its initial state for the parameters p. */
@@ -88,6 +97,27 @@ void pd_reset(pd_params_t *p, pd_state_t *x);
 void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_outputs_t *y);
 /* count steps over arrays u[0..count-1] -> y[0..count-1]. */
 void pd_run(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u, pd_outputs_t *y, size_t count);
+
+/* Calibration pages (docs/embedded.md, "Calibration contract"): a calibration tool
+ * writes `working` (the page pd.a2l names); the step reads the active page
+ * `page[active]`, always a prepared one.  Between steps (a background task, or the
+ * step loop itself) pd_cal_switch prepares a copy of `working` into the inactive
+ * page and, if its parameters are in range, makes it the active page: a write never
+ * reaches the step without pd_prepare, and a write out of range never reaches it. */
+typedef struct {
+    pd_params_t working;  /* written by the calibration tool */
+    pd_params_t page[2];  /* prepared copies; the step reads page[active] */
+    unsigned int active;      /* 0 or 1; changed only by pd_cal_switch */
+} pd_cal_t;
+
+/* The configured parameters on the working page and on both pages, page 0 active. */
+void pd_cal_init(pd_cal_t *c);
+/* Prepare a copy of the working page into the inactive page; if pd_check_params
+ * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
+ * the step goes on with the active page).  Call it between steps, never inside one. */
+unsigned int pd_cal_switch(pd_cal_t *c);
+/* The page the step reads now. */
+const pd_params_t *pd_cal_active(const pd_cal_t *c);
 
 
 #ifdef __cplusplus
