@@ -30,7 +30,7 @@ class ConfigError(ValueError):
 POSITIVE = {
     "suspension": {"m_s", "m_us", "k_s", "k_us"},
     "actuator": {"A_p", "V", "beta", "k_as", "K_xd", "P_s", "tau", "K_sv", "x_sp_max", "dp_min"},
-    "rig": {"beta", "substeps"},
+    "rig": {"beta", "substeps", "tau", "K_xd", "A_p", "V", "P_s", "k_as", "valve_zeta", "F_c_width"},
     "sample": {"T"},
     "limits": {"F_max", "v_max", "x_max", "a_max"},
     "mainloop": {"zeta_passive", "f_ideal"},
@@ -42,12 +42,22 @@ POSITIVE = {
 NON_NEGATIVE = {
     "suspension": {"c_s", "c_us"},
     "actuator": {"k_p"},
-    "rig": {"k_f"},
+    "rig": {"k_f", "k_p", "valve_wn", "delay", "F_c"},
     "arc": {"d_M", "gamma_1", "Pi_1"},
     "marc": {"d_M", "gamma_1", "gamma_2", "p_1", "p_2", "Pi_1", "k_f_m"},
     # r1, r2, r3 and Q, R are checked as matrices by codegen.mainloop (DesignError).
     "mainloop": {"kp", "kd", "tau_d"},
 }
+
+# [rig] keys that default to the value the controllers are designed with ([actuator]):
+# each takes a number (the rig's own value, in the key's unit) or "nominal".
+RIG_NOMINAL = ("tau", "K_xd", "A_p", "V", "P_s", "k_as", "k_p")
+NOMINAL = "nominal"
+# The transport delay is held in a buffer of past spool commands, one state of the
+# generated rig each: at most this many sample periods.
+DELAY_MAX_SAMPLES = 64
+# A delay is a whole number of RK4 steps h = T / substeps, to this relative tolerance.
+DELAY_TOLERANCE = 1e-6
 
 # String keys and the values they may take.
 CHOICES = {
@@ -64,7 +74,8 @@ CHOICES = {
 #  * any other number a factor MAX_FACTOR from the paper's value (keys with a
 #    nonzero default), and every number at most MAX_ABS in magnitude, so that
 #    products of a few of them stay far from overflow and underflow.
-RANGES = {"sample.T": (1e-5, 1.0), "rig.substeps": (1, 100)}
+#  * rig.valve_zeta: a damping ratio between lightly damped and overdamped.
+RANGES = {"sample.T": (1e-5, 1.0), "rig.substeps": (1, 100), "rig.valve_zeta": (0.05, 10.0)}
 MAX_FACTOR = 1e6
 MAX_ABS = 1e12
 SHOW = 60          # characters of a value echoed in an error message
@@ -91,6 +102,9 @@ class Config:
     units: Mapping[str, Mapping[str, str]]
     source: str
     docs: Mapping[str, Mapping[str, str]]   # the description beside each key in defaults.toml
+    # the [rig] keys of RIG_NOMINAL given as "nominal": their value (in `values`) is
+    # [actuator]'s, and follows it when an override changes [actuator]
+    nominal: frozenset = frozenset()
 
     def __getitem__(self, section: str) -> Mapping[str, Any]:
         return self.values[section]
@@ -166,6 +180,8 @@ def _check_ranges(values: dict[str, dict[str, Any]], defaults: Mapping[str, Mapp
     for section, keys in POSITIVE.items():
         for key in sorted(keys):
             d, v = defaults[section][key], values[section][key]
+            if section == "rig" and key in RIG_NOMINAL:
+                d = defaults["actuator"][key]        # the rig's value against the paper's
             if f"{section}.{key}" in RANGES or not d or isinstance(d, bool):
                 continue
             lo, hi = d / MAX_FACTOR, d * MAX_FACTOR
@@ -199,11 +215,52 @@ def _check_rules(values: dict[str, dict[str, Any]], defaults: Mapping[str, Mappi
                           f"[{m['k_f_m']!r}, {m['k_f_M']!r}] with k_f_m < k_f_M, got {m['k_f_hat0']!r}")
     if values["actuator"]["dp_min"] >= values["actuator"]["P_s"]:
         raise ConfigError("actuator.dp_min: must be < actuator.P_s")
+    _check_rig(values)
     for key, allowed in CHOICES.items():
         section, name = key.split(".")
         if values[section][name] not in allowed:
             raise ConfigError(f"{key}: must be one of {', '.join(repr(a) for a in allowed)}, "
                               f"got {show(values[section][name])}")
+
+
+def _check_rig(values: dict[str, dict[str, Any]]) -> None:
+    """The rig features' rules: a delay the RK4 step resolves, a valve model that exists."""
+    rig, T = values["rig"], values["sample"]["T"]
+    h = T / rig["substeps"]
+    steps = rig["delay"] / h
+    if abs(steps - round(steps)) > DELAY_TOLERANCE * max(1.0, steps):
+        raise ConfigError(f"rig.delay: must be a whole number of the rig's RK4 steps h = T / substeps = "
+                          f"{h:.6g} s (got {rig['delay']!r} = {steps:.6g} h)")
+    if rig["delay"] > DELAY_MAX_SAMPLES * T * (1 + DELAY_TOLERANCE):
+        raise ConfigError(f"rig.delay: must be at most {DELAY_MAX_SAMPLES} sample periods "
+                          f"({DELAY_MAX_SAMPLES * T:.6g} s at T = {T:g} s), got {rig['delay']!r}")
+    if rig["valve_wn"] > 0 and not rig["valve_lag"]:
+        raise ConfigError("rig.valve_wn: a second-order valve (valve_wn > 0) needs rig.valve_lag = true")
+
+
+def delay_slots(values: Mapping[str, Mapping[str, Any]]) -> int:
+    """Past spool commands the rig keeps for its transport delay: ceil(delay / T)."""
+    samples = values["rig"]["delay"] / values["sample"]["T"]
+    return math.ceil(samples - DELAY_TOLERANCE * max(1.0, samples))
+
+
+def _rig_value(key: str, value: Any) -> Any:
+    """A [rig] key of RIG_NOMINAL: "nominal" or a number."""
+    if value == NOMINAL:
+        return value
+    if isinstance(value, str):
+        raise ConfigError(f"rig.{key}: must be a number or \"nominal\" (the [actuator] value), got {show(value)}")
+    return _check_type(f"rig.{key}", 0.0, value)
+
+
+def _resolve(values: dict[str, dict[str, Any]], nominal: set[str]) -> frozenset:
+    """Replace "nominal" in [rig] by [actuator]'s value; returns the keys that follow it."""
+    for key in RIG_NOMINAL:
+        if values["rig"][key] == NOMINAL:
+            nominal.add(key)
+        if key in nominal:
+            values["rig"][key] = values["actuator"][key]
+    return frozenset(nominal)
 
 
 def check_prefix(value: str, key: str) -> str:
@@ -229,7 +286,10 @@ def merge(defaults: Mapping[str, Mapping[str, Any]], user: Mapping[str, Any], *,
             if key not in defaults[section]:
                 raise ConfigError(f"{section}.{show(key)[1:-1]}: unknown key (known in [{section}]: "
                                   f"{', '.join(defaults[section])})")
-            merged[section][key] = _check_type(f"{section}.{key}", defaults[section][key], value)
+            if section == "rig" and key in RIG_NOMINAL:
+                merged[section][key] = _rig_value(key, value)
+            else:
+                merged[section][key] = _check_type(f"{section}.{key}", defaults[section][key], value)
     if not inherit:
         for section, table in defaults.items():
             for key in table:
@@ -273,16 +333,19 @@ def from_table(user: Mapping[str, Any], source: str) -> Config:
     if not isinstance(inherit, bool):
         raise ConfigError(f"inherit: must be a boolean (true/false), got {show(inherit)}")
     values = merge(defaults, user, inherit=inherit)
+    nominal = _resolve(values, set())
     _check_rules(values, defaults)
     units, docs = _annotations(text)
-    return Config(values=values, units=units, source=source, docs=docs)
+    return Config(values=values, units=units, source=source, docs=docs, nominal=nominal)
 
 
 def override(cfg: Config, over: Mapping[str, Any]) -> Config:
     """cfg with some keys replaced, checked by every rule again."""
     values = merge(cfg.values, over)
+    # a [rig] key set here leaves the nominal ones (or joins them, as "nominal")
+    nominal = _resolve(values, set(cfg.nominal) - set((over.get("rig") or {})))
     _check_rules(values, tomllib.loads(_defaults_text()))
-    return replace(cfg, values=values)
+    return replace(cfg, values=values, nominal=nominal)
 
 
 def load_dict(user: Mapping[str, Any]) -> Config:
@@ -304,6 +367,8 @@ def toml_value(value: Any) -> str:
 def toml_sections(cfg: Config) -> list[dict[str, Any]]:
     """Every key of the effective configuration, in defaults.toml's order, as
     rows for templates/config.toml.jinja: key, TOML value, unit, description."""
-    return [dict(name=section, rows=[dict(key=key, value=toml_value(value), unit=cfg.units[section][key],
+    def shown(section, key, value):
+        return toml_value(NOMINAL if section == "rig" and key in cfg.nominal else value)
+    return [dict(name=section, rows=[dict(key=key, value=shown(section, key, value), unit=cfg.units[section][key],
                                           doc=cfg.docs[section][key]) for key, value in table.items()])
             for section, table in cfg.values.items()]

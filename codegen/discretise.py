@@ -11,8 +11,10 @@ from typing import Callable, Sequence
 import casadi as ca
 
 
-def rk4(rhs: Callable[[list], list], x: Sequence, T, substeps: int) -> list:
-    """x after T by `substeps` classical Runge-Kutta steps, inputs held constant.
+def rk4(rhs: Callable[[list], list] | Sequence[Callable[[list], list]], x: Sequence, T,
+        substeps: int) -> list:
+    """x after T by `substeps` classical Runge-Kutta steps, inputs held constant
+    (rhs one function, or one per sub-step: inputs held over each sub-step).
 
     Unrolled symbolically, so that the generated C and the symbolic reference
     perform the same operations in the same order.  Divisions by terms that do
@@ -21,10 +23,13 @@ def rk4(rhs: Callable[[list], list], x: Sequence, T, substeps: int) -> list:
     """
     if substeps < 1:
         raise ValueError("substeps must be >= 1")
+    rhs_of = list(rhs) if not callable(rhs) else [rhs] * substeps
+    if len(rhs_of) != substeps:
+        raise ValueError("one right-hand side per sub-step")
     h = T / substeps
     x0 = list(x)
     x = list(x)
-    for _ in range(substeps):
+    for rhs in rhs_of:
         k1 = rhs(x)
         k2 = rhs([xi + h / 2 * ki for xi, ki in zip(x, k1)])
         k3 = rhs([xi + h / 2 * ki for xi, ki in zip(x, k2)])

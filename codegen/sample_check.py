@@ -28,10 +28,12 @@ Controller, per force law (arc, marc), T = [sample] T:
 Rig model (simulation only), RK4 with h = T / substeps:
   * RK4's stability interval on the negative real axis is h |lambda| < 2.785
     and on the imaginary axis h |lambda| < 2.828; we use 2.78 for both, with
-    lambda the fastest modes: the valve lag 1 / tau (when valve_lag is on), the
-    wheel hop (|lambda| = sqrt(k/m) for the lightly damped mode, and the damping
-    rate (c_s + c_us) / m_us), and the oil-column mode
-    sqrt(beta k_as A_p^2 / V (1/m_us + 1/m_s)).
+    lambda the fastest modes (the rig's own values, [rig]): the valve lag 1 / tau
+    (when valve_lag is on), or the second-order valve's 2 pi valve_wn (its faster
+    pole when overdamped), the wheel hop (|lambda| = sqrt(k/m) for the lightly
+    damped mode, and the damping rate (c_s + c_us) / m_us), the oil-column mode
+    sqrt(beta k_as A_p^2 / V (1/m_us + 1/m_s)) and, with Coulomb friction, its
+    smoothed sign's slope F_c / (F_c_width m_us).
         h |lambda| >= 2.78   -> error (the simulated rig diverges)
         h |lambda| > 0.5     -> warning (RK4 relative error per step > ~1e-3)
 """
@@ -96,31 +98,43 @@ def findings(cfg: Config, laws=("arc", "marc")) -> list[Finding]:
                  f"filter's dF_df is {100 * (1 - (-math.expm1(-a_f * T)) / (a_f * T)):.1f} % below "
                  "its continuous value")
 
-    sus, act, rig = cfg["suspension"], cfg["actuator"], cfg["rig"]
+    sus, rig = cfg["suspension"], cfg["rig"]
     m_us, m_s = float(sus["m_us"]), float(sus["m_s"])
     w_wh = math.sqrt((float(sus["k_s"]) + float(sus["k_us"])) / m_us)
     if w_wh * T > 2 * math.pi / SAMPLES_PER_MODE:
         warn("sample.T", f"wheel hop {w_wh / (2 * math.pi):.3g} Hz is sampled {2 * math.pi / (w_wh * T):.3g} "
              f"times per period (< {SAMPLES_PER_MODE}) at T = {T:g} s")
 
+    # the rig's own actuator values ([rig], each the nominal one unless set); each mode
+    # with the key that sets it (a rig feature's mode is that feature's fault)
     modes = {
-        "wheel hop sqrt((k_s + k_us) / m_us)": w_wh,
-        "wheel damping (c_s + c_us) / m_us": (float(sus["c_s"]) + float(sus["c_us"])) / m_us,
+        "wheel hop sqrt((k_s + k_us) / m_us)": (w_wh, "rig.substeps"),
+        "wheel damping (c_s + c_us) / m_us": ((float(sus["c_s"]) + float(sus["c_us"])) / m_us, "rig.substeps"),
         "oil column sqrt(beta k_as A_p^2 / V (1/m_us + 1/m_s))":
-            math.sqrt(float(rig["beta"]) * float(act["k_as"]) * float(act["A_p"]) ** 2 / float(act["V"])
-                      * (1 / m_us + 1 / m_s)),
+            (math.sqrt(float(rig["beta"]) * float(rig["k_as"]) * float(rig["A_p"]) ** 2 / float(rig["V"])
+                       * (1 / m_us + 1 / m_s)), "rig.substeps"),
     }
-    if rig["valve_lag"]:
-        modes["valve lag 1 / tau"] = 1.0 / float(act["tau"])
+    if rig["valve_lag"] and rig["valve_wn"] > 0:
+        # the second-order valve's faster pole: w (zeta + sqrt(zeta^2 - 1)) when overdamped, else w
+        w, z = 2 * math.pi * float(rig["valve_wn"]), float(rig["valve_zeta"])
+        modes["second-order valve 2 pi valve_wn (zeta + sqrt(zeta^2 - 1))"] = (
+            w * (z + math.sqrt(max(z * z - 1, 0.0))), "rig.valve_wn")
+    elif rig["valve_lag"]:
+        modes["valve lag 1 / tau"] = (1.0 / float(rig["tau"]), "rig.substeps")
+    if rig["F_c"] > 0:
+        # the smoothed sign's slope F_c / F_c_width acts as a damper between the masses
+        modes["Coulomb friction slope F_c / (F_c_width m_us)"] = (
+            float(rig["F_c"]) / (float(rig["F_c_width"]) * m_us), "rig.F_c_width")
     h = T / int(rig["substeps"])
-    for name, lam in modes.items():
+    for name, (lam, key) in modes.items():
         x = h * lam
+        who = "" if key == "rig.substeps" else f"{key}: "
         if x >= RK4_STABLE:
-            err("rig.substeps", f"rig RK4 step h = T / substeps = {h:.3g} s against the {name} mode "
+            err(key, f"{who}rig RK4 step h = T / substeps = {h:.3g} s against the {name} mode "
                 f"|lambda| = {lam:.4g} 1/s: h |lambda| = {x:.3g} >= {RK4_STABLE} (RK4 unstable); "
                 f"use substeps >= {math.ceil(T * lam / RK4_ACCURATE)}")
         elif x > RK4_ACCURATE:
-            warn("rig.substeps", f"rig RK4 step h = {h:.3g} s against the {name} mode |lambda| = "
+            warn(key, f"{who}rig RK4 step h = {h:.3g} s against the {name} mode |lambda| = "
                  f"{lam:.4g} 1/s: h |lambda| = {x:.3g} > {RK4_ACCURATE} (inaccurate simulation)")
     return out
 

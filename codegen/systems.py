@@ -211,31 +211,69 @@ PLANT_STATE = (
     ("F_a", "N", "actuator (fluid) force"),
     ("x_sp", "m", "spool position"),
 )
+# The rig's own actuator values: [rig] (each the [actuator] one unless set), under the
+# names and descriptions the controllers' nominal ones have.
+RIG_ACTUATOR = ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau")
+
+
+def rig_features(cfg: Config) -> dict:
+    """What the generated rig contains beyond Eq. (1)-(4) and the first-order valve: the
+    second-order valve (an extra state), the Coulomb friction, the delay buffer (its
+    length).  Compiled in when the configuration turns them on; their values are
+    runtime parameters then (0 turns each off again, bit for bit)."""
+    from .config import delay_slots
+    r = cfg["rig"]
+    return {"second_order": r["valve_wn"] > 0, "coulomb": r["F_c"] > 0,
+            "delay_slots": delay_slots(cfg.values)}
 
 
 def plant_block(cfg: Config) -> Block:
     """The rig (models/rig.py), for simulation only: integrated by RK4 with sub-steps, inputs held."""
     b = Builder("plant", "quarter-car rig with electro-hydraulic actuator (simulation only)")
+    rig = cfg["rig"]
+    feat = rig_features(cfg)
     p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys(),
                       cfg.docs["suspension"])
-    p |= b.params_from(cfg["actuator"], cfg.units["actuator"],
-                       ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau", "x_sp_max"), cfg.docs["actuator"])
-    p["beta"] = b.param("beta", cfg["rig"]["beta"], "Pa", "true bulk modulus of the rig")
-    p["k_f"] = b.param("k_f", cfg["rig"]["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
-    p["valve_lag"] = b.param("valve_lag", _flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau")
+    p |= b.params_from(rig, cfg.units["actuator"], RIG_ACTUATOR, cfg.docs["actuator"])
+    p |= b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max",), cfg.docs["actuator"])
+    p["beta"] = b.param("beta", rig["beta"], "Pa", "true bulk modulus of the rig")
+    p["k_f"] = b.param("k_f", rig["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
+    p["valve_lag"] = b.param("valve_lag", _flag(rig["valve_lag"]), "-", "1: spool lags by tau")
+    if feat["second_order"]:
+        p["valve_wn"] = b.param("valve_wn", rig["valve_wn"], "Hz", "second-order valve natural frequency; 0: first order")
+        p["valve_zeta"] = b.param("valve_zeta", rig["valve_zeta"], "1", "second-order valve damping ratio")
+    if feat["coulomb"]:
+        p["F_c"] = b.param("F_c", rig["F_c"], "N", "Coulomb friction, F_c tanh(v_rel / F_c_width) in F_m")
+        p["F_c_width"] = b.param("F_c_width", rig["F_c_width"], "m/s", "width of the Coulomb friction's smoothed sign")
+    M = feat["delay_slots"]
+    if M:
+        p["delay"] = b.param("delay", rig["delay"], "s",
+                             f"transport delay of the spool command (whole RK4 steps, at most {M} samples)")
     T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
-    X = [b.state(n, 0.0, u, d) for n, u, d in PLANT_STATE]
+    state = PLANT_STATE + ((("v_sp", "m/s", "spool velocity (second-order valve)"),)
+                           if feat["second_order"] else ())
+    state += tuple((f"cmd{i}", "m", f"spool command {i} sample(s) ago (transport delay)")
+                   for i in range(1, M + 1))
+    X = [b.state(n, 0.0, u, d) for n, u, d in state]
     x_sp_cmd = b.input("x_sp_cmd", "m", "spool command")
     xr_dot = b.input("xr_dot", "m/s", "road velocity x_r'")
     d = b.input("d", "N/s", "additive disturbance on F_a'")
 
     cmd = actuator.clip(x_sp_cmd, p["x_sp_max"])
     b.require("T", ">", 0.0, "sample period T > 0")
-    x_next = rk4(lambda x: rig_model.state_derivative(p, x, cmd, xr_dot, d), X, T, cfg["rig"]["substeps"])
-    for (n, _, _), e in zip(PLANT_STATE, x_next):
+    n_phys = len(state) - M        # the buffer is not integrated: it shifts by one sample
+    S = rig["substeps"]
+    if M:
+        cmds = rig_model.delayed_commands(p["delay"], T / S, S, cmd, X[n_phys:])
+        rhs = [lambda x, c=c: rig_model.state_derivative(p, x, c, xr_dot, d, feat) for c in cmds]
+    else:
+        rhs = lambda x: rig_model.state_derivative(p, x, cmd, xr_dot, d, feat)   # noqa: E731
+    x_next = rk4(rhs, X[:n_phys], T, S)
+    x_next += [cmd] + X[n_phys:-1] if M else []
+    for (n, _, _), e in zip(state, x_next):
         b.next(n, e)
 
-    y = rig_model.measured(p, X, xr_dot)
+    y = rig_model.measured(p, X, xr_dot, feat)
     for name, e, unit, doc in (
             ("F_m", y["F_m"], "N", "force between the masses, what the load cell reads"),
             ("v_rel", y["v_rel"], "m/s", "x_w' - x_c'"),

@@ -95,7 +95,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, executor=None) -> dict
     # noise, and with both, and swept: where is it still within 3 dB of the command?
     pd_limits = {}
     if not quick:
-        tau = float(rig.cfg["actuator"]["tau"])
+        tau = float(rig.cfg["rig"]["tau"])       # the rig's valve (the PD reads no tau)
         for label, plant, scale in (("valve tau x3", {"tau": 3 * tau}, 1.0), ("sensor noise x10", {}, 10.0),
                                     ("both", {"tau": 3 * tau}, 10.0)):
             progress(f"  PD on a rig with {label}: search and sweep")
