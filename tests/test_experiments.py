@@ -101,8 +101,12 @@ def test_quick_experiments_end_to_end(tmp_path):
     assert "Measured run time" in (tmp_path / "REPORT.md").read_text()
     cl = json.loads((tmp_path / "claims.json").read_text())
     assert [c["id"] for c in cl] == [f"C{i}" for i in range(1, 10)]
-    assert all(c["verdict"] in ("reproduced", "partly", "not reproduced") and c["paper"] and c["measured"]
-               for c in cl)
+    assert all((c["verdict"] in ("reproduced", "partly", "not reproduced")) != bool(c.get("extension"))
+               and c["paper"] and c["measured"] for c in cl)
+    # C4 is not a claim of the paper: an extension, no verdict (issue 23)
+    assert [c["id"] for c in cl if c.get("extension")] == ["C4"]
+    # every verdict on a run carries its health
+    assert all("healthy" in v for v in res["estimation"]["per_seed"]["LQ-MARC"].values())
     c7 = cl[6]
     e = res["estimation"]["per_seed"]["LQ-MARC"][str(res["seed"])]
     assert c7["theta_ratio"] == e["theta_hat_end"] / res["estimation"]["theta_1"]
@@ -123,6 +127,10 @@ def test_claim_coverage_rule():
     assert _coverage([[0.1, 1.0]], 0.1, 10.0) == pytest.approx(0.5)
     assert _coverage([[0.1, 1.0], [3.0, 20.0]], 1.0, 10.0) == pytest.approx(1 - math.log10(3))
     assert _coverage([], 0.1, 10.0) == 0.0
+    # an interval left out (C1: the octave around the body-mode notch)
+    assert _coverage([[0.1, 1.0], [2.0, 10.0]], 0.1, 10.0, (1.0, 2.0)) == pytest.approx(1.0)
+    assert _coverage([[0.1, 10.0]], 0.1, 10.0, (1.0, 2.0)) == pytest.approx(1.0)
+    assert _coverage([[0.1, 1.0]], 0.1, 10.0, (1.0, 2.0)) == pytest.approx(1 / (2 - math.log10(2)))
 
 
 def test_rig_run_in_chunks_keeps_the_asked_columns_with_the_whole_runs_values(cfg):

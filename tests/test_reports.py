@@ -176,17 +176,21 @@ def test_report_md_from_the_saved_json():
         c["id"]: [c["paper"], c["measured"], f"**{c['verdict']}**"] for c in claims}
     e = d["estimation"]
     c7, c8, est = tables(md)["3. Parameter estimation (Section 4.3, Figures 11-12)"]
+    yn = lambda h: "yes" if h else "**no**"  # noqa: E731
     for sd in e["seeds"]:
         assert c7[str(sd)] == [
-            f"{e['per_seed'][k][str(sd)][q]:.3f}" for k in e["c7"] for q in ("theta_ratio", "k_f_ratio")]
+            (f"{r[q]:.3f}" if q != "healthy" else yn(r[q])) for k in e["c7"] for r in [e["per_seed"][k][str(sd)]]
+            for q in ("theta_ratio", "k_f_ratio", "healthy")]
         onset = [e["per_seed"][k][str(sd)]["lost_stability_at_s"] for k in e["c8"]]
-        assert c8[str(sd)][1::3] == ["n/a" if x is None else f"{x:.2f}" for x in onset]
+        assert c8[str(sd)][1::4] == ["n/a" if x is None else f"{x:.2f}" for x in onset]
+        assert c8[str(sd)][3::4] == [yn(e["per_seed"][k][str(sd)]["healthy"]) for k in e["c8"]]
     for k, v in e["runs"].items():
         assert est[k][0] == f"{v['theta_ratio']:.3f}" and est[k][2] == f"{1e3 * v['rms_x_sp_m']:.3f}"
+        assert est[k][5] == yn(v["healthy"])
     rd = d["complete_system"]["road"]
     cs = table(md, "2. Complete system (Section 4.2, Figures 9-10)", 1)
     for k, v in rd["indices"].items():
-        assert cs[k][:2] == [f"{v['rms_acc_c']:.3f}", f"{1e3 * v['rms_travel']:.2f}"]
+        assert cs[k][:3] == [f"{v['rms_acc_c']:.3f}", f"{v['rms_acc_c_wk']:.3f}", f"{1e3 * v['rms_travel']:.2f}"]
         assert cs[k][-1] == f"{rd['vs_passive'][k]['dtl_ratio']:.2f}"
     figs = d["force_loop"]["figures"] + d["complete_system"]["figures"] + e["figures"]
     assert md.rstrip().endswith("Figures: " + ", ".join(figs) + ".")

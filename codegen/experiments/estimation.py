@@ -27,8 +27,7 @@ from . import metrics, plots, signals
 from .complete_system import lq_gain
 from .rig import Rig, disturbance, noise
 
-WINDOW = 0.25       # s, for the windowed indices
-ONSET_SPAN = 5.0    # s: lost stability = from the first 5 s stretch with most windows bad
+WINDOW = metrics.WINDOW_S     # s, for the windowed indices (and the health rule's onset)
 N_SEEDS = 5         # seeds for C7 and C8 (seed, seed + 1, ...)
 C8_GAMMA_1 = 2.0e-7     # Eq. (9) rate for C8: theta_hat from 2 theta_1 to the bound in ~40 s
 CAP_OFF = 1e12          # kappa: the sampled-data cap disabled (the paper's law)
@@ -53,28 +52,25 @@ def windows(x: np.ndarray, n: int) -> np.ndarray:
 
 
 def instability(log: dict, T: float, x_max: float, F_max: float) -> dict:
-    """Windowed tracking error and spool saturation.  A window is 'bad' when the spool
-    is saturated more than 20 % of the time, |F_m| exceeds F_max, a measurement
-    faults or a value is not finite.  The first bad window alone can be one rough
-    patch of road; a loop that has lost stability stays bad: the onset is the start
-    of the first ONSET_SPAN stretch in which more than half the windows are bad."""
-    n = int(round(WINDOW / T))
+    """Windowed tracking error and spool saturation, and the onset of lost stability
+    (metrics.HealthMeter: the one rule, see metrics.HEALTH_RULE)."""
+    meter = metrics.HealthMeter(T, x_max, F_max)
+    meter.add(log["z1"], log["F_m"], log["x_sp"], log["fault"])
+    n = meter.n_w
     z = windows(log["z1"], n)
-    xs = windows(log["x_sp"], n)
-    Fm = windows(log["F_m"], n)
     rms_z = np.sqrt(np.mean(z ** 2, axis=1))
-    sat = np.mean(np.abs(xs) >= 0.999 * x_max, axis=1)
-    bad = (sat > 0.2) | (np.max(np.abs(Fm), axis=1) > F_max) | ~np.all(np.isfinite(Fm), axis=1)
-    bad |= np.any(windows(log["fault"], n) != 0, axis=1)     # every block has a fault output
+    sat = np.asarray(meter.w_sat[:len(z)], float) / n
+    bad = meter.bad_windows()
     first = int(np.argmax(bad)) if bad.any() else None
-    span = int(round(ONSET_SPAN / WINDOW))
-    onset = next((i for i in range(len(bad) - span + 1) if np.mean(bad[i:i + span]) > 0.5), None)
-    return {"lost_stability_at_s": None if onset is None else onset * WINDOW,
+    on_s = meter.onset_s()
+    onset = None if on_s is None else int(round(on_s / WINDOW))
+    return {"lost_stability_at_s": on_s,
             "first_bad_window_s": None if first is None else first * WINDOW,
             "bad_fraction_after_first": None if first is None else float(np.mean(bad[first:])),
             "bad_fraction_after_onset": None if onset is None else float(np.mean(bad[onset:])),
             "saturated_fraction_after_onset": None if onset is None else float(np.mean(sat[onset:])),
-            "window_s": WINDOW, "rms_z1_windows": rms_z.tolist(), "saturated_windows": sat.tolist()}
+            "window_s": WINDOW, "rms_z1_windows": rms_z.tolist(), "saturated_windows": sat.tolist(),
+            "health": meter.result()}
 
 
 def first_time(x: np.ndarray, cond, T: float):
@@ -99,6 +95,7 @@ def _summary(log, params, pp, theta_1, k_f, cfg, T, used) -> dict:
               "k_f_ratio": float(log["k_f_hat"][-1] / k_f) if k_f else None,
               "identifier_faults": int(np.sum(log["fault_id"] != 0))}
     r |= instability(log, T, cfg["actuator"]["x_sp_max"], cfg["limits"]["F_max"])
+    r["healthy"] = r["health"]["healthy"]
     on = r["lost_stability_at_s"]
     r["theta_ratio_at_onset"] = None if on is None else float(th[min(n - 1, int(round(on / T)))] / theta_1)
     return r
@@ -216,14 +213,16 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
 
     c7 = {lab: {"theta_ratio": stats(lab, "theta_ratio"), "k_f_ratio": stats(lab, "k_f_ratio"),
                 "all_within_5pct": all(abs(seeds_res[lab][s]["theta_ratio"] - 1) <= 0.05
-                                       and abs(seeds_res[lab][s]["k_f_ratio"] - 1) <= 0.05 for s in seeds)}
+                                       and abs(seeds_res[lab][s]["k_f_ratio"] - 1) <= 0.05 for s in seeds),
+                "unhealthy_seeds": [s for s in seeds if not seeds_res[lab][s]["healthy"]]}
           for lab in ("LQ-MARC", "LQG-MARC", "LQ-MARC two sensors", "LQG-MARC two sensors")
           if lab in seeds_res}
     c8 = {lab: {"onset_s": stats(lab, "lost_stability_at_s"),
                 "theta_hat_at_lower_bound_s": stats(lab, "time_theta_hat_at_lower_bound_s"),
                 "first_bad_window_s": stats(lab, "first_bad_window_s"),
                 "theta_ratio_at_onset": stats(lab, "theta_ratio_at_onset"),
-                "unstable_seeds": sum(seeds_res[lab][s]["lost_stability_at_s"] is not None for s in seeds)}
+                "unstable_seeds": sum(seeds_res[lab][s]["lost_stability_at_s"] is not None for s in seeds),
+                "healthy_seeds": sum(bool(seeds_res[lab][s]["healthy"]) for s in seeds)}
           for lab in ("LQ-ARC printed law (cap off)", "LQ-ARC same, cap on", "LQ-MARC") if lab in seeds_res}
 
     # figures
@@ -264,12 +263,14 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
             "duration_s": dur, "theta_1": theta_1, "k_f": k_f, "seed": seed, "seeds": seeds,
             "noise_seed_offset": NOISE_SEED_OFFSET, "c8_gamma_1": C8_GAMMA_1, "cap_off_kappa": CAP_OFF,
             "pf_covariance": PF_COVARIANCE,
+            "health_rule": metrics.HEALTH_RULE,
             "road": {"kind": "white noise through a first-order 10 Hz low-pass, as x_r'",
                      "level_1_10Hz_m2_s2_per_Hz": signals.iso8608_velocity_psd("C", 20.0),
                      "rms_xr_dot": metrics.rms(roads[seed]["xr_dot"])},
             "per_seed": {k: {str(s): v for s, v in d.items()} for k, d in seeds_res.items()},
             "runs": runs, "c7": c7, "c8": c8,
             "spool_rms_ratio_ARC_over_MARC": ar["rms_x_sp_m"] / mr["rms_x_sp_m"],
+            "c9_healthy": {"ARC": ar["healthy"], "MARC": mr["healthy"]},
             "rms_z1_ARC_MARC_N": [ar["rms_z1_N"], mr["rms_z1_N"]],
             "spool_rms_ratio_printed_ARC_over_MARC_before_onset": pre,
             "before_onset_s": k_on * T,

@@ -97,3 +97,178 @@ def upper_3db(f, gain, ref: float = 1.0) -> float | None:
     if not b or b[-1][1] >= float(np.asarray(f)[-1]):
         return None
     return b[-1][1]
+
+
+# --- loop health ------------------------------------------------------------------
+# A run is *healthy* when its force loop still does its job (issue 23): no instability
+# onset, RMS z1 at most Z1_FRACTION of the RMS measured force, and the spool at its
+# stroke limit on at most SATURATION_FRACTION of the samples.
+#  * Z1_FRACTION = 0.5: a tracking error of half the force it tracks (-6 dB) is a loop
+#    that no longer delivers its command; the default rig runs at 0.26-0.30 (LQ-MARC,
+#    60 s, the paper's road), a loop that has lost stability at 1-4.
+#  * SATURATION_FRACTION = 0.05: the limit the PD gain search already rejects a run at
+#    (docs/experiments.md); beyond it the law is not the one designed (the stroke
+#    limit acts instead of the law).
+#  * the onset: the start of the first ONSET_SPAN_S stretch in which more than half of
+#    the WINDOW_S windows are bad (spool saturated more than WINDOW_SATURATION of the
+#    window, |F_m| > F_max, a fault or a value that is not finite): a rough patch of
+#    road is one bad window, a loop that has lost stability stays bad.
+WINDOW_S = 0.25
+ONSET_SPAN_S = 5.0
+WINDOW_SATURATION = 0.2
+Z1_FRACTION = 0.5
+SATURATION_FRACTION = 0.05
+SATURATED = 0.999          # |x_sp| >= SATURATED x_sp_max counts as at the limit
+
+
+class HealthMeter:
+    """The health of one run, from its samples fed in order, in chunks of any size
+    (add); memory: a few numbers per 0.25 s window.  result() applies the rule."""
+
+    def __init__(self, T: float, x_sp_max: float, F_max: float):
+        self.T, self.x_lim, self.F_max = T, SATURATED * x_sp_max, F_max
+        self.n_w = max(1, int(round(WINDOW_S / T)))
+        self.k = 0                       # samples seen
+        self.ss_z = self.ss_F = 0.0
+        self.sat = 0
+        self.w_sat: list[int] = []       # per window: saturated samples
+        self.w_bad_other: list[bool] = []  # per window: |F_m| > F_max, a fault, not finite
+
+    def add(self, z1, F_m, x_sp, fault=None) -> None:
+        z1, F_m, x_sp = (np.asarray(v, float) for v in (z1, F_m, x_sp))
+        m = len(z1)
+        if not m:
+            return
+        sat = np.abs(x_sp) >= self.x_lim
+        other = (np.abs(F_m) > self.F_max) | ~np.isfinite(F_m) | ~np.isfinite(z1)
+        if fault is not None:
+            other |= np.asarray(fault) != 0
+        # numpy's pairwise sums: the same bits whatever the buffer's address
+        self.ss_z += float(np.add.reduce(np.square(z1)))
+        self.ss_F += float(np.add.reduce(np.square(F_m)))
+        self.sat += int(np.count_nonzero(sat))
+        w = (self.k + np.arange(m)) // self.n_w
+        first = int(w[0])
+        counts = np.bincount(w - first, weights=sat, minlength=int(w[-1]) - first + 1)
+        bad = np.bincount(w - first, weights=other, minlength=int(w[-1]) - first + 1) > 0
+        for j, (c, b) in enumerate(zip(counts, bad)):
+            i = first + j
+            if i < len(self.w_sat):
+                self.w_sat[i] += int(c)
+                self.w_bad_other[i] |= bool(b)
+            else:
+                self.w_sat.append(int(c))
+                self.w_bad_other.append(bool(b))
+        self.k += m
+
+    def bad_windows(self) -> np.ndarray:
+        """One flag per whole window (an unfinished last window is left out)."""
+        k = self.k // self.n_w
+        sat = np.asarray(self.w_sat[:k], float) / self.n_w
+        return (sat > WINDOW_SATURATION) | np.asarray(self.w_bad_other[:k], bool)
+
+    def onset_s(self) -> float | None:
+        bad = self.bad_windows()
+        span = int(round(ONSET_SPAN_S / WINDOW_S))
+        i = next((i for i in range(len(bad) - span + 1) if np.mean(bad[i:i + span]) > 0.5), None)
+        return None if i is None else i * WINDOW_S
+
+    def result(self) -> dict:
+        n = max(self.k, 1)
+        rz, rf = math.sqrt(self.ss_z / n), math.sqrt(self.ss_F / n)
+        ratio = rz / rf if rf > 0 else math.inf
+        sat = self.sat / n
+        onset = self.onset_s()
+        finite = math.isfinite(rz) and math.isfinite(rf)
+        why = [w for w, bad in (("instability onset", onset is not None),
+                                (f"RMS z1 > {Z1_FRACTION:g} RMS F_m", not ratio <= Z1_FRACTION),
+                                (f"spool at its limit > {SATURATION_FRACTION:g} of the samples",
+                                 sat > SATURATION_FRACTION), ("not finite", not finite)) if bad]
+        return {"healthy": not why, "unhealthy_because": why, "onset_s": onset,
+                "rms_z1_over_rms_F_m": ratio if finite else None, "saturated_fraction": sat}
+
+
+HEALTH_RULE = (f"healthy: no instability onset (the first {ONSET_SPAN_S:g} s with more than half of the "
+               f"{WINDOW_S:g} s windows bad: spool at its limit > {WINDOW_SATURATION:g} of the window, "
+               f"|F_m| > F_max, a fault or a value not finite), RMS z1 <= {Z1_FRACTION:g} RMS F_m and the "
+               f"spool at its limit on <= {SATURATION_FRACTION:g} of the samples")
+
+
+def health(z1, F_m, x_sp, T: float, x_sp_max: float, F_max: float, fault=None) -> dict:
+    """The health rule on a whole run's samples (HealthMeter fed once)."""
+    h = HealthMeter(T, x_sp_max, F_max)
+    h.add(z1, F_m, x_sp, fault)
+    return h.result()
+
+
+# --- ride: ISO 2631-1 frequency weighting Wk (vertical acceleration) -----------------
+# ISO 2631-1:1997 Annex A (the parameters as ISO 8041 tabulates them): band limiting
+# (high pass f1 = 0.4 Hz, low pass f2 = 100 Hz, Q1 = Q2 = 1/sqrt 2), acceleration-velocity
+# transition (f3 = f4 = 12.5 Hz, Q4 = 0.63), upward step (f5 = 2.37 Hz, Q5 = 0.91,
+# f6 = 3.35 Hz, Q6 = 0.91), gain K = 1.
+WK = {"f1": 0.4, "Q1": 1 / math.sqrt(2), "f2": 100.0, "Q2": 1 / math.sqrt(2), "f3": 12.5, "f4": 12.5,
+      "Q4": 0.63, "f5": 2.37, "Q5": 0.91, "f6": 3.35, "Q6": 0.91, "K": 1.0}
+
+
+def wk_analog() -> tuple[np.ndarray, np.ndarray]:
+    """(b, a): Wk as a rational function of s (polynomials, highest power first), the
+    product of the standard's four factors."""
+    w = {k: 2 * math.pi * WK[k] for k in ("f1", "f2", "f3", "f4", "f5", "f6")}
+    parts = [([1.0, 0.0, 0.0], [1.0, w["f1"] / WK["Q1"], w["f1"] ** 2]),                 # high pass
+             ([w["f2"] ** 2], [1.0, w["f2"] / WK["Q2"], w["f2"] ** 2]),                 # low pass
+             ([1 / w["f3"], 1.0], [1 / w["f4"] ** 2, 1 / (WK["Q4"] * w["f4"]), 1.0]),   # a-v transition
+             ([(w["f5"] / w["f6"]) ** 2 / w["f5"] ** 2, (w["f5"] / w["f6"]) ** 2 / (WK["Q5"] * w["f5"]),
+               (w["f5"] / w["f6"]) ** 2], [1 / w["f6"] ** 2, 1 / (WK["Q6"] * w["f6"]), 1.0])]  # upward step
+    b, a = np.array([WK["K"]]), np.array([1.0])
+    for pb, pa in parts:
+        b, a = np.polymul(b, pb), np.polymul(a, pa)
+    return b, a
+
+
+def wk_gain(f) -> np.ndarray:
+    """|Wk(j 2 pi f)|, the weighting factor at frequency f (Hz)."""
+    b, a = wk_analog()
+    s = 2j * np.pi * np.asarray(f, float)
+    return np.abs(np.polyval(b, s) / np.polyval(a, s))
+
+
+def wk_sos(T: float) -> np.ndarray:
+    """Wk sampled at period T: the bilinear transform, as second-order sections.  Its
+    frequency warping moves the response at f by about (pi f T)^2 / 3 relative: 8e-5 at
+    80 Hz and 5 kHz, 2 % at 80 Hz and 1 kHz (tests/test_health.py)."""
+    from scipy import signal
+    b, a = wk_analog()
+    z, p, k = signal.tf2zpk(b, a)
+    fs = 1.0 / T
+    zd, pd, kd = signal.bilinear_zpk(z, p, k, fs=fs)
+    return signal.zpk2sos(zd, pd, kd)
+
+
+class WeightedRMS:
+    """RMS of a signal weighted by Wk, fed in chunks (the filter's state carried):
+    the samples before `skip` run through the filter but are left out of the sum."""
+
+    def __init__(self, T: float, skip: int = 0):
+        from scipy import signal
+        self.sos = wk_sos(T)
+        self.zi = np.zeros((self.sos.shape[0], 2))
+        self._sosfilt = signal.sosfilt
+        self.skip, self.k, self.ss, self.m = skip, 0, 0.0, 0
+
+    def add(self, x) -> None:
+        x = np.asarray(x, float)
+        y, self.zi = self._sosfilt(self.sos, x, zi=self.zi)
+        w0 = min(max(self.skip - self.k, 0), len(y))
+        self.ss += float(np.add.reduce(np.square(y[w0:])))
+        self.m += len(y) - w0
+        self.k += len(x)
+
+    def rms(self) -> float:
+        return math.sqrt(self.ss / self.m) if self.m else math.nan
+
+
+def weighted_rms(x, T: float, skip: int = 0) -> float:
+    """Wk-weighted RMS of a whole record (ISO 2631-1's a_w for vertical acceleration)."""
+    w = WeightedRMS(T, skip)
+    w.add(x)
+    return w.rms()

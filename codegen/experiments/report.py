@@ -23,6 +23,10 @@ def _pct(x) -> str:
     return "-" if x is None else f"{100 * x:.0f} %"
 
 
+def _yn(x) -> str:
+    return "-" if x is None else "yes" if x else "**no**"
+
+
 def _n(x, fmt=".3g") -> str:
     return "n/a" if x is None else format(x, fmt)
 
@@ -33,7 +37,7 @@ def _render(template: str, r: dict | Experiments) -> str:
     # the C7/C8 systems on the report's seed, then the other runs
     other = {k: e.at(k, e.seed) for k in e.per_seed} | e.runs
     return render.render(template, r=x, other_runs=list(other.items()), f=format, hz=_hz, bands=_bands,
-                         pct=_pct, n=_n, rounded=lambda xs, d: [round(v, d) for v in xs])
+                         pct=_pct, n=_n, yn=_yn, rounded=lambda xs, d: [round(v, d) for v in xs])
 
 
 def markdown(r: dict | Experiments) -> str:

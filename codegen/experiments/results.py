@@ -82,6 +82,7 @@ class RoadIndices:
     rms_travel: float
     peak_travel: float
     dtl_ratio: float
+    rms_acc_c_wk: float | None = None     # ISO 2631-1 Wk-weighted RMS x_c''
 
 
 @dataclass(frozen=True)
@@ -128,6 +129,7 @@ class EstimationRun:
     identifier_faults: int | None = None               # MARC runs only
     time_theta_hat_at_lower_bound_s: float | None = None
     bad_fraction_after_onset: float | None = None
+    healthy: bool | None = None                         # metrics.HEALTH_RULE
 
 
 @dataclass(frozen=True)
@@ -155,6 +157,7 @@ class Estimation:
     runs: dict                      # other runs on `seed`: label -> EstimationRun
     spool_rms_ratio_ARC_over_MARC: float
     figures: list
+    health_rule: str = ""
 
     @classmethod
     def from_json(cls, d: dict) -> "Estimation":
