@@ -105,10 +105,12 @@ def upper_3db(f, gain, ref: float = 1.0) -> float | None:
 # stroke limit on at most SATURATION_FRACTION of the samples.
 #  * Z1_FRACTION = 0.5: a tracking error of half the force it tracks (-6 dB) is a loop
 #    that no longer delivers its command; the default rig runs at 0.26-0.30 (LQ-MARC,
-#    60 s, the paper's road), a loop that has lost stability at 1-4.
-#  * SATURATION_FRACTION = 0.05: the limit the PD gain search already rejects a run at
-#    (docs/experiments.md); beyond it the law is not the one designed (the stroke
-#    limit acts instead of the law).
+#    60 s, the paper's road, seeds 9..12), 0.28-0.49 with two sensors, a loop that has
+#    lost stability at 1-4.
+#  * SATURATION_FRACTION = 0.1: beyond it the stroke limit, not the law, sets the force
+#    for a tenth of the time.  Measured: the default rig's two-sensor loops run at
+#    0.03-0.065 (seeds 9..13), one sensor at 0.01-0.06; loops that lose stability on the
+#    rigs of issue 23's box at 0.10-0.97 (docs/identifier.md).
 #  * the onset: the start of the first ONSET_SPAN_S stretch in which more than half of
 #    the WINDOW_S windows are bad (spool saturated more than WINDOW_SATURATION of the
 #    window, |F_m| > F_max, a fault or a value that is not finite): a rough patch of
@@ -117,7 +119,7 @@ WINDOW_S = 0.25
 ONSET_SPAN_S = 5.0
 WINDOW_SATURATION = 0.2
 Z1_FRACTION = 0.5
-SATURATION_FRACTION = 0.05
+SATURATION_FRACTION = 0.1
 SATURATED = 0.999          # |x_sp| >= SATURATED x_sp_max counts as at the limit
 
 
