@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from codegen.experiments import claims, estimation, metrics, signals
-from codegen.experiments.rig import Rig, disturbance, noise
+from codegen import exogenous as signals
+from codegen.experiments import claims, estimation, metrics
+from codegen.exogenous import disturbance, noise
+from codegen.experiments.rig import Rig
 
 # ISO 2631-1:1997 Table 3, principal weighting Wk (vertical, z axis), factors x 1000 at
 # the one-third-octave nominal frequencies (Hz).
