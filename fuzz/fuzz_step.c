@@ -7,7 +7,8 @@
  *   - fault == sum of 2^i over inputs i with !(|u_i| <= limit_i); on a fault
  *     x_sp == i_sv == 0 and the state is unchanged (bit for bit);
  *   - every state finite; theta_hat in [theta_1m - min(pi_delta, theta_1m/2),
- *     theta_1M + pi_delta]; (marc) 0 < P1 <= P1_0, 0 < P2 <= P2_0;
+ *     theta_1M + pi_delta]; (marc) the estimator's variances in (0, P(t0)], P(t0) the
+ *     prior of a parameter uniform over its bounds (range^2 / 12);
  *   - recovery: a second instance fed only the good samples gives the same
  *     outputs, bit for bit, as the first on those samples.
  */
@@ -114,9 +115,14 @@ static marc_real_t fmin_r(marc_real_t a, marc_real_t b) { return a < b ? a : b; 
 #define MARC_CHECKS
 FUZZ_LAW(arc, 0)
 #undef MARC_CHECKS
-#define MARC_CHECKS                                                                 \
-    CHECK(x.P1 > (marc_real_t)0 && x.P1 <= p.P1_0, "0 < P1 <= P1_0");               \
-    CHECK(x.P2 > (marc_real_t)0 && x.P2 <= p.P2_0, "0 < P2 <= P2_0");
+/* P(t0) of models/marc.prior_variances, as the generated reset computes it */
+#define P0_TH(p) (((p).theta_1M - (p).theta_1m) * ((p).theta_1M - (p).theta_1m) / (marc_real_t)12)
+#define P0_LAM(p) ((((marc_real_t)2 * (p).kappa_d) * ((marc_real_t)2 * (p).kappa_d)) / (marc_real_t)12)
+#define P0_KF(p) (((p).k_f_M - (p).k_f_m) * ((p).k_f_M - (p).k_f_m) / (marc_real_t)12)
+#define MARC_CHECKS                                                                           \
+    CHECK(x.P11 > (marc_real_t)0 && x.P11 <= P0_TH(p) * (marc_real_t)1.000001, "0 < P11 <= P(t0)"); \
+    CHECK(x.P22 > (marc_real_t)0 && x.P22 <= P0_LAM(p) * (marc_real_t)1.000001, "0 < P22 <= P(t0)"); \
+    CHECK(x.P33 > (marc_real_t)0 && x.P33 <= P0_KF(p) * (marc_real_t)1.000001, "0 < P33 <= P(t0)");
 FUZZ_LAW(marc, 1)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

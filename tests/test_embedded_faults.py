@@ -58,7 +58,10 @@ def _check_run(ext, law: str, U: np.ndarray) -> None:
     lo, hi = theta_range(law)
     eps = 1e-6 if ext.dtype == np.float32 else 0.0
     xmax = float(ext.dtype(c.params["x_sp_max"]))
-    P0 = {"P1": c.params["P1_0"], "P2": c.params["P2_0"]} if law == "marc" else {}
+    # the estimator's variances stay in (0, P(t0)]: the prior of a parameter uniform in its bounds
+    pr = c.params
+    P0 = {"P11": (pr["theta_1M"] - pr["theta_1m"]) ** 2 / 12, "P22": (2 * pr["kappa_d"]) ** 2 / 12,
+          "P33": (pr["k_f_M"] - pr["k_f_m"]) ** 2 / 12} if law == "marc" else {}
     good_rows, Y = [], []
     for k, u in enumerate(U):
         y = c.step(u)
@@ -69,7 +72,7 @@ def _check_run(ext, law: str, U: np.ndarray) -> None:
         assert all(np.isfinite(v) for v in x.values()), (k, u, x)
         assert lo - eps <= x["theta_hat"] <= hi + eps, (k, u, x)
         for n, p0 in P0.items():
-            assert 0.0 < x[n] <= p0 * (1 + eps), (k, n, x[n])
+            assert 0.0 < x[n] <= p0 * (1 + max(eps, 1e-15)), (k, n, x[n])
         bits = sum(2 ** i for i, n in enumerate(names) if is_bad(u[i], n, ext.dtype))
         assert y[out["fault"]] == bits, (k, u, y[out["fault"]])
         if bits:

@@ -53,7 +53,7 @@ def _listing(folder: Path) -> list[str]:
 def test_units_with_spaces_are_read_whole(cfg):
     assert cfg.units["actuator"]["k_p"] == "m^5/(N s)"
     assert cfg.units["actuator"]["K_xd"] == "m^3/(s N^0.5)"
-    assert cfg.units["marc"]["p_1"] == "1/(N^2 s)"
+    assert cfg.units["rig"]["K_xd"] == "m^3/(s N^0.5)"
     assert cfg.docs["actuator"]["k_p"] == "leakage (damping) coefficient"
     assert cfg.units["mainloop"]["Q"] == "[X]^2/s"
 

@@ -119,7 +119,8 @@ def test_non_finite_identifier_state_raises_the_fault_and_holds(ext):
     fid = L["ctrl.fault_id"]
     assert fid[0] == 0 and fid.any()
     bad = np.flatnonzero(fid[:-1] != 0)              # faulty steps k (state k -> k + 1)
-    for name in ("theta_hat", "P1", "k_f_hat", "P2", "Omega", "Omega_0", "psi", "chi", "x_m"):
+    from codegen.models import marc
+    for name in marc.states(one=True):
         x = L["xc." + name]
         assert np.all(np.isfinite(x)), name
         assert np.all(x[bad + 1] == x[bad]), name    # held over every faulty step

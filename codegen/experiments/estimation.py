@@ -34,9 +34,6 @@ N_SEEDS = 5         # seeds for C7 and C8 (seed, seed + 1, ...)
 C8_GAMMA_1 = 2.0e-7     # Eq. (9) rate for C8: theta_hat from 2 theta_1 to the bound in ~40 s
 CAP_OFF = 1e12          # kappa: the sampled-data cap disabled (the paper's law)
 NOISE_SEED_OFFSET = 22  # noise seed = road seed + 22 (31 for the default road seed 9)
-# marc_pf alone, driven by the smooth LQ-ideal force: its Omega is ~20x smaller than in
-# the closed main loop, so P_1(t0) and the floor p_1 are scaled to it (docs/identifier.md).
-PF_COVARIANCE = {"P1_0": 0.4, "p_1": 0.2}
 TAU_ID_MS = (3.5, 4.0, 5.2, 5.7)
 
 
@@ -154,7 +151,6 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
                               {k: (v * noise_scale if v else v) for k, v in used.items()})
 
     marc_p = {"theta_hat0": 0.5 * theta_1}
-    pf_p = marc_p | PF_COVARIANCE
     c8_p = arc_a2_params(cfg, 2.0 * theta_1) | {"gamma_1": C8_GAMMA_1, "kappa": CAP_OFF}
     per_seed = {"LQ-MARC": ("lq_marc", marc_p), "LQG-MARC": ("lqg_marc", marc_p),
                 "LQ-MARC two sensors": ("lq_marc_pf", marc_p), "LQG-MARC two sensors": ("lqg_marc_pf", marc_p),
@@ -179,8 +175,7 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
             "lq_marc", {"theta_hat0": 0.7, "k_f_hat0": k_f, "adapt": 0.0},
             {"beta": 0.7 * float(cfg["actuator"]["beta"])}, 1.0, 0.7)
         extra["LQ-MARC from 1.8 theta_1"] = ("lq_marc", {"theta_hat0": 1.8 * theta_1}, {}, 1.0, theta_1)
-        extra["MARC two sensors, force loop alone"] = ("marc_pf", pf_p, {}, 1.0, theta_1)
-        extra["MARC two sensors, force loop alone, one-sensor covariances"] = ("marc_pf", marc_p, {}, 1.0, theta_1)
+        extra["MARC two sensors, force loop alone"] = ("marc_pf", marc_p, {}, 1.0, theta_1)
     # Every run starts from the configured defaults and depends only on its own road,
     # noise and parameters, so the order of the runs changes nothing: they are run
     # seed by seed and, within a seed, grouped by noise draw (each road and noise
@@ -264,7 +259,6 @@ def run(rig: Rig, out: Path, quick: bool, progress=print, seed: int = 9) -> dict
                     "marc_pf alone with F_d the LQ-ideal force on the same road",
             "duration_s": dur, "theta_1": theta_1, "k_f": k_f, "seed": seed, "seeds": seeds,
             "noise_seed_offset": NOISE_SEED_OFFSET, "c8_gamma_1": C8_GAMMA_1, "cap_off_kappa": CAP_OFF,
-            "pf_covariance": PF_COVARIANCE,
             "health_rule": metrics.HEALTH_RULE,
             "road": {"kind": "white noise through a first-order 10 Hz low-pass, as x_r'",
                      "level_1_10Hz_m2_s2_per_Hz": exogenous.iso8608_velocity_psd("C", 20.0),

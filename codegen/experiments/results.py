@@ -140,7 +140,6 @@ class Estimation:
     noise_seed_offset: int
     k_f: float
     theta_1: float
-    pf_covariance: object
     c8_gamma_1: float
     road: EstimationRoad
     c7: list                        # the C7 systems, in order

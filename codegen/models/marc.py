@@ -23,14 +23,27 @@ driven by each term give e_1 = Omega theta_tilde + k_f_tilde zeta_f + (small):
   zeta_f = zeta + chi.  With two sensors (fluid force measured) zeta_f = v_rel, Eq. (19).
 w_1_hat uses the known first-order valve (tau) run inside the identifier, x_m, and the
 spool's mean position over the sample.  Deviations from Eq. (13), (19)-(21); with
-gamma_2 = 0, k_f = 0, no lag and no saturation they reduce to them.
+k_f = 0, no lag and no saturation they reduce to them.
+
+A rig that is not its model (issue 23, docs/identifier.md, "The estimator"): with one
+sensor the orifice flow's own gain is estimated beside theta and k_f (lam_hat:
+F_a' = theta w_1 + lam b x sqrt(drop), regressor Omega_b); both sides of the regression
+y = phi' vartheta are low-passed at f_e (the noise on v_rel and F is white, the
+regression is not); Eq. (20)-(23) are replaced by recursive least squares with its full
+covariance P (the Kalman filter of a random-walk parameter vector): P(t0) the prior of a
+parameter uniform over its bounds, the residual's variance estimated (R_hat, floored at
+sigma_e^2), a random walk Q = P(t0) / tau_forget, P capped at P(t0).  theta_sd =
+sqrt(P_11) is the estimate's excitation: near its prior when the rig does not excite
+the identifier (then the gain P phi / (phi' P phi + R) is small and the estimate holds).
 
 Discretisation over one sample period T, with the coefficients held:
-- Omega, Omega_0, psi, chi: Euler, x+ = x + T (A_z x + input), because with the control
-  held over a sample the tracking error obeys z1+ = z1 + T (A_z z1 + theta_1 mean(w_1) - q)
-  + k_f (v_rel+ - v_rel) exactly (stable only while |A_z| T < 2; sample-period check).
-- P_1, P_2 (22), (23): the exact solution of P' = -P^2 c, P+ = P / (1 + T c P).
-- theta_hat, k_f_hat (20), (21): Euler, each kept in its bounds.
+- Omega, Omega_b, Omega_0, psi, chi: Euler, x+ = x + T (A_z x + input), because with the
+  control held over a sample the tracking error obeys z1+ = z1 + T (A_z z1 + theta_1
+  mean(w_1) - q) + k_f (v_rel+ - v_rel) exactly (stable only while |A_z| T < 2;
+  sample-period check).
+- the low-passes: exact for a held input, x+ = x + (1 - exp(-2 pi f_e T)) (u - x).
+- the estimates: one measurement update of the Kalman filter a sample, each estimate
+  then kept in its bounds.
 """
 from __future__ import annotations
 
@@ -67,17 +80,19 @@ def valve_mean(T, tau, x_m, x_cmd):
 
 
 def flow_term(p, F, v_rel, x_sp):
-    """(w_1, g): w_1 = a(F) + b x_sp sqrt(P_s - sgn(x_sp) F / A_p) (normalised Eq. 6,
-    as the rig's flow, no flow without a positive drop) and g = dw_1/dF.  In g the drop
+    """(w_1, g, f_b): w_1 = a(F) + f_b, f_b = b x_sp sqrt(P_s - sgn(x_sp) F / A_p) the
+    orifice flow (normalised Eq. 6, as the rig's flow, no flow without a positive
+    drop), and g = dw_1/dF.  In g the drop
     is floored at dp_min (as in the law's inversion) so that it stays finite at stall."""
     k1, k2, k3 = actuator.coefficients(p)
     a = p["beta"] * (k1 * v_rel - k2 * F)
     b = p["beta"] * k3
     drop = actuator.orifice_drop(p, F, x_sp)
-    w1 = a + b * x_sp * ca.sqrt(ca.fmax(drop, 0.0))
+    f_b = b * x_sp * ca.sqrt(ca.fmax(drop, 0.0))
+    w1 = a + f_b
     # fabs: the same value for dp_min > 0, and it lets a C compiler drop sqrt's errno call
     g = -p["beta"] * k2 - b * ca.fabs(x_sp) / (2 * p["A_p"] * ca.sqrt(ca.fabs(ca.fmax(drop, p["dp_min"]))))
-    return w1, g
+    return w1, g, f_b
 
 
 def open_loop_input(dF_df, Az, z1):
@@ -101,25 +116,66 @@ def orifice_friction_step(Az, T, chi, theta_hat_pi, g, v_rel):
     return filter_step(Az, T, chi, -theta_hat_pi * g * v_rel)
 
 
-def update(p, s, e1, zeta, adapt):
-    """theta_hat, P_1, k_f_hat, P_2 at the next sample, Eq. (20)-(23)."""
-    T = p["T"]
-    Oe = s["Omega"] * e1
-    rate = p["gamma_1"] * (s["P1"] + p["p_1"]) * (
-        projection.mu(s["theta_hat"], p["theta_1m"], p["theta_1M"]) + projection.saturate(Oe, p["m_1"]))
-    theta_hat = s["theta_hat"] + adapt * T * rate
-    # Safety net: the estimate never leaves the range of pi(.), where it would no
-    # longer change the control law; an outlier cannot push it to absurd values.
+def estimated(one: bool) -> tuple[str, ...]:
+    """The estimated parameters, in the order of P: with one sensor theta, the flow
+    gain lam and k_f; with two theta and k_f (the flow gain is not identifiable there:
+    docs/identifier.md)."""
+    return ("theta_hat", "lam_hat", "k_f_hat") if one else ("theta_hat", "k_f_hat")
+
+
+def covariance_names(m: int) -> tuple[tuple[str, int, int], ...]:
+    """(name, i, j) of the stored upper triangle of the m x m covariance P."""
+    return tuple((f"P{i + 1}{j + 1}", i, j) for i in range(m) for j in range(i, m))
+
+
+def prior_variances(p, one: bool) -> tuple:
+    """P(t0), a rule (not tuned): each parameter uniform over its admissible range,
+    variance range^2 / 12 (theta_hat in [theta_1m, theta_1M], lam_hat in [-kappa_d,
+    kappa_d] at theta = 1, k_f_hat in [k_f_m, k_f_M])."""
+    th = (p["theta_1M"] - p["theta_1m"]) ** 2 / 12
+    kf = (p["k_f_M"] - p["k_f_m"]) ** 2 / 12
+    return (th, (2 * p["kappa_d"]) ** 2 / 12, kf) if one else (th, kf)
+
+
+def lowpass_step(alpha, x, u):
+    """x at the next sample of the first-order low-pass x' = w (u - x), u held:
+    alpha = 1 - exp(-w T)."""
+    return x + alpha * (u - x)
+
+
+def update(p, s, one: bool, e, phi, R, adapt) -> dict:
+    """The estimates and P at the next sample (replacing Eq. 20-23): with P phi = P phi,
+    K = P phi / (phi' P phi + R), estimates + K e, P - K (P phi)' + Q T, Q = P(t0) /
+    tau_forget (adapt = 0: nothing changes).  P is then capped at P(t0) by the
+    congruence D P D, D = diag(min(1, sqrt(P(t0)_ii / P_ii))): it stays symmetric
+    positive definite and no variance exceeds its prior.  Each estimate is kept in its
+    bounds: theta_hat in pi's range, |lam_hat| <= kappa_d theta_hat, k_f_hat in [k_f_m, k_f_M]."""
+    names = estimated(one)
+    m = len(names)
+    cov = covariance_names(m)
+    P = [[None] * m for _ in range(m)]
+    for n, i, j in cov:
+        P[i][j] = P[j][i] = s[n]
+    Pphi = [sum(P[i][k] * phi[k] for k in range(m)) for i in range(m)]
+    den = sum(phi[i] * Pphi[i] for i in range(m)) + R
+    gain = [adapt * v / den for v in Pphi]
+    P0 = prior_variances(p, one)
+    Pn = {n: P[i][j] - gain[i] * Pphi[j] + (adapt * p["T"] * P0[i] / p["tau_forget"] if i == j else 0.0)
+          for n, i, j in cov}
+    diag = [Pn[f"P{i + 1}{i + 1}"] for i in range(m)]
+    D = [ca.fmin(1.0, ca.sqrt(P0[i] / ca.fmax(diag[i], P0[i] * 1e-300))) for i in range(m)]
+    out = {n: (ca.fmin(Pn[n] * D[i] * D[j], P0[i]) if i == j else Pn[n] * D[i] * D[j]) for n, i, j in cov}
+    est = {n: s[n] + g * e for n, g in zip(names, gain)}
+    # theta_hat never leaves the range of pi(.), where it would no longer change the law
     lo = p["theta_1m"] - projection.lower_tail_width(p["theta_1m"], p["pi_delta"])
     hi = p["theta_1M"] + p["pi_delta"]
-    theta_hat = ca.fmin(ca.fmax(theta_hat, lo), hi)
-    P1 = s["P1"] / (1 + adapt * T * s["P1"] * s["Omega"] ** 2 * projection.phi(Oe, p["m_1"]))
-    k_f_hat = s["k_f_hat"] + adapt * T * p["gamma_2"] * (s["P2"] + p["p_2"]) * zeta * e1
-    # Projection of k_f_hat onto [k_f_m, k_f_M] (the discontinuous one of Eq. (9)):
-    # the estimate enters F_a_hat, so it must stay physical.
-    k_f_hat = ca.fmin(ca.fmax(k_f_hat, p["k_f_m"]), p["k_f_M"])
-    P2 = s["P2"] / (1 + adapt * T * s["P2"] * zeta ** 2)
-    return {"theta_hat": theta_hat, "P1": P1, "k_f_hat": k_f_hat, "P2": P2}
+    out["theta_hat"] = ca.fmin(ca.fmax(est["theta_hat"], lo), hi)
+    if one:
+        bound = p["kappa_d"] * out["theta_hat"]
+        out["lam_hat"] = ca.fmin(ca.fmax(est["lam_hat"], -bound), bound)
+    # k_f_hat enters F_a_hat: projected onto its physical range
+    out["k_f_hat"] = ca.fmin(ca.fmax(est["k_f_hat"], p["k_f_m"]), p["k_f_M"])
+    return out
 
 
 def all_finite(values):
@@ -130,65 +186,111 @@ def all_finite(values):
     return ok
 
 
-# The identifier's states held on a non-finite candidate (with psi, chi: one sensor).
-STATES = ("theta_hat", "P1", "k_f_hat", "P2", "Omega", "Omega_0", "x_m")
+# The identifier's filter states besides the estimates and P (one sensor also psi,
+# chi, Omega_b and its low-passed copy Ob_f).
+FILTERS = ("Omega", "Omega_0", "x_m", "R_hat", "y_f", "Om_f", "zf_f")
+FILTERS_ONE = ("psi", "chi", "Omega_b", "Ob_f")
+
+
+def states(one: bool) -> tuple[str, ...]:
+    """Every identifier state (held together on a non-finite candidate)."""
+    names = estimated(one)
+    return names + tuple(n for n, _, _ in covariance_names(len(names))) + FILTERS + (FILTERS_ONE if one else ())
 
 
 def identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m=None) -> dict:
     """One sample of the whole identifier: the next states (key "next") and its signals.
 
-    st: the states of STATES (+ psi, chi when F_m is None: one sensor); c: the ARC
-    law's signals (arc.control: z1, b, s1); p: the law's parameters with tau, the
-    valve time constant the identifier assumes.  One sensor (F_m None): F is the load
-    cell, the fluid force is estimated as F - k_f_hat v_rel and the friction
-    regressor is zeta = v_rel + psi + chi.  Two: F is the fluid force, F_m the load
-    cell, and e_1, Eq. (19), (21) are as printed (regressor v_rel).  A non-finite
-    candidate (overflowing filters, a NaN covariance) is not taken: every state is
-    held and fault_id = 1, as for a bad measurement.
+    st: the states of states(one); c: the ARC law's signals (arc.control: z1, b, s1);
+    p: the law's parameters with tau, the valve time constant the identifier assumes.
+    One sensor (F_m None): F is the load cell, the fluid force is estimated as
+    F - k_f_hat v_rel, the friction regressor is zeta = v_rel + psi + chi and the
+    orifice flow's gain lam is estimated.  Two: F is the fluid force, F_m the load
+    cell, the regressor of k_f is v_rel (Eq. 19, 21 as printed).
+
+    The regression (docs/identifier.md): y = theta Omega + lam Omega_b + k_f zeta with
+    y = z1 + Omega_0 + k_f_hat chi (one sensor) or z1 + F_m - F + Omega_0 (two), both
+    sides low-passed at f_e.  A non-finite candidate (overflowing filters, a NaN
+    covariance) is not taken: every state is held and fault_id = 1.
     """
     one = F_m is None
     z1 = c["z1"]
-    # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor).
-    Omega_0 = ca.if_else(started > 0.5, st["Omega_0"], -z1)
+    T = p["T"]
+    # At t0: Omega_0 = -z1 (Eq. 13), so e1 = 0 (one sensor); the low-passes start at their input.
+    first = started <= 0.5
+    Omega_0 = ca.if_else(first, -z1, st["Omega_0"])
     Az = A_z(p, theta_pi, c["b"], c["s1"])
-    x_mean = valve_mean(p["T"], p["tau"], st["x_m"], x_sp)
+    x_mean = valve_mean(T, p["tau"], st["x_m"], x_sp)
     if one:
-        psi_now = ca.if_else(started > 0.5, st["psi"], -v_rel)     # zeta(t0) = 0
-        F_a_hat = F - st["k_f_hat"] * v_rel                          # estimated fluid force
-        w1, g = flow_term(p, F_a_hat, v_rel, x_mean)
+        psi_now = ca.if_else(first, -v_rel, st["psi"])           # zeta(t0) = 0
+        F_a_hat = F - st["k_f_hat"] * v_rel                       # estimated fluid force
+        w1, g, f_b = flow_term(p, F_a_hat, v_rel, x_mean)
         zeta_e = v_rel + psi_now       # k_f's signature in z1 (e_1 at k_f_tilde = 0)
-        zeta = zeta_e + st["chi"]      # the regressor of k_f_tilde (chi: through the orifice)
-        z1_id = z1
+        zeta = zeta_e + st["chi"]      # the regressor of k_f (chi: through the orifice)
+        y = z1 + Omega_0 + st["k_f_hat"] * st["chi"]
+        e1 = prediction_error(z1, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta_e) \
+            - st["lam_hat"] * st["Omega_b"]
+        regs = {"Om_f": st["Omega"], "Ob_f": st["Omega_b"], "zf_f": zeta}
     else:
-        w1, g = flow_term(p, F, v_rel, x_mean)           # F is the fluid force
-        zeta = zeta_e = v_rel                            # Eq. (19), (21) as printed
-        z1_id = z1 + F_m - F                             # F_m - F_df
-    e1 = prediction_error(z1_id, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta_e)
-    new = update(p, st, e1, zeta, p["adapt"])
-    new |= {"Omega": filter_step(Az, p["T"], st["Omega"], w1),
-            "Omega_0": filter_step(Az, p["T"], Omega_0, open_loop_input(dF_df, Az, z1)),
-            "x_m": valve_step(p["T"], p["tau"], st["x_m"], x_sp)}
-    held = {n: st[n] for n in STATES}
+        w1, g, f_b = flow_term(p, F, v_rel, x_mean)         # F is the fluid force
+        zeta = v_rel                                        # Eq. (19), (21) as printed
+        y = z1 + F_m - F + Omega_0
+        e1 = prediction_error(z1 + F_m - F, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta)
+        regs = {"Om_f": st["Omega"], "zf_f": zeta}
+    alpha = -ca.expm1(-2 * ca.pi * p["f_e"] * T)
+    y_f = ca.if_else(first, y, st["y_f"])
+    low = {n: ca.if_else(first, u, st[n]) for n, u in regs.items()}
+    phi = [low[n] for n in regs]
+    names = estimated(one)
+    e_f = y_f - sum(st[n] * f for n, f in zip(names, phi))
+    R = ca.fmax(st["R_hat"], p["sigma_e"] ** 2)
+    new = update(p, st, one, e_f, phi, R, p["adapt"])
+    new |= {"Omega": filter_step(Az, T, st["Omega"], w1),
+            "Omega_0": filter_step(Az, T, Omega_0, open_loop_input(dF_df, Az, z1)),
+            "x_m": valve_step(T, p["tau"], st["x_m"], x_sp),
+            "R_hat": lowpass_step(-ca.expm1(-T / p["tau_R"]), st["R_hat"], e_f * e_f),
+            "y_f": lowpass_step(alpha, y_f, y)}
+    new |= {n: lowpass_step(alpha, low[n], u) for n, u in regs.items()}
     if one:
-        new |= {"psi": friction_filter_step(Az, p["T"], psi_now, v_rel),
-                "chi": orifice_friction_step(Az, p["T"], st["chi"], theta_pi, g, v_rel)}
-        held |= {"psi": st["psi"], "chi": st["chi"]}
+        new |= {"psi": friction_filter_step(Az, T, psi_now, v_rel),
+                "chi": orifice_friction_step(Az, T, st["chi"], theta_pi, g, v_rel),
+                "Omega_b": filter_step(Az, T, st["Omega_b"], f_b)}
     ok = all_finite(list(new.values()) + [e1])
-    return {"next": {n: ca.if_else(ok > 0.5, e, held[n]) for n, e in new.items()},
-            "e1": e1, "zeta": zeta, "fault_id": 1.0 - ok}
+    theta_sd = ca.sqrt(st["P11"])
+    return {"next": {n: ca.if_else(ok > 0.5, e, st[n]) for n, e in new.items()},
+            "e1": e1, "zeta": zeta, "fault_id": 1.0 - ok, "theta_sd": theta_sd,
+            "excited": ca.if_else(theta_sd <= p["sd_excited"], 1.0, 0.0),
+            "lam_hat": st["lam_hat"] if one else ca.SX(0.0)}
 
 
 # --- the law as a value: its declarations for a block (codegen/models/law.py) -------
 
-# The identifier's gains and bounds in [marc], beside the ARC law's keys.
-IDENTIFIER_KEYS = ("gamma_2", "p_1", "p_2", "m_1", "k_f_m", "k_f_M")
+# The identifier's keys in [marc], beside the ARC law's (gamma_1 among those is the ARC
+# law's Eq. (9) rate: MARC's estimator does not read it).
+IDENTIFIER_KEYS = ("k_f_m", "k_f_M", "kappa_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited")
 OUTPUTS = arc.OUTPUTS + (
-    ("e1", "N", "prediction error, Eq. (19)"),
+    ("e1", "N", "prediction error, Eq. (19) (with the flow gain's term, one sensor)"),
     ("k_f_hat", "N/(m/s)", "friction estimate"),
-    ("P1", "1/(N^2 s)", "covariance of theta_hat"),
+    ("lam_hat", "1", "orifice flow gain estimate, F_a' = theta w_1 + lam flow (one sensor; 0 with two)"),
+    ("theta_sd", "1", "excitation: sqrt(P_11), the standard deviation of theta_hat (its prior when unexcited)"),
+    ("excited", "-", "1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly"),
     ("zeta", "m/s", "friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two"),
     ("fault_id", "-", "1: the identifier's next state was not finite; its state held"),
 )
+STATE_DOCS = {
+    "lam_hat": ("1", "orifice flow gain estimate (one sensor)"),
+    "Omega": ("N", "regressor filter, Eq. (12)"),
+    "Omega_b": ("N", "regressor filter of the orifice flow (one sensor)"),
+    "Omega_0": ("N", "filter of Eq. (13), open-loop input"),
+    "x_m": ("m", "spool position of the identifier's valve model"),
+    "R_hat": ("N^2", "running variance of the low-passed prediction error"),
+    "y_f": ("N", "low-passed regression: y"),
+    "Om_f": ("N", "low-passed regression: Omega"),
+    "Ob_f": ("N", "low-passed regression: Omega_b"),
+    "zf_f": ("m/s", "low-passed regression: the friction regressor"),
+    "psi": ("m/s", "friction regressor filter, zeta = v_rel + psi"),
+    "chi": ("m/s", "friction-through-the-orifice regressor filter"),
+}
 
 
 def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
@@ -196,26 +298,29 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
     identify(), its parameters and states.  F_m: the load cell when F is the fluid
     force (two sensors), None with one sensor (F is the load cell)."""
     section = LAW.section
+    one = F_m is None
     law = arc.declare_law(b, cfg, section, F_d, F, v_rel, extra_keys=IDENTIFIER_KEYS)
-    p, s, units = law["p"], cfg[section], cfg.units[section]
-    P1_0 = b.param("P1_0", s["P1_0"], units["P1_0"], "P_1(t0)")
-    P2_0 = b.param("P2_0", s["P2_0"], units["P2_0"], "P_2(t0)")
+    p, s = law["p"], cfg[section]
     k_f_hat0 = b.param("k_f_hat0", s["k_f_hat0"], "N/(m/s)", "k_f_hat(t0)")
     p["tau"] = b.param("tau", cfg["actuator"]["tau"], "s", "valve time constant the identifier assumes")
     st = {"theta_hat": law["theta_hat"],
-          "P1": b.state("P1", P1_0, units["P1_0"], "covariance of theta_hat, Eq. (22)"),
-          "Omega": b.state("Omega", 0.0, "N", "regressor filter, Eq. (12)"),
-          "Omega_0": b.state("Omega_0", 0.0, "N", "filter of Eq. (13), open-loop input"),
-          "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate, Eq. (21)"),
-          "P2": b.state("P2", P2_0, units["P2_0"], "covariance of k_f_hat, Eq. (23)"),
-          "x_m": b.state("x_m", 0.0, "m", "spool position of the identifier's valve model")}
-    if F_m is None:
-        st["psi"] = b.state("psi", 0.0, "m/s", "friction regressor filter, zeta = v_rel + psi")
-        st["chi"] = b.state("chi", 0.0, "m/s", "friction-through-the-orifice regressor filter")
+          "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate")}
+    if one:
+        st["lam_hat"] = b.state("lam_hat", 0.0, *STATE_DOCS["lam_hat"])
+    P0 = prior_variances(p, one)
+    names = estimated(one)
+    for n, i, j in covariance_names(len(names)):
+        unit = "-" if "k_f_hat" not in (names[i], names[j]) else (
+            "(N s/m)^2" if names[i] == names[j] else "N s/m")
+        st[n] = b.state(n, P0[i] if i == j else 0.0, unit,
+                        f"covariance of ({names[i]}, {names[j]}); P(t0) the prior")
+    for n in FILTERS + (FILTERS_ONE if one else ()):
+        st[n] = b.state(n, 0.0, *STATE_DOCS[n])
     r = identify(p, st, law["started"], law["c"], law["theta_pi"], law["dF_df"], law["x_sp"], F, v_rel, F_m)
     for name, e in r["next"].items():
         b.next(name, e)
-    sig = law["sig"] | {"e1": r["e1"], "k_f_hat": st["k_f_hat"], "P1": st["P1"], "Omega": st["Omega"],
+    sig = law["sig"] | {"e1": r["e1"], "k_f_hat": st["k_f_hat"], "lam_hat": r["lam_hat"],
+                        "theta_sd": r["theta_sd"], "excited": r["excited"], "Omega": st["Omega"],
                         "zeta": r["zeta"], "fault_id": r["fault_id"]}
     sig["i_sv"] = actuator.valve_current(law["x_sp"], p["K_sv"])
     return sig
@@ -223,11 +328,14 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
 
 LAW = ForceLaw(
     name="marc", title="MARC", section="marc", declare=declare, outputs=OUTPUTS,
-    positive=arc.POSITIVE + ("P1_0", "P2_0", "m_1"),
-    non_negative=arc.NON_NEGATIVE + ("gamma_2", "p_1", "p_2", "k_f_m"),
+    positive=arc.POSITIVE + ("kappa_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited"),
+    non_negative=arc.NON_NEGATIVE + ("k_f_m",),
     ordered=arc.ORDERED + (("k_f_m", "k_f_M"),),
     within=arc.WITHIN + (("k_f_hat0", "k_f_m", "k_f_M"),),
-    runtime_rules=arc.RUNTIME_RULES, sample_checked=True, two_sensors=True,
+    runtime_rules=arc.RUNTIME_RULES + (("tau_forget", ">", 0.0, "forgetting time tau_forget > 0"),
+                                       ("tau_R", ">", 0.0, "residual averaging time tau_R > 0"),
+                                       ("k_f_m", "<", "k_f_M", "bound order k_f_m < k_f_M")),
+    sample_checked=True, two_sensors=True,
     # theta_1 = beta_rig / beta_nom (normalised, Eq. 6) and the rig's friction k_f
     estimates=(Estimate("est_err", "theta_hat", rig="beta", nominal="beta"),
                Estimate("est_kf_err", "k_f_hat", rig="k_f")))
