@@ -117,11 +117,27 @@ def rig_features(cfg: Config) -> dict:
             "delay_slots": delay_slots(cfg.values)}
 
 
-def plant_block(cfg: Config) -> Block:
-    """The rig (models/rig.py), for simulation only: integrated by RK4 with sub-steps, inputs held."""
+def features_missing(features: dict, cfg: Config) -> str | None:
+    """What cfg's rig needs that a rig built with `features` lacks (None: it fits):
+    a study's cases run on the one rig its base configuration builds."""
+    need = rig_features(cfg)
+    if need["second_order"] and not features["second_order"]:
+        return "rig.valve_wn: > 0, but the study's rig was built without the second-order valve (its [rig] valve_wn = 0)"
+    if need["coulomb"] and not features["coulomb"]:
+        return "rig.F_c: > 0, but the study's rig was built without Coulomb friction (its [rig] F_c = 0)"
+    if need["delay_slots"] > features["delay_slots"]:
+        return (f"rig.delay: needs {need['delay_slots']} sample(s) of command buffer, the study's rig has "
+                f"{features['delay_slots']} (set its [rig] delay to the largest delay)")
+    return None
+
+
+def plant_block(cfg: Config, features: dict | None = None) -> Block:
+    """The rig (models/rig.py), for simulation only: integrated by RK4 with sub-steps,
+    inputs held.  features: what it is built with (rig_features of another configuration,
+    e.g. a study's base: its cases set the values at run time); default cfg's own."""
     b = Builder("plant", "quarter-car rig with electro-hydraulic actuator (simulation only)")
     rig = cfg["rig"]
-    feat = rig_features(cfg)
+    feat = features or rig_features(cfg)
     p = b.params_from(cfg["suspension"], cfg.units["suspension"], cfg["suspension"].keys(),
                       cfg.docs["suspension"])
     p |= b.params_from(rig, cfg.units["actuator"], RIG_ACTUATOR, cfg.docs["actuator"])

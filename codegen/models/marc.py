@@ -95,6 +95,16 @@ def flow_term(p, F, v_rel, x_sp):
     return w1, g, f_b
 
 
+def valve_time_term(p, F, x_mean, x_cmd):
+    """f_t = -b sqrt(P_s - sgn(x) F / A_p) (x_cmd - x_mean) / tau: the orifice flow's
+    change per second of valve time constant.  A valve slower by d_tau than the model
+    has its spool behind by d_tau times its velocity, (x_cmd - x_mean) / tau over the
+    sample, to first order: F_a' = theta (w_1 + d_tau f_t)."""
+    k1, k2, k3 = actuator.coefficients(p)
+    drop = actuator.orifice_drop(p, F, x_mean)
+    return -p["beta"] * k3 * ca.sqrt(ca.fmax(drop, 0.0)) * (x_cmd - x_mean) / p["tau"]
+
+
 def open_loop_input(dF_df, Az, z1):
     """q = dF_df + A_z z1, what drives Omega_0 (= theta_pi (a + b u) before the stroke limit)."""
     return dF_df + Az * z1
@@ -118,9 +128,9 @@ def orifice_friction_step(Az, T, chi, theta_hat_pi, g, v_rel):
 
 def estimated(one: bool) -> tuple[str, ...]:
     """The estimated parameters, in the order of P: with one sensor theta, the flow
-    gain lam and k_f; with two theta and k_f (the flow gain is not identifiable there:
-    docs/identifier.md)."""
-    return ("theta_hat", "lam_hat", "k_f_hat") if one else ("theta_hat", "k_f_hat")
+    gain lam, the valve time-constant error mu and k_f; with two theta, mu and k_f
+    (the flow gain is not identifiable there: docs/identifier.md)."""
+    return ("theta_hat", "lam_hat", "mu_hat", "k_f_hat") if one else ("theta_hat", "mu_hat", "k_f_hat")
 
 
 def covariance_names(m: int) -> tuple[tuple[str, int, int], ...]:
@@ -131,10 +141,11 @@ def covariance_names(m: int) -> tuple[tuple[str, int, int], ...]:
 def prior_variances(p, one: bool) -> tuple:
     """P(t0), a rule (not tuned): each parameter uniform over its admissible range,
     variance range^2 / 12 (theta_hat in [theta_1m, theta_1M], lam_hat in [-kappa_d,
-    kappa_d] at theta = 1, k_f_hat in [k_f_m, k_f_M])."""
+    kappa_d] and mu_hat in [-tau_d tau, tau_d tau] at theta = 1, k_f_hat in [k_f_m, k_f_M])."""
     th = (p["theta_1M"] - p["theta_1m"]) ** 2 / 12
+    mu = (2 * p["tau_d"] * p["tau"]) ** 2 / 12
     kf = (p["k_f_M"] - p["k_f_m"]) ** 2 / 12
-    return (th, (2 * p["kappa_d"]) ** 2 / 12, kf) if one else (th, kf)
+    return (th, (2 * p["kappa_d"]) ** 2 / 12, mu, kf) if one else (th, mu, kf)
 
 
 def lowpass_step(alpha, x, u):
@@ -173,6 +184,8 @@ def update(p, s, one: bool, e, phi, R, adapt) -> dict:
     if one:
         bound = p["kappa_d"] * out["theta_hat"]
         out["lam_hat"] = ca.fmin(ca.fmax(est["lam_hat"], -bound), bound)
+    bound = p["tau_d"] * p["tau"] * out["theta_hat"]
+    out["mu_hat"] = ca.fmin(ca.fmax(est["mu_hat"], -bound), bound)
     # k_f_hat enters F_a_hat: projected onto its physical range
     out["k_f_hat"] = ca.fmin(ca.fmax(est["k_f_hat"], p["k_f_m"]), p["k_f_M"])
     return out
@@ -188,7 +201,7 @@ def all_finite(values):
 
 # The identifier's filter states besides the estimates and P (one sensor also psi,
 # chi, Omega_b and its low-passed copy Ob_f).
-FILTERS = ("Omega", "Omega_0", "x_m", "R_hat", "y_f", "Om_f", "zf_f")
+FILTERS = ("Omega", "Omega_t", "Omega_0", "x_m", "R_hat", "y_f", "Om_f", "Ot_f", "zf_f")
 FILTERS_ONE = ("psi", "chi", "Omega_b", "Ob_f")
 
 
@@ -225,18 +238,21 @@ def identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m=None) -> di
         psi_now = ca.if_else(first, -v_rel, st["psi"])           # zeta(t0) = 0
         F_a_hat = F - st["k_f_hat"] * v_rel                       # estimated fluid force
         w1, g, f_b = flow_term(p, F_a_hat, v_rel, x_mean)
+        f_t = valve_time_term(p, F_a_hat, x_mean, x_sp)
         zeta_e = v_rel + psi_now       # k_f's signature in z1 (e_1 at k_f_tilde = 0)
         zeta = zeta_e + st["chi"]      # the regressor of k_f (chi: through the orifice)
         y = z1 + Omega_0 + st["k_f_hat"] * st["chi"]
         e1 = prediction_error(z1, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta_e) \
-            - st["lam_hat"] * st["Omega_b"]
-        regs = {"Om_f": st["Omega"], "Ob_f": st["Omega_b"], "zf_f": zeta}
+            - st["lam_hat"] * st["Omega_b"] - st["mu_hat"] * st["Omega_t"]
+        regs = {"Om_f": st["Omega"], "Ob_f": st["Omega_b"], "Ot_f": st["Omega_t"], "zf_f": zeta}
     else:
         w1, g, f_b = flow_term(p, F, v_rel, x_mean)         # F is the fluid force
+        f_t = valve_time_term(p, F, x_mean, x_sp)
         zeta = v_rel                                        # Eq. (19), (21) as printed
         y = z1 + F_m - F + Omega_0
-        e1 = prediction_error(z1 + F_m - F, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta)
-        regs = {"Om_f": st["Omega"], "zf_f": zeta}
+        e1 = prediction_error(z1 + F_m - F, st["Omega"], Omega_0, st["theta_hat"], st["k_f_hat"], zeta) \
+            - st["mu_hat"] * st["Omega_t"]
+        regs = {"Om_f": st["Omega"], "Ot_f": st["Omega_t"], "zf_f": zeta}
     alpha = -ca.expm1(-2 * ca.pi * p["f_e"] * T)
     y_f = ca.if_else(first, y, st["y_f"])
     low = {n: ca.if_else(first, u, st[n]) for n, u in regs.items()}
@@ -246,6 +262,7 @@ def identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m=None) -> di
     R = ca.fmax(st["R_hat"], p["sigma_e"] ** 2)
     new = update(p, st, one, e_f, phi, R, p["adapt"])
     new |= {"Omega": filter_step(Az, T, st["Omega"], w1),
+            "Omega_t": filter_step(Az, T, st["Omega_t"], f_t),
             "Omega_0": filter_step(Az, T, Omega_0, open_loop_input(dF_df, Az, z1)),
             "x_m": valve_step(T, p["tau"], st["x_m"], x_sp),
             "R_hat": lowpass_step(-ca.expm1(-T / p["tau_R"]), st["R_hat"], e_f * e_f),
@@ -267,20 +284,24 @@ def identify(p, st, started, c, theta_pi, dF_df, x_sp, F, v_rel, F_m=None) -> di
 
 # The identifier's keys in [marc], beside the ARC law's (gamma_1 among those is the ARC
 # law's Eq. (9) rate: MARC's estimator does not read it).
-IDENTIFIER_KEYS = ("k_f_m", "k_f_M", "kappa_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited")
+IDENTIFIER_KEYS = ("k_f_m", "k_f_M", "kappa_d", "tau_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited")
 OUTPUTS = arc.OUTPUTS + (
     ("e1", "N", "prediction error, Eq. (19) (with the flow gain's term, one sensor)"),
     ("k_f_hat", "N/(m/s)", "friction estimate"),
     ("lam_hat", "1", "orifice flow gain estimate, F_a' = theta w_1 + lam flow (one sensor; 0 with two)"),
+    ("tau_hat", "s", "valve time constant estimate, tau + mu_hat / theta_hat"),
     ("theta_sd", "1", "excitation: sqrt(P_11), the standard deviation of theta_hat (its prior when unexcited)"),
     ("excited", "-", "1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly"),
     ("zeta", "m/s", "friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two"),
     ("fault_id", "-", "1: the identifier's next state was not finite; its state held"),
 )
+ESTIMATE_UNITS = {"theta_hat": "1", "lam_hat": "1", "mu_hat": "s", "k_f_hat": "N s/m"}
 STATE_DOCS = {
     "lam_hat": ("1", "orifice flow gain estimate (one sensor)"),
     "Omega": ("N", "regressor filter, Eq. (12)"),
     "Omega_b": ("N", "regressor filter of the orifice flow (one sensor)"),
+    "Omega_t": ("N/s", "regressor filter of the valve time constant's error"),
+    "Ot_f": ("N/s", "low-passed regression: Omega_t"),
     "Omega_0": ("N", "filter of Eq. (13), open-loop input"),
     "x_m": ("m", "spool position of the identifier's valve model"),
     "R_hat": ("N^2", "running variance of the low-passed prediction error"),
@@ -307,11 +328,12 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
           "k_f_hat": b.state("k_f_hat", k_f_hat0, "N/(m/s)", "friction estimate")}
     if one:
         st["lam_hat"] = b.state("lam_hat", 0.0, *STATE_DOCS["lam_hat"])
+    st["mu_hat"] = b.state("mu_hat", 0.0, "s", "theta times the valve time constant's error")
     P0 = prior_variances(p, one)
     names = estimated(one)
     for n, i, j in covariance_names(len(names)):
-        unit = "-" if "k_f_hat" not in (names[i], names[j]) else (
-            "(N s/m)^2" if names[i] == names[j] else "N s/m")
+        a, c = ESTIMATE_UNITS[names[i]], ESTIMATE_UNITS[names[j]]
+        unit = "1" if a == c == "1" else f"({a})^2" if i == j else a if c == "1" else c if a == "1" else f"{a} {c}"
         st[n] = b.state(n, P0[i] if i == j else 0.0, unit,
                         f"covariance of ({names[i]}, {names[j]}); P(t0) the prior")
     for n in FILTERS + (FILTERS_ONE if one else ()):
@@ -320,6 +342,7 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
     for name, e in r["next"].items():
         b.next(name, e)
     sig = law["sig"] | {"e1": r["e1"], "k_f_hat": st["k_f_hat"], "lam_hat": r["lam_hat"],
+                        "tau_hat": p["tau"] + st["mu_hat"] / law["theta_pi"],
                         "theta_sd": r["theta_sd"], "excited": r["excited"], "Omega": st["Omega"],
                         "zeta": r["zeta"], "fault_id": r["fault_id"]}
     sig["i_sv"] = actuator.valve_current(law["x_sp"], p["K_sv"])
@@ -328,7 +351,7 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
 
 LAW = ForceLaw(
     name="marc", title="MARC", section="marc", declare=declare, outputs=OUTPUTS,
-    positive=arc.POSITIVE + ("kappa_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited"),
+    positive=arc.POSITIVE + ("kappa_d", "tau_d", "sigma_e", "tau_R", "tau_forget", "f_e", "sd_excited"),
     non_negative=arc.NON_NEGATIVE + ("k_f_m",),
     ordered=arc.ORDERED + (("k_f_m", "k_f_M"),),
     within=arc.WITHIN + (("k_f_hat0", "k_f_m", "k_f_M"),),

@@ -148,6 +148,12 @@ def probe(study: Study) -> Plan:
     return dataclasses.replace(_PLANS.get(key, lambda: _probe(study)), study=study)
 
 
+def plant_block(study: Study, cfg: config.Config):
+    """A case's rig: built as the study's base rig (its features: second-order valve,
+    Coulomb friction, delay buffer), with cfg's values."""
+    return systems.plant_block(cfg, features=systems.rig_features(study.base))
+
+
 def _probe(study: Study) -> Plan:
     cfg = study.base
     plant0 = systems.plant_block(cfg)
@@ -173,7 +179,10 @@ def _probe(study: Study) -> Plan:
                 pc = with_values(cfg, {key: v})
             except ConfigError as exc:
                 raise ConfigError(f"{where}: the value {v!r} breaks a rule: {exc}") from None
-            pb = systems.plant_block(pc)
+            missing = systems.features_missing(systems.rig_features(cfg), pc)
+            if missing:
+                raise ConfigError(f"{where}: the value {v!r}: {missing}"[:300])
+            pb = plant_block(study, pc)
             if _signature(pb) != sig_p:
                 raise ConfigError(f"{where}: changes the generated C of the rig (a compile-time value); "
                                   "it cannot be varied within one study")
@@ -218,6 +227,11 @@ def check_cases(study: Study, cases) -> None:
             where_ = where(key) if key in vals else "study.sine.f"
             raise ConfigError(f"{where_}: case {i} ({label}): {f:g} Hz is at or above the Nyquist "
                               f"frequency of T = {cfg['sample']['T']:g} s"[:300])
+        missing = systems.features_missing(systems.rig_features(study.base), cfg)
+        if missing:
+            key = missing.split(":", 1)[0]
+            key = key if key in vals else next(iter(vals))
+            raise ConfigError(f"{where(key)}: case {i} ({label}): {missing}"[:300])
         errors = [f.message for f in sample_check.findings(cfg, laws) if f.severity == "error"]
         if errors:
             # the check judges T against the gains: blame T if it is varied
@@ -232,7 +246,7 @@ _REBUILT = Memo(256, "(study digest, block, derived values) -> the block's param
 def _rebuilt(plan: Plan, block: str, vals: dict[str, float]) -> dict:
     def build() -> dict:
         cfg = with_values(plan.study.base, vals)
-        b = systems.plant_block(cfg) if block == "plant" else controller_block(cfg, block)
+        b = plant_block(plan.study, cfg) if block == "plant" else controller_block(cfg, block)
         return b.defaults()
     return _REBUILT.get((plan.study.digest, block, tuple(sorted(vals.items()))), build)
 

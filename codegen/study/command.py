@@ -41,7 +41,8 @@ def cmd_replay(args, study: spec.Study) -> int:
     if results.parts(out):
         t = results.read(out)
         for r in t.filter(t.column("case").to_numpy() == args.case).to_pylist():
-            stored[r["controller"]] = r
+            if not r.get("frozen"):          # the replay's rows are the controllers' own runs
+                stored[r["controller"]] = r
         if stored and results.read_meta(results.parts(out)[0]).get("study_digest") != study.digest:
             raise ConfigError(f"--out: {out} holds results of another study")
     (out / "replay").mkdir(parents=True, exist_ok=True)

@@ -22,8 +22,9 @@ from .. import binding, extension, spec as systems_spec
 from .. import exogenous as rig_signals   # (kernel.exogenous is this module's function)
 from ..memo import Memo
 from ..models.law import Estimate
+from ..experiments import metrics as exp_metrics
 from . import cases
-from .spec import ESTIMATION_METRICS, SINE_METRICS, Study
+from .spec import ESTIMATION_METRICS, HEALTH_METRICS, RATIO_METRICS, SINE_METRICS, Study, ratio_metric
 
 CHUNK = binding.CHUNK
 SAT = 0.999            # |x_sp| >= SAT x_sp_max counts as saturated
@@ -92,6 +93,7 @@ class Loop:
                                               self.chunked.cp, self.chunked.cx)
         self.E, self.log = self.chunked.E, self.chunked.L
         self.col = {nm: j for j, nm in enumerate(spec.log)}
+        self.T = math.nan                  # the case's sample period, set by start()
         # the columns the metrics read; the rig's state, where a diverging loop shows first.
         # A force loop alone has no ctrl.F_d: its command is the exogenous F_d.
         self.metric_src = [(False, self.col[c]) if c in self.col else (True, spec.exo.index(c.split(".")[1]))
@@ -104,6 +106,7 @@ class Loop:
         """Every parameter set (nothing left from a previous case), then reset."""
         binding.configure(self.lib, [(self.spec.plant, self.pp, self.px, plant),
                                      (self.spec.controller, self.cp, self.cx, ctrl)])
+        self.T = float(plant["T"])
 
     def run(self, m: int) -> np.ndarray:
         """The log of the first m rows of self.E (a view of self.log, overwritten by
@@ -111,9 +114,23 @@ class Loop:
         return self.chunked.run(m)
 
 
-def _loop(job: Job, controller: str) -> Loop:
+def _loop(job: Job, controller: str, variant: str = "") -> Loop:
+    """The loop of a controller (variant "frozen": a second instance, its own structs)."""
     spec = job.loops[controller]
-    return _LOOPS.get((spec.module, controller), lambda: Loop(spec, job.plan.study))
+    return _LOOPS.get((spec.module, controller, variant), lambda: Loop(spec, job.plan.study))
+
+
+def frozen_params(spec: LoopSpec, plant: dict, ctrl: dict) -> dict:
+    """A controller's parameters with its estimates frozen at the rig's truth: each
+    estimate's initial value (<output>0, e.g. theta_hat0, k_f_hat0) set to the truth
+    and the adaptation off."""
+    p = dict(ctrl)
+    for e in spec.estimates:
+        if e.output + "0" in p:
+            p[e.output + "0"] = e.truth(plant, ctrl)
+    if "adapt" in p:
+        p["adapt"] = 0.0
+    return p
 
 
 _DIST = Memo(8, "(T, n) -> the disturbance record, the same for every case of a T")
@@ -147,7 +164,8 @@ class Exogenous:
     one FFT in studies up to ROAD_FFT_SECONDS long, beyond drawn chunk by chunk too
     (rig_signals.BandWhite, its filter state carried): memory per case is bounded."""
 
-    def __init__(self, study: Study, i: int, T: float, n: int, names, f: float | None = None):
+    def __init__(self, study: Study, i: int, T: float, n: int, names, f: float | None = None,
+                 noise_scale: float = 1.0):
         ss = cases.streams(study, i)
         self.study, self.T, self.n = study, T, n
         # [study.sine]: input += amplitude sin(w t), and sin(w t), cos(w t) kept per
@@ -172,6 +190,7 @@ class Exogenous:
             for name in names:
                 s = rig_signals.noise_for(name, study.base)     # the study's [mainloop] R
                 if s is not None:
+                    s = s * noise_scale                         # a case's noise.scale (1: as is)
                     # child k of the noise stream for NOISE_NAMES[k]: the same noise on a
                     # sensor whichever controllers the study runs, drawn only when needed
                     k = NOISE_NAMES.index(name)
@@ -200,9 +219,10 @@ class Exogenous:
         return out
 
 
-def exogenous(study: Study, i: int, T: float, n: int, names, f: float | None = None) -> dict[str, np.ndarray]:
+def exogenous(study: Study, i: int, T: float, n: int, names, f: float | None = None,
+              noise_scale: float = 1.0) -> dict[str, np.ndarray]:
     """The whole exogenous records of case i (what the chunks are slices of)."""
-    ex = Exogenous(study, i, T, n, names, f)
+    ex = Exogenous(study, i, T, n, names, f, noise_scale)
     # (a chunk's noise lies in a buffer the next chunk overwrites: copied)
     parts = [{k: v.copy() for k, v in ex.chunk(a, min(CHUNK, n - a)).items()} for a in range(0, n, CHUNK)]
     return {k: np.concatenate([p[k] for p in parts]) for k in (parts[0] if parts else {})}
@@ -214,7 +234,8 @@ METRIC_COLUMNS = ("plant.acc_c", "plant.tyre", "plant.F_m", "ctrl.F_d", "ctrl.x_
 class _Acc:
     """Running sums of one controller's run over the measured window [skip, n)."""
 
-    def __init__(self, loop: Loop, skip: int, x_lim: float, metrics=(), fit: str | None = None):
+    def __init__(self, loop: Loop, skip: int, x_lim: float, metrics=(), fit: str | None = None,
+                 F_max: float = math.inf):
         self.loop, self.skip, self.x_lim = loop, skip, x_lim
         self.ss = [0.0, 0.0, 0.0]          # acc_c, tyre, F_m - F_d
         self.m = 0
@@ -228,6 +249,17 @@ class _Acc:
         self.fit = loop.col[fit] if fit is not None else None
         self.fs = np.zeros(9)              # ss sc s cc c 1 sy cy y
         self.buf = np.empty(CHUNK) if self.track or self.fit is not None else None
+        # issue 23: ride as ISO 2631-1 weights it, the loop's health (the whole run), the
+        # estimator's excitation
+        want = set(metrics)
+        T = loop.T
+        self.wk = exp_metrics.WeightedRMS(T, skip) if "rms_acc_c_wk" in want else None
+        self.health = None
+        if want & set(HEALTH_METRICS):
+            self.health = exp_metrics.HealthMeter(T, x_lim / SAT, F_max)
+            self.h_cols = [loop.col[c] for c in ("ctrl.z1", "plant.F_m", "ctrl.x_sp", "ctrl.fault")]
+        self.exc = loop.col.get("ctrl.excited") if "excited_frac" in want else None
+        self.exc_sum = 0.0
 
     def add(self, log: np.ndarray, a: int, basis=None) -> None:
         """A chunk's log (rows a.. of the run); basis: the chunk's (sin w t, cos w t)."""
@@ -239,7 +271,13 @@ class _Acc:
         # state to itself), so its last row tells for the whole chunk
         self.finite &= bool(np.isfinite(G).all()) and bool(np.isfinite(log[-1, L.state_cols]).all())
         self.faults += int(np.count_nonzero(G[5]))
+        if self.wk is not None:
+            self.wk.add(G[0])
+        if self.health is not None:
+            self.health.add(*(log[:, c] for c in self.h_cols))
         w0 = max(self.skip - a, 0)
+        if self.exc is not None and w0 < m:
+            self.exc_sum += float(np.add.reduce(log[w0:, self.exc]))
         if w0 >= m:
             return
         W = G[:, w0:]
@@ -285,15 +323,23 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
         raise ValueError("the controllers of a case share the sample period")
     n = int(round(study.duration / T))
     skip = int(round(study.skip / T))
-    ex = Exogenous(study, i, T, n, _noise_names(job), vals.get("sine.f"))
+    k_at = min(n, max(1, int(round((study.at if study.at is not None else 0.5 * study.duration) / T)))) - 1
+    ex = Exogenous(study, i, T, n, _noise_names(job), vals.get("sine.f"), vals.get("noise.scale", 1.0))
     fit = study.sine["output"] if study.sine and any(m in study.metrics for m in SINE_METRICS) else None
+    # each controller, and with [study] frozen = true those that estimate also with their
+    # estimates frozen at the truth (a second loop instance)
+    variants = [(c, "", plant_p, ctrl_p) for c, plant_p, ctrl_p in setup]
+    if study.frozen:
+        variants += [(c, "frozen", plant_p, frozen_params(job.loops[c], plant_p, ctrl_p))
+                     for c, plant_p, ctrl_p in setup if job.loops[c].estimates]
     runs = []
-    for c, plant_p, ctrl_p in setup:
-        loop = _loop(job, c)
+    for c, variant, plant_p, ctrl_p in variants:
+        loop = _loop(job, c, variant)
         loop.start(plant_p, ctrl_p)
-        runs.append((loop, _Acc(loop, skip, SAT * plant_p["x_sp_max"], study.metrics, fit),
+        runs.append((loop, _Acc(loop, skip, SAT * plant_p["x_sp_max"], study.metrics, fit,
+                                float(ctrl_p.get("F_max", math.inf))),
                      [] if keep_log else None))
-    last = {}
+    last, at = {}, {}
     for a in range(0, n, CHUNK):
         m = min(CHUNK, n - a)
         sig = ex.chunk(a, m)
@@ -306,10 +352,14 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
             acc.add(log, a, ex.basis)
             if logs is not None:
                 logs.append(log.copy())
-            last[loop.spec.controller] = log[-1].copy()
+            last[id(loop)] = log[-1].copy()
+            if a <= k_at < a + m:
+                at[id(loop)] = log[k_at - a].copy()
     out = []
-    for (c, plant_p, ctrl_p), (loop, acc, logs) in zip(setup, runs):
+    for (c, variant, plant_p, ctrl_p), (loop, acc, logs) in zip(variants, runs):
         row = {"case": i, "controller": c, **vals}
+        if study.frozen:
+            row["frozen"] = variant == "frozen"
         m = max(acc.m, 1)
         row["rms_acc_c"], row["rms_tyre"], row["rms_force_err"] = ((s / m) ** 0.5 for s in acc.ss)
         row["sat_frac"] = acc.sat / m
@@ -320,11 +370,34 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
             row["phase_deg"] = float(np.degrees(ph))
         for metric in ESTIMATION_METRICS:       # NaN for a law that does not estimate it
             row[metric] = float("nan")
+        for metric in RATIO_METRICS + tuple(r + "_at" for r in RATIO_METRICS) + ("runoff", "excited_frac",
+                                                                                   "theta_sd"):
+            row[metric] = float("nan")
+        end = last[id(loop)]
         for e in loop.spec.estimates:           # what the law estimates, against the rig's truth
-            row[e.metric] = abs(float(last[c][loop.col["ctrl." + e.output]]) - e.truth(plant_p, ctrl_p))
+            col = loop.col["ctrl." + e.output]
+            truth = e.truth(plant_p, ctrl_p)
+            row[e.metric] = abs(float(end[col]) - truth)
+            r = ratio_metric(e)
+            row[r] = float(end[col]) / truth if truth else float("nan")
+            row[r + "_at"] = float(at[id(loop)][col]) / truth if truth else float("nan")
+            if e.nominal and e.output + "0" in ctrl_p:
+                # a run-off: the normalised estimate ended below where it started
+                row["runoff"] = float(end[col] < ctrl_p[e.output + "0"])
+        if acc.exc is not None:
+            row["excited_frac"] = acc.exc_sum / m
+        if "ctrl.theta_sd" in loop.col:
+            row["theta_sd"] = float(end[loop.col["ctrl.theta_sd"]])
+        row["rms_acc_c_wk"] = acc.wk.rms() if acc.wk is not None else float("nan")
+        if acc.health is not None:
+            h = acc.health.result()
+            row["healthy"] = bool(h["healthy"])
+            row["z1_ratio"] = float("nan") if h["rms_z1_over_rms_F_m"] is None else h["rms_z1_over_rms_F_m"]
+            row["onset_s"] = float("nan") if h["onset_s"] is None else h["onset_s"]
         row["faults"] = acc.faults
         row["stable"] = bool(acc.finite and acc.faults == 0)
-        row = {k: v for k, v in row.items() if k in ("case", "controller", *vals) or k in study.metrics}
+        row = {k: v for k, v in row.items()
+               if k in ("case", "controller", "frozen", *vals) or k in study.metrics}
         out.append((row, np.concatenate(logs) if logs is not None else None))
     return out
 

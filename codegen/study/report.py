@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import results
+from . import results, robustness
 from .spec import Study
 
 LABEL = {"rms_acc_c": "RMS body acceleration (m/s^2)", "rms_tyre": "RMS tyre deflection (m)",
@@ -18,16 +18,30 @@ def _num_metrics(study: Study) -> list[str]:
     return [m for m in study.metrics if m not in ("stable",)]
 
 
+def _labels(cols: dict) -> np.ndarray:
+    """Each row's controller, "(frozen)" added for a run with the estimates frozen at the truth."""
+    ctrl = np.array(cols["controller"], dtype=object)
+    if "frozen" in cols:
+        ctrl = np.array([c + " (frozen)" if f else c for c, f in zip(ctrl, cols["frozen"])], dtype=object)
+    return ctrl
+
+
+def _controllers(study: Study, ctrl) -> list[str]:
+    return [c for s in study.controllers for c in (s, s + " (frozen)") if c in set(ctrl)]
+
+
 def summary(study: Study, table, digest: str) -> str:
     cols = table.to_pydict()
-    ctrl = np.array(cols["controller"])
+    ctrl = _labels(cols)
     n_cases = len(set(cols["case"]))
     lines = [f"# Study {study.source}", "",
-             f"{n_cases} cases x {len(study.controllers)} controllers, {study.duration:g} s each "
+             f"{n_cases} cases x {len(study.controllers)} controllers"
+             + (" (those that estimate also with the estimates frozen at the truth)" if study.frozen else "")
+             + f", {study.duration:g} s each "
              f"(first {study.skip:g} s left out), seed {study.seed}, extension {digest}.", "",
              "Varied: " + (", ".join(study.keys) or "nothing (road and noise only)") + ".", "",
              "| controller | metric | mean | median | p95 | max | worst case |", "|---|---|---|---|---|---|---|"]
-    for c in study.controllers:
+    for c in _controllers(study, ctrl):
         sel = ctrl == c
         case = np.array(cols["case"])[sel]
         for m in _num_metrics(study):
@@ -42,6 +56,8 @@ def summary(study: Study, table, digest: str) -> str:
             lines.append(f"| {c} | stable | {s.mean():.3f} of cases | | | | |")
     if study.grid:
         lines += grid_table(study, cols)
+    if robustness.applies(study):
+        lines += robustness.section(study, cols)
     return "\n".join(lines) + "\n"
 
 
@@ -82,14 +98,14 @@ def plots(out: Path, study: Study, table) -> list[Path]:
     except ModuleNotFoundError:
         return []
     cols = table.to_pydict()
-    ctrl = np.array(cols["controller"])
-    written = []
+    ctrl = _labels(cols)
+    written = robustness.plots(out, study, cols) if robustness.applies(study) else []
     for m in _num_metrics(study):
         x = np.array(cols[m], dtype=float)
         if not np.isfinite(x).any():
             continue
         fig, ax = plt.subplots(figsize=(6, 3.5))
-        for c in study.controllers:
+        for c in _controllers(study, ctrl):
             v = x[(ctrl == c) & np.isfinite(x)]
             if len(v):
                 ax.hist(v, bins=30, alpha=0.6, label=c)
@@ -104,7 +120,7 @@ def plots(out: Path, study: Study, table) -> list[Path]:
         if study.keys:
             fig, axes = plt.subplots(1, len(study.keys), figsize=(3.2 * len(study.keys), 3), squeeze=False)
             for ax, k in zip(axes[0], study.keys):
-                for c in study.controllers:
+                for c in _controllers(study, ctrl):
                     sel = ctrl == c
                     ax.plot(np.array(cols[k])[sel], x[sel], ".", ms=3, label=c)
                 ax.set_xlabel(k)

@@ -31,9 +31,12 @@ def _pa():
 def schema(study: Study, meta: dict):
     pa, _ = _pa()
     fields = [pa.field("case", pa.int64()), pa.field("controller", pa.string())]
+    if study.frozen:          # a run with the estimates frozen at the truth
+        fields.append(pa.field("frozen", pa.bool_()))
     fields += [pa.field(k, pa.float64()) for k in study.keys]
     for m in study.metrics:
-        fields.append(pa.field(m, pa.int64() if m == "faults" else pa.bool_() if m == "stable" else pa.float64()))
+        fields.append(pa.field(m, pa.int64() if m == "faults" else pa.bool_() if m in ("stable", "healthy")
+                               else pa.float64()))
     return pa.schema(fields, metadata={META: json.dumps(meta, sort_keys=True)})
 
 

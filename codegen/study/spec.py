@@ -35,15 +35,30 @@ SCOPES = ("all", "rig")
 ESTIMATION_METRICS = tuple(dict.fromkeys(e.metric for law in systems_spec.LAWS for e in law.estimates))
 METRICS = (("rms_acc_c", "rms_tyre", "rms_force_err", "sat_frac") + ESTIMATION_METRICS
            + ("faults", "stable", "rms_track_err", "gain_db", "phase_deg"))
+
+
+def ratio_metric(estimate) -> str:
+    """The study's name for an estimate over its truth at the end: theta_hat -> theta_ratio."""
+    return estimate.output.removesuffix("_hat") + "_ratio"
+
+
+# Issue 23: ride as ISO 2631-1 weights it; the loop's health (metrics.HEALTH_RULE); each
+# estimate over its truth at the end and at [study] at; a run-off (the normalised
+# estimate ended below its start); the estimator's excitation (theta_sd, excited).
+RATIO_METRICS = tuple(dict.fromkeys(ratio_metric(e) for law in systems_spec.LAWS for e in law.estimates))
+HEALTH_METRICS = ("healthy", "z1_ratio", "onset_s")
+METRICS += (("rms_acc_c_wk",) + HEALTH_METRICS + RATIO_METRICS + tuple(m + "_at" for m in RATIO_METRICS)
+            + ("runoff", "excited_frac", "theta_sd"))
 SINE_METRICS = ("gain_db", "phase_deg")       # of the output's fitted sinusoid against the sine
 DEFAULT_METRICS = METRICS[:8]
 ROAD_KINDS = ("iso8608", "none")
 ROAD_CLASSES = tuple("ABCDEFGH")
 STUDY_KEYS = {"controllers", "duration", "skip", "seed", "n", "batch", "metrics", "road", "noise",
-              "disturbance", "sine"}
+              "disturbance", "sine", "frozen", "at"}
 SINE_KEYS = {"input", "output", "amplitude", "f"}
-# keys of the case that are not configuration keys: the sine's frequency (a grid or [vary] axis)
-SIGNAL_KEYS = ("sine.f",)
+# keys of the case that are not configuration keys: the sine's frequency (a grid or [vary]
+# axis) and the sensor noise's scale (1: the experiments' levels)
+SIGNAL_KEYS = ("sine.f", "noise.scale")
 ROAD_KEYS = {"kind", "class", "speed"}
 
 
@@ -84,6 +99,8 @@ class Study:
     grid: tuple[Axis, ...] = ()
     replicates: int = 1
     sine: dict | None = None                # input = amplitude sin(2 pi f t); f may be the axis sine.f
+    frozen: bool = False                    # each estimating controller also run with its estimates at the truth
+    at: float | None = None                 # s: the time of the *_ratio_at metrics (default: half the duration)
 
     @property
     def keys(self) -> list[str]:
@@ -118,10 +135,15 @@ def _int(key: str, v: Any, lo: int) -> int:
     return v
 
 
-def _param_key(where: str, dotted: str, base: config.Config, sine: dict | None = None) -> str:
-    if dotted in SIGNAL_KEYS:
+def _param_key(where: str, dotted: str, base: config.Config, sine: dict | None = None,
+               noise: bool = True) -> str:
+    if dotted == "sine.f":
         if sine is None:
             raise ConfigError(f"{where}.{dotted}: needs a [study.sine] table (input, amplitude)")
+        return dotted
+    if dotted == "noise.scale":
+        if not noise:
+            raise ConfigError(f"{where}.{dotted}: needs study.noise = true")
         return dotted
     section, _, name = dotted.partition(".")
     if section not in base.values or not name or "." in name:
@@ -302,16 +324,24 @@ def parse(text: str, source: str = "<study>") -> Study:
     if sine is None and any(m in SINE_METRICS for m in metrics):
         raise ConfigError(f"study.metrics: {', '.join(SINE_METRICS)} need a [study.sine] table")
 
-    vary = tuple(_vary(_param_key("vary", k, base, sine), t, base)
+    vary = tuple(_vary(_param_key("vary", k, base, sine, flags["noise"]), t, base)
                  for k, t in _flatten("vary", raw.get("vary", {})).items())
     g = dict(raw.get("grid", {}))
     if not isinstance(g, dict):
         raise ConfigError(f"grid: must be a table, got {g!r}")
     replicates = _int("grid.replicates", g.pop("replicates", 1), 1)
-    grid = tuple(_axis(_param_key("grid", k, base, sine), t) for k, t in _flatten("grid", g).items())
+    grid = tuple(_axis(_param_key("grid", k, base, sine, flags["noise"]), t) for k, t in _flatten("grid", g).items())
     seen = set()
     for x in grid + vary:
-        if x.key in SIGNAL_KEYS and "f" in sine:
+        # the rig's own value of a nominal actuator parameter is a [rig] key: one way to
+        # say "the rig differs" (scope "all" on [actuator] changes the design, and the rig
+        # with it while [rig] follows the nominal)
+        section, _, name = x.key.partition(".")
+        if x.scope == "rig" and section == "actuator" and name in config.RIG_NOMINAL:
+            where = ("grid." if x in grid else "vary.") + x.key
+            raise ConfigError(f"{where}.scope: 'rig' on a nominal value: the rig's own {name} is rig.{name}; "
+                              f"vary rig.{name} instead")
+        if x.key == "sine.f" and "f" in sine:
             raise ConfigError(f"study.sine.f: given, and {x.key} varied too: give one of them")
         if x.key in seen:
             raise ConfigError(f"vary.{x.key}: varied twice (in [grid] and [vary])")
@@ -331,10 +361,16 @@ def parse(text: str, source: str = "<study>") -> Study:
     for x in grid:
         if x.key == "sine.f" and not min(x.values) > 0:
             raise ConfigError(f"grid.sine.f: frequencies must be > 0, got {list(x.values)!r}")
+    frozen = st.get("frozen", False)
+    if not isinstance(frozen, bool):
+        raise ConfigError(f"study.frozen: must be a boolean (true/false), got {frozen!r}")
+    at = _num("study.at", st["at"], positive=True) if "at" in st else None
+    if at is not None and not at <= duration:
+        raise ConfigError(f"study.at: must be <= study.duration ({at!r} > {duration!r})")
     return Study(text=text, source=source, base=base, controllers=tuple(ctrls), duration=duration,
                  skip=skip, seed=seed, n=n, batch=batch, metrics=tuple(metrics), road=road,
                  noise=flags["noise"], disturbance=flags["disturbance"], vary=vary, grid=grid,
-                 replicates=replicates, sine=sine)
+                 replicates=replicates, sine=sine, frozen=frozen, at=at)
 
 
 def _sine(t: Any, controllers) -> dict | None:
