@@ -11,10 +11,11 @@
  * prepare) with -DMARC_HAND_FLOAT when marc_real_t is float.
  *
  * What a hand-written step does that the generated one did not (all exact):
- * the identifier's ten finiteness tests are one short-circuit condition, not
- * ten 0/1 values and a chain of selects; the next state is written straight
- * into x (no local copy); the saturation min(., max(., 0)) drops the NaN test of
- * an argument that cannot be NaN; x_sp / K_sv is not computed on a fault.
+ * the identifier's 28 finiteness tests are one short-circuit condition, not 28
+ * 0/1 values and a chain of ands; the next state is written straight into x (no
+ * local copy); the saturation min(., max(., 0)) drops the NaN test of an argument
+ * that cannot be NaN; x_sp / K_sv is not computed on a fault; the estimator's
+ * covariance is a 4 x 4 symmetric array in loops over its upper triangle.
  */
 #include <math.h>
 #include "marc.h"
@@ -83,10 +84,10 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     const real th = x->theta_hat;
     const real Omega = x->Omega;
     const real k_f = x->k_f_hat;
+    const real lam = x->lam_hat;
+    const real mu = x->mu_hat;
     const real chi = x->chi;
     const real x_m = x->x_m;
-    const real P1 = x->P1;
-    const real P2 = x->P2;
 
     /* command filter, Eq. (18) */
     const real F_df = (started ? x->x_f : F_d) + K(0.0);
@@ -131,65 +132,156 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     }
     y->dF_df = -dF;
 
-    /* the identifier: prediction error, Eq. (19) */
+    /* the identifier: prediction error, Eq. (19), with the flow gain's and the valve's terms */
     const real Omega_0 = (started ? x->Omega_0 : -z1) + K(0.0);
     const real psi = (started ? x->psi : -v_rel) + K(0.0);
     const real zeta0 = v_rel + psi;
-    const real e1 = ((z1 - Omega * th) + Omega_0) - k_f * zeta0;
+    const real e1 = ((((z1 - Omega * th) + Omega_0) - k_f * zeta0) - lam * x->Omega_b) - mu * x->Omega_t;
     y->e1 = e1;
+    y->tau_hat = p->tau + mu / th_pi;
+    const real sd = SQRT(x->P11);
+    y->theta_sd = sd;
+    y->excited = (sd <= p->sd_excited) ? K(1.0) : K(0.0);
     const real zeta = zeta0 + chi;
     y->zeta = zeta;
     /* the valve model and the orifice */
-    const real w153 = x_sp - (((x_m - x_sp) * d->d11) * p->tau) / p->T;
-    const real w159 = F - k_f * v_rel;
-    const real w162 = p->P_s - (sign_(w153) * w159) / p->A_p;
-    const real w168 = d->d10 + (d->d4 * FABS(w153)) / (d->d12 * SQRT(FABS(max_(w162, p->dp_min))));
-    const real w172 = p->c1 + w91 * w96;
-    const real chi_n = chi + p->T * (((th_pi * w168) * v_rel) - w172 * chi);
-    const real psi_n = psi - (p->T * w172) * zeta0;
-    const real x_m_n = x_m - d->d11 * (x_sp - x_m);
-    const real Omega_0_n = Omega_0 - p->T * (w172 * Omega_0 + (dF + w172 * z1));
-    const real w204 = p->beta * (w8 - d->d1 * w159) + (d->d4 * w153) * SQRT((w162 >= K(0.0)) ? w162 : K(0.0));
-    const real Omega_n = Omega + p->T * (w204 - w172 * Omega);
-    /* the estimates, Eq. (20)-(23) */
-    const real P2_n = P2 / (K(1.0) + (d->d13 * P2) * (zeta * zeta));
-    const real k_f_n = min_(max_(k_f + ((d->d14 * (P2 + p->p_2)) * zeta) * e1, p->k_f_m), p->k_f_M);
-    const real w239 = Omega * e1;
-    const real P1_n = P1 / (K(1.0) + ((d->d13 * P1) * (Omega * Omega)) * (p->m_1 / max_(FABS(w239), p->m_1)));
-    /* the projection's pull back: never -0 (nonzero in a tail, +0 between) */
-    const real pull = lo ? below : (hi ? (p->theta_1M - th) : K(0.0));
-    const real th_n = min_(max_(th + d->d13 * ((p->gamma_1 * (P1 + p->p_1)) * (pull + min_(max_(w239, d->d15), p->m_1))),
-                                d->d16), d->d17);
-    const int ok = FIN(e1) && FIN(chi_n) && FIN(psi_n) && FIN(x_m_n) && FIN(Omega_0_n) && FIN(Omega_n) &&
-                   FIN(P2_n) && FIN(k_f_n) && FIN(P1_n) && FIN(th_n);
+    const real xm = x_sp - (((x_m - x_sp) * d->d10) * p->tau) / p->T;     /* mean spool position */
+    const real sgn = sign_(xm);
+    const real Fa = F - k_f * v_rel;
+    const real drop = p->P_s - (sgn * Fa) / p->A_p;
+    const real root = SQRT((drop >= K(0.0)) ? drop : K(0.0));
+    const real f_b = (d->d4 * xm) * root;
+    const real Az = p->c1 + w91 * w96;                                  /* -A_z */
+    const real Omega_b_n = x->Omega_b + p->T * (f_b - Az * x->Omega_b);
+    const real g = d->d11 + (d->d4 * FABS(xm)) / (d->d12 * SQRT(FABS(max_(drop, p->dp_min))));
+    const real chi_n = chi + p->T * (((th_pi * g) * v_rel) - Az * chi);
+    const real psi_n = psi - (p->T * Az) * zeta0;
+    /* the regression's low-passes (alpha = -d13) */
+    const real zf = (started ? x->zf_f : zeta) + K(0.0);
+    const real zf_n = zf - d->d13 * (zeta - zf);
+    const real Ot = (started ? x->Ot_f : x->Omega_t) + K(0.0);
+    const real Ot_n = Ot - d->d13 * (x->Omega_t - Ot);
+    const real Ob = (started ? x->Ob_f : x->Omega_b) + K(0.0);
+    const real Ob_n = Ob - d->d13 * (x->Omega_b - Ob);
+    const real Om = (started ? x->Om_f : Omega) + K(0.0);
+    const real Om_n = Om - d->d13 * (Omega - Om);
+    const real yv = ((z1 + Omega_0) + k_f * chi);
+    const real yf = (started ? x->y_f : yv) + K(0.0);
+    const real yf_n = yf - d->d13 * (yv - yf);
+    const real e = yf - ((((th * Om) + (lam * Ob)) + (mu * Ot)) + (k_f * zf));
+    const real R_n = x->R_hat - d->d14 * ((e * e) - x->R_hat);
+    const real x_m_n = x_m - d->d10 * (x_sp - x_m);
+    const real Omega_0_n = Omega_0 - p->T * ((Az * Omega_0) + (dF + Az * z1));
+    const real Omega_t_n = x->Omega_t - p->T * ((Az * x->Omega_t) + ((d->d4 * root) * (x_sp - xm)) / p->tau);
+    const real Omega_n = Omega + p->T * ((p->beta * (w8 - d->d1 * Fa) + f_b) - Az * Omega);
+    /* the estimates: one update of recursive least squares (theta, lam, mu, k_f) */
+    const real phi[4] = {Om, Ob, Ot, zf};
+    const real P[4][4] = {{x->P11, x->P12, x->P13, x->P14}, {x->P12, x->P22, x->P23, x->P24},
+                          {x->P13, x->P23, x->P33, x->P34}, {x->P14, x->P24, x->P34, x->P44}};
+    real Pphi[4];
+    for (int i = 0; i < 4; ++i) {
+        Pphi[i] = ((P[i][0] * phi[0] + P[i][1] * phi[1]) + P[i][2] * phi[2]) + P[i][3] * phi[3];
+    }
+    const real den = ((((phi[0] * Pphi[0]) + (phi[1] * Pphi[1])) + (phi[2] * Pphi[2])) + (phi[3] * Pphi[3]))
+                     + max_(x->R_hat, d->d15);
+    real gain[4];
+    for (int i = 0; i < 4; ++i) {
+        gain[i] = (p->adapt * Pphi[i]) / den;
+    }
+    const real k_f_n = min_(max_(k_f + gain[3] * e, p->k_f_m), p->k_f_M);
+    const real th_n = min_(max_(th + gain[0] * e, d->d17), d->d18);
+    const real mu_b = d->d16 * th_n;
+    const real mu_n = min_(max_(mu + gain[2] * e, -mu_b), mu_b);
+    const real lam_b = p->kappa_d * th_n;
+    const real lam_n = min_(max_(lam + gain[1] * e, -lam_b), lam_b);
+    /* P - K (P phi)' + Q T, then capped at P(t0) by D P D: (P(t0), Q T, tiny) per diagonal */
+    const real P0[4] = {d->d28, d->d25, d->d22, d->d19};
+    const real QT[4] = {d->d29, d->d26, d->d23, d->d20};
+    const real tiny[4] = {d->d30, d->d27, d->d24, d->d21};
+    real Pd[4], D[4], Pn[4][4];
+    for (int i = 0; i < 4; ++i) {
+        Pd[i] = (P[i][i] - gain[i] * Pphi[i]) + QT[i];
+        const real r = SQRT(P0[i] / max_(Pd[i], tiny[i]));
+        D[i] = ((K(1.0) <= r) || (isnan(r) != 0)) ? K(1.0) : r;
+    }
+    for (int i = 0; i < 4; ++i) {
+        Pn[i][i] = min_((Pd[i] * D[i]) * D[i], P0[i]);
+        for (int j = i + 1; j < 4; ++j) {
+            Pn[i][j] = ((P[i][j] - gain[i] * Pphi[j]) * D[i]) * D[j];
+        }
+    }
+    int ok = FIN(e1) && FIN(Omega_b_n) && FIN(chi_n) && FIN(psi_n) && FIN(zf_n) && FIN(Ot_n) && FIN(Ob_n) &&
+             FIN(Om_n) && FIN(yf_n) && FIN(R_n) && FIN(x_m_n) && FIN(Omega_0_n) && FIN(Omega_t_n) &&
+             FIN(Omega_n) && FIN(k_f_n) && FIN(mu_n) && FIN(lam_n) && FIN(th_n);
+    for (int i = 0; ok && i < 4; ++i) {
+        for (int j = i; ok && j < 4; ++j) {
+            ok = FIN(Pn[i][j]);
+        }
+    }
     y->fault_id = ok ? K(0.0) : K(1.0);
     y->theta_hat = th;
     y->k_f_hat = k_f;
-    y->P1 = P1;
+    y->lam_hat = lam;
     y->fault = (real)bad;
     if (bad == 0U) {
         x->started = K(1.0);
         x->x_f = F_df - df;
         if (ok) {
             x->theta_hat = th_n + K(0.0);
-            x->P1 = P1_n + K(0.0);
-            x->Omega = Omega_n + K(0.0);
-            x->Omega_0 = Omega_0_n + K(0.0);
             x->k_f_hat = k_f_n + K(0.0);
-            x->P2 = P2_n + K(0.0);
+            x->lam_hat = lam_n + K(0.0);
+            x->mu_hat = mu_n + K(0.0);
+            x->P11 = Pn[0][0] + K(0.0);
+            x->P12 = Pn[0][1] + K(0.0);
+            x->P13 = Pn[0][2] + K(0.0);
+            x->P14 = Pn[0][3] + K(0.0);
+            x->P22 = Pn[1][1] + K(0.0);
+            x->P23 = Pn[1][2] + K(0.0);
+            x->P24 = Pn[1][3] + K(0.0);
+            x->P33 = Pn[2][2] + K(0.0);
+            x->P34 = Pn[2][3] + K(0.0);
+            x->P44 = Pn[3][3] + K(0.0);
+            x->Omega = Omega_n + K(0.0);
+            x->Omega_t = Omega_t_n + K(0.0);
+            x->Omega_0 = Omega_0_n + K(0.0);
             x->x_m = x_m_n + K(0.0);
+            x->R_hat = R_n + K(0.0);
+            x->y_f = yf_n + K(0.0);
+            x->Om_f = Om_n + K(0.0);
+            x->Ot_f = Ot_n + K(0.0);
+            x->zf_f = zf_n + K(0.0);
             x->psi = psi_n + K(0.0);
             x->chi = chi_n + K(0.0);
+            x->Omega_b = Omega_b_n + K(0.0);
+            x->Ob_f = Ob_n + K(0.0);
         } else {
             x->theta_hat = th + K(0.0);
-            x->P1 = P1 + K(0.0);
-            x->Omega = Omega + K(0.0);
-            x->Omega_0 = x->Omega_0 + K(0.0);
             x->k_f_hat = k_f + K(0.0);
-            x->P2 = P2 + K(0.0);
+            x->lam_hat = lam + K(0.0);
+            x->mu_hat = mu + K(0.0);
+            x->P11 = x->P11 + K(0.0);
+            x->P12 = x->P12 + K(0.0);
+            x->P13 = x->P13 + K(0.0);
+            x->P14 = x->P14 + K(0.0);
+            x->P22 = x->P22 + K(0.0);
+            x->P23 = x->P23 + K(0.0);
+            x->P24 = x->P24 + K(0.0);
+            x->P33 = x->P33 + K(0.0);
+            x->P34 = x->P34 + K(0.0);
+            x->P44 = x->P44 + K(0.0);
+            x->Omega = Omega + K(0.0);
+            x->Omega_t = x->Omega_t + K(0.0);
+            x->Omega_0 = x->Omega_0 + K(0.0);
             x->x_m = x_m + K(0.0);
+            x->R_hat = x->R_hat + K(0.0);
+            x->y_f = x->y_f + K(0.0);
+            x->Om_f = x->Om_f + K(0.0);
+            x->Ot_f = x->Ot_f + K(0.0);
+            x->zf_f = x->zf_f + K(0.0);
             x->psi = x->psi + K(0.0);
             x->chi = chi + K(0.0);
+            x->Omega_b = x->Omega_b + K(0.0);
+            x->Ob_f = x->Ob_f + K(0.0);
         }
     }
 }
