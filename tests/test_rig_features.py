@@ -64,12 +64,6 @@ def _controller_files(cfg):
             and k != "example_main.c"}
 
 
-def _without_banner_digest(text):
-    # The banner names the digest of the whole configuration (provenance of the folder);
-    # everything else must be the same bytes.
-    return "\n".join(line for line in text.splitlines() if not line.startswith(" * (sha256 "))
-
-
 def test_a_rig_change_leaves_every_controllers_c_as_it_was():
     base = _controller_files(config.load())
     other = _controller_files(config.load_dict({"rig": {
@@ -78,7 +72,7 @@ def test_a_rig_change_leaves_every_controllers_c_as_it_was():
         "delay": 0.001, "F_c": 80.0, "F_c_width": 0.02, "valve_lag": True}}))
     assert set(base) == set(other) and len(base) >= 22       # 11 controllers, .c and .h
     for name in base:
-        assert _without_banner_digest(base[name]) == _without_banner_digest(other[name]), name
+        assert base[name] == other[name], name         # byte for byte, the banner too
 
 
 def _spool(cfg, n, cmd, params=None):
