@@ -66,6 +66,41 @@ def judge(cols: dict, controller: str, at: bool = False) -> dict:
             "met": n > 0 and runoff == 0 and both >= GOAL_FRACTION * n}
 
 
+def drivers(study, cols: dict, controller: str) -> dict | None:
+    """What the end error of theta_hat follows on the region: the least-squares fit of
+    log(theta_ratio) on 1, log(key / nominal) of each varied rig key with a nominal
+    ([actuator] or [rig] value of the base configuration), the noise scale and k_f / 1e4.
+    Returns the coefficients, the fit's R^2, and the share of the region within
+    THETA_TOL once the fitted mismatch terms are taken out (what the rest: noise,
+    excitation, would leave)."""
+    pairs = _pairs(cols, controller)
+    ja = [a for a, f in pairs.values() if cols["healthy"][f]]
+    if len(ja) < 8:
+        return None
+    y = np.log(np.array([cols["theta_ratio"][j] for j in ja], float))
+    names, X, mismatch = ["1"], [np.ones(len(ja))], []
+    base = study.base
+    for k in study.keys:
+        section, _, name = k.partition(".")
+        if section == "rig" and name in base["actuator"] and name != "beta":
+            X.append(np.log(np.array([cols[k][j] for j in ja], float) / base["actuator"][name]))
+            names.append(f"log {k}")
+            mismatch.append(len(X) - 1)
+        elif k in ("noise.scale",):
+            X.append(np.array([cols[k][j] for j in ja], float))
+            names.append(k)
+        elif k == "rig.k_f":
+            X.append(np.array([cols[k][j] for j in ja], float) / 1e4)
+            names.append("k_f / 1e4")
+    A = np.array(X).T
+    b, *_ = np.linalg.lstsq(A, y, rcond=None)
+    fit = A @ b
+    r2 = 1 - float(np.sum((y - fit) ** 2) / np.sum((y - y.mean()) ** 2))
+    rest = y - A[:, mismatch] @ b[mismatch]
+    return {"coefficients": dict(zip(names, (float(v) for v in b))), "r2": r2,
+            "within_without_mismatch": float(np.mean(np.abs(np.exp(rest) - 1) <= THETA_TOL)), "n": len(ja)}
+
+
 def section(study, cols: dict) -> list[str]:
     """The Markdown of the map: one row per estimating controller, at the end and at `at`."""
     ctrls = [c for c in study.controllers if _pairs(cols, c)]
@@ -87,6 +122,17 @@ def section(study, cols: dict) -> list[str]:
                          f"{j['theta_ok']} ({100 * j['theta_ok'] / n:.0f} %) | {j['kf_ok']} ({100 * j['kf_ok'] / n:.0f} %) | "
                          f"{j['both_ok']} ({100 * j['both_ok'] / n:.0f} %) | {j['adaptive_healthy']} | "
                          f"{j['unexcited_at_end']} | {'yes' if j['met'] else 'no'} |")
+    lines += ["", "What theta_hat's error at the end follows on the region: the least-squares fit of "
+              "log(theta_ratio) on the log of each rig value over its nominal, the noise scale and k_f / 1e4 "
+              "(d log theta_ratio / d term), and the share within the goal once the fitted mismatch terms are "
+              "taken out:", ""]
+    for c in ctrls:
+        d = drivers(study, cols, c)
+        if d:
+            lines.append(f"- {c} ({d['n']} cases, R^2 {d['r2']:.2f}): "
+                         + ", ".join(f"{k} {v:+.2f}" for k, v in d["coefficients"].items() if k != "1")
+                         + f"; within {100 * THETA_TOL:g} % without the mismatch terms: "
+                           f"{100 * d['within_without_mismatch']:.0f} %")
     lines += ["", "Cases of the region where a goal fails at the end (theta_ratio, k_f_ratio, theta_sd; the "
               "varied keys):", ""]
     keys = list(study.keys)
@@ -136,6 +182,35 @@ def plots(out: Path, study, cols: dict) -> list[Path]:
     p = out / "map_theta_error.png"
     fig.savefig(p, dpi=90)
     written.append(p)
+
+    flow = [k for k in ("rig.K_xd", "rig.A_p", "rig.P_s") if k in keys]
+    if flow:
+        # the orifice flow's lumped gain against the nominal: K_xd A_p sqrt(P_s)
+        act = study.base["actuator"]
+        fig = Figure(figsize=(3.2 * len(ctrls), 3.0))
+        axes = fig.subplots(1, len(ctrls), squeeze=False)[0]
+        for ax, c in zip(axes, ctrls):
+            pairs = _pairs(cols, c)
+            ja = np.array([a for a, _ in pairs.values()])
+            inside = np.array([bool(cols["healthy"][f]) for _, f in pairs.values()])
+            kappa = np.ones(len(ja))
+            for k in flow:
+                r = np.array(cols[k], float)[ja] / act[k.split(".")[1]]
+                kappa *= np.sqrt(r) if k == "rig.P_s" else r
+            th = np.array(cols["theta_ratio"], float)[ja]
+            ax.plot(kappa[inside], th[inside], "o", ms=3, label="frozen healthy")
+            ax.plot(kappa[~inside], th[~inside], "o", ms=3, mfc="none", alpha=0.4, label="frozen unhealthy")
+            ax.plot([0.8, 1.2], [0.8, 1.2], "k:", lw=0.8, label="theta_ratio = flow gain")
+            ax.axhspan(1 - THETA_TOL, 1 + THETA_TOL, color="0.9", zorder=0)
+            ax.set_xlabel(" ".join(k.split(".")[1] for k in flow) + " over nominal (P_s: sqrt)", fontsize=7)
+            ax.set_ylim(0.6, 1.4)
+            ax.set_title(c, fontsize=8)
+        axes[0].set_ylabel("theta_ratio at the end", fontsize=8)
+        axes[0].legend(fontsize=6)
+        fig.tight_layout()
+        p = out / "map_flow_gain.png"
+        fig.savefig(p, dpi=90)
+        written.append(p)
 
     if {"rig.k_f", "rig.beta"} <= set(keys):
         fig = Figure(figsize=(3.2 * len(ctrls), 3.0))
