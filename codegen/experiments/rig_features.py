@@ -123,7 +123,9 @@ def point(cfg: config_mod.Config, delay: float, valve_wn: float, quick: bool = F
     for r in C8_FROZEN:
         h, _ = run("lq_arc", printed | {"theta_hat0": r * th1})
         out["c8_frozen"][f"{r:g}"] = {"healthy": h["healthy"], "onset_s": h["onset_s"],
-                                      "rms_z1_over_rms_F_m": h["rms_z1_over_rms_F_m"]}
+                                      "rms_z1_over_rms_F_m": h["rms_z1_over_rms_F_m"],
+                                      "saturated_fraction": h["saturated_fraction"],
+                                      "unhealthy_because": h["unhealthy_because"]}
     ha, xa = run("lq_arc", estimation.arc_a2_params(rig.cfg, 2.0 * th1))
     hm, xm = run("lq_marc", {"theta_hat0": 0.5 * th1})
     out["c9"] = {"spool_rms_ratio_ARC_over_MARC": xa / xm, "ARC_healthy": ha["healthy"], "MARC_healthy": hm["healthy"]}
@@ -162,7 +164,7 @@ def table(res: dict) -> str:
         arc_ok = p["arc_upper_3dB_Hz"] is not None and 6 <= p["arc_upper_3dB_Hz"] <= 12
         c8 = " / ".join("yes" if v["healthy"] else
                         f"no (onset {v['onset_s']:g} s)" if v["onset_s"] is not None else
-                        f"no (RMS z1 / F_m {_fmt(v['rms_z1_over_rms_F_m'])})" for v in p["c8_frozen"].values())
+                        f"no (spool at its limit {100 * v['saturated_fraction']:.0f} %)" for v in p["c8_frozen"].values())
         c9 = p["c9"]
         valve = "first order" if not p["valve_wn_Hz"] else f"{p['valve_wn_Hz']:g} Hz"
         lines.append(
@@ -205,14 +207,19 @@ def main(argv=None) -> int:
     ap.add_argument("--scheduler", default="serial")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--readme", default=None)
+    ap.add_argument("--from-json", default=None, help="render the table and figure of a recorded run's "
+                    "rig_features.json instead of running the grid")
     a = ap.parse_args(argv)
     from .. import readme
     if a.readme:
         readme.check(Path(a.readme), "rig-features")
-    res = run_grid(scheduler=a.scheduler, quick=a.quick, progress=lambda s: print(s, file=sys.stderr))
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    res = json.loads(json.dumps(res, default=float))
+    if a.from_json:
+        res = json.loads(Path(a.from_json).read_text(encoding="utf-8"))
+    else:
+        res = run_grid(scheduler=a.scheduler, quick=a.quick, progress=lambda s: print(s, file=sys.stderr))
+        res = json.loads(json.dumps(res, default=float))
     (out / "rig_features.json").write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     t = table(res)
     fig = figure(out / "rig_features.png", res)
