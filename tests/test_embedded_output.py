@@ -81,7 +81,11 @@ def test_every_header_field_has_a_whole_unit_and_a_description(double_files):
 
 def test_config_copy_has_every_key_with_unit_and_reproduces_the_build(tmp_path, cfg, double_files):
     text = double_files["config.toml"]
-    assert tomllib.loads(text) == cfg.values
+    # every value as it is, the [rig] keys that follow [actuator] as "nominal"
+    shown = tomllib.loads(text)
+    assert {k for k, v in shown["rig"].items() if v == "nominal"} == set(cfg.nominal)
+    assert {s: {k: (cfg.values[s][k] if v == "nominal" and s == "rig" else v) for k, v in t.items()}
+            for s, t in shown.items()} == cfg.values
     lines, section = {}, None
     for line in text.splitlines():
         head = re.match(r"^\[(\w+)\]$", line)
@@ -95,7 +99,7 @@ def test_config_copy_has_every_key_with_unit_and_reproduces_the_build(tmp_path, 
     f = tmp_path / "config.toml"
     f.write_text(text)
     again = config.load(f)
-    assert generate.config_digest(again) == generate.config_digest(cfg)
+    assert generate.config_digest(again) == generate.config_digest(cfg) and again.nominal == cfg.nominal
 
 
 def test_config_copy_carries_a_users_values(tmp_path):

@@ -13,7 +13,9 @@ DATA = Path(__file__).parent / "data"
                                      ("arc", "replay_log_plain.csv")])
 def test_replay_output_is_byte_identical_to_the_repr_implementation(tmp_path, law, log):
     # replay_<law>.expected.csv was written by the replay of commit 99fce4e (the
-    # `"%r" % value` formatter, np.fromstring parser) before fastcsv existed.
+    # `"%r" % value` formatter, np.fromstring parser) before fastcsv existed;
+    # replay_marc.expected.csv again for issue 23's estimator by tests/data/replay_expected.py
+    # (csv + float() to read, repr() to write: it gives the arc file byte for byte).
     # replay_log.csv has CRLF, a text column and padded cells (the general parser);
     # replay_log_plain.csv is the same data as plain rows (the C parser).
     out = tmp_path / "out.csv"

@@ -83,10 +83,11 @@ def test_a_changed_parameter_is_prepared(ext, model, key, factor):
     for name in ("arc", "marc", "lqg_marc"):
         c = binding.Controller(ext, name)
         b = c.block
-        x = list(c.state.values())              # these keys do not enter the reset
+        x = list(c.state.values())
+        assert x == list(simulate.initial_state(b, c.params.as_dict()))
         c.params[key] = c.params[key] * factor   # no reset: the write itself prepares
         p = c.params.as_dict()
-        assert x == list(simulate.initial_state(b, p))
+        assert list(c.state.values()) == x       # the state stays as the reset left it
         for k in range(4):
             u = [v * (1 + 0.3 * k) for v in _u(b)]
             ref = _casadi_step(b, p, x, u)

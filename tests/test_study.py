@@ -230,7 +230,7 @@ def test_changing_T_recomputes_the_lqg_observer(tmp_path):
 def test_packaged_example_study_parses():
     s = spec.load()
     assert s.controllers == ("lqg_marc", "lqg_arc") and s.n == 200
-    assert set(s.keys) == {"suspension.m_s", "suspension.m_us", "rig.beta", "rig.k_f", "actuator.tau"}
+    assert set(s.keys) == {"suspension.m_s", "suspension.m_us", "rig.beta", "rig.k_f", "rig.tau"}
 
 
 def test_case_values_are_a_pure_function_of_seed_and_index(small):

@@ -22,7 +22,7 @@ skip = 0.5
 seed = 5
 n = 3
 frozen = true
-metrics = ["rms_acc_c", "rms_acc_c_wk", "healthy", "z1_ratio", "onset_s", "theta_ratio", "k_f_ratio",
+metrics = ["rms_acc_c", "rms_acc_c_wk", "healthy", "z1_ratio", "rms_z1", "onset_s", "theta_ratio", "k_f_ratio",
            "theta_ratio_at", "runoff", "excited_frac", "theta_sd", "sat_frac"]
 
 [vary.rig.k_f]
@@ -77,6 +77,7 @@ def test_the_kernels_metrics_are_the_experiments_on_the_replayed_log(map_rows):
     h = metrics.health(log[:, col["ctrl.z1"]], log[:, col["plant.F_m"]], log[:, col["ctrl.x_sp"]], T,
                        plant_p["x_sp_max"], ctrl_p["F_max"], log[:, col["ctrl.fault"]])
     assert row["healthy"] == h["healthy"] and row["z1_ratio"] == pytest.approx(h["rms_z1_over_rms_F_m"], rel=1e-12)
+    assert row["rms_z1"] == pytest.approx(h["rms_z1_N"], rel=1e-12)
     skip = int(round(s.skip / T))
     assert row["rms_acc_c_wk"] == pytest.approx(metrics.weighted_rms(log[:, col["plant.acc_c"]], T, skip), rel=1e-12)
     truth = plant_p["beta"] / ctrl_p["beta"]

@@ -187,7 +187,8 @@ class HealthMeter:
                                 (f"spool at its limit > {SATURATION_FRACTION:g} of the samples",
                                  sat > SATURATION_FRACTION), ("not finite", not finite)) if bad]
         return {"healthy": not why, "unhealthy_because": why, "onset_s": onset,
-                "rms_z1_over_rms_F_m": ratio if finite else None, "saturated_fraction": sat}
+                "rms_z1_over_rms_F_m": ratio if finite else None, "saturated_fraction": sat,
+                "rms_z1_N": rz}
 
 
 HEALTH_RULE = (f"healthy: no instability onset (the first {ONSET_SPAN_S:g} s with more than half of the "

@@ -26,16 +26,22 @@ Index, paper equation -> function (Chantranuwathana & Peng 2004):
 - Eq. (16) mu(.), Theta(.) ............ projection.mu, projection.saturate
 - Eq. (17) phi(.) ..................... projection.phi
 - Eq. (18) command filter ............. command_filter.zoh_step, .outputs
-- Eq. (20)-(23) least-squares update .. marc.update
+- Eq. (20)-(23) least-squares update .. marc.update: replaced by recursive least squares
+                                        over (theta, [lam], mu, k_f) with its full covariance
+                                        (docs/identifier.md); its prior marc.prior_variances
 - Eq. (11)-(23) the whole identifier,
   one sample (wiring of the above) .... marc.identify
 - not in the paper (docs/identifier.md): friction regressor marc.friction_filter_step,
   orifice friction path marc.orifice_friction_step, known valve lag marc.valve_step,
-  marc.valve_mean; non-finite guard marc.all_finite
+  marc.valve_mean; the orifice flow f_b of marc.flow_term and the valve time constant's
+  regressor marc.valve_time_term; the regression low-pass marc.lowpass_step; non-finite
+  guard marc.all_finite
 - the force laws as values (what systems, config, sample_check, the study ask):
   law.ForceLaw; arc.LAW, marc.LAW, pd.LAW, listed in LAWS below
-- not in the paper, the rig (simulation only): valve lag, friction F_m = F_a + k_f v_rel,
-  disturbance, true bulk modulus: rig.state_derivative, rig.load_cell, rig.measured
+- not in the paper, the rig (simulation only): its own actuator values ([rig]), valve lag
+  (first or second order: rig.valve_rates), friction F_m = F_a + k_f v_rel (+ Coulomb,
+  rig.coulomb), the spool command's transport delay (rig.delayed_commands), disturbance,
+  true bulk modulus: rig.state_derivative, rig.load_cell, rig.measured
 """
 from . import arc, marc, pd
 from .law import ForceLaw

@@ -394,6 +394,7 @@ def run_cases(job: Job, i: int, controllers, keep_log: bool = False) -> list:
             row["healthy"] = bool(h["healthy"])
             row["z1_ratio"] = float("nan") if h["rms_z1_over_rms_F_m"] is None else h["rms_z1_over_rms_F_m"]
             row["onset_s"] = float("nan") if h["onset_s"] is None else h["onset_s"]
+            row["rms_z1"] = h["rms_z1_N"]
         row["faults"] = acc.faults
         row["stable"] = bool(acc.finite and acc.faults == 0)
         row = {k: v for k, v in row.items()

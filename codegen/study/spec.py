@@ -46,7 +46,7 @@ def ratio_metric(estimate) -> str:
 # estimate over its truth at the end and at [study] at; a run-off (the normalised
 # estimate ended below its start); the estimator's excitation (theta_sd, excited).
 RATIO_METRICS = tuple(dict.fromkeys(ratio_metric(e) for law in systems_spec.LAWS for e in law.estimates))
-HEALTH_METRICS = ("healthy", "z1_ratio", "onset_s")
+HEALTH_METRICS = ("healthy", "z1_ratio", "onset_s", "rms_z1")
 METRICS += (("rms_acc_c_wk",) + HEALTH_METRICS + RATIO_METRICS + tuple(m + "_at" for m in RATIO_METRICS)
             + ("runoff", "excited_frac", "theta_sd"))
 SINE_METRICS = ("gain_db", "phase_deg")       # of the output's fitted sinusoid against the sine
