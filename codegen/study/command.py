@@ -15,10 +15,19 @@ def _write_log(path: Path, log: np.ndarray, names) -> None:
     results.write_table(pa.table({n: log[:, j] for j, n in enumerate(names)}), path)
 
 
+def _car(args) -> bool:
+    """A study file with a [car_study] table is the full car's (codegen.car.study)."""
+    from ..car import study as car_study
+    return car_study.is_car_study(getattr(args, "config", None))
+
+
 def cmd_replay(args) -> int:
     """The case again; each controller's row against its stored row in --out.  A
     folder without results is refused at once (nothing to check against); a case
     with no stored row is run, said to be not checked, and the exit is 1."""
+    if _car(args):
+        from ..car import study as car_study
+        return car_study.main(args)
     study = spec.load(args.config)
     rerun.check_case(study, args.case)
     out = Path(args.out)
@@ -53,6 +62,9 @@ def cmd_replay(args) -> int:
 
 
 def cmd_run(args) -> int:
+    if _car(args):
+        from ..car import study as car_study
+        return car_study.main(args)
     study = spec.load(args.config)
     out = Path(args.out)
     engine.check(study, args.n, out, args.resume)      # refuse before starting any workers
