@@ -180,10 +180,10 @@ def context(cfg: config_mod.Config, b: Block, precision: str) -> dict:
 
 def files(model, precision: str, banner: str) -> dict[str, str]:
     """{NAME.a2l: text} for every controller of the model (addresses 0)."""
-    from .generate import config_digest
+    from .generate import controller_digest
     from . import __version__
     head = dict(banner=banner, version=__version__, precision=precision,
-                digest=config_digest(model.config)[:16])
+                digest=controller_digest(model.config)[:16])
     return {f"{b.name}.a2l": render("block.a2l.jinja", **head, **context(model.config, b, precision))
             for b in model.controllers}
 

@@ -24,14 +24,25 @@ def files(model):
 
 def test_every_header_names_its_generation(files, model, cfg):
     major, minor, patch = (int(v) for v in __version__.split("."))
-    digest = generate.config_digest(cfg)[:8]
+    digest = _firmware_digest(cfg)
     for b in model.blocks:
         h = files[f"{b.name}.h"]
         assert f"#define {b.name.upper()}_VERSION {major * 10000 + minor * 100 + patch}U" in h
         assert f"#define {b.name.upper()}_CONFIG_DIGEST 0x{digest}U" in h
     other = generate.render_files(generate.build_model(config.load(overrides={"marc": {"c1": 101.0}})))
-    assert f"0x{generate.config_digest(config.load(overrides={'marc': {'c1': 101.0}}))[:8]}U" in other["marc.h"]
+    assert f"0x{_firmware_digest(config.load(overrides={'marc': {'c1': 101.0}}))}U" in other["marc.h"]
     assert other["marc.h"] != files["marc.h"]
+    # the simulated rig is not the firmware's: a [rig]-only change keeps the digest
+    rig = config.load(overrides={"rig": {"k_f": 5000.0}})
+    assert f"#define MARC_CONFIG_DIGEST 0x{digest}U" in generate.render_files(generate.build_model(rig))["marc.h"]
+
+
+def _firmware_digest(cfg) -> str:
+    """sha256 of the configuration's values without [rig], written out here."""
+    import hashlib
+    import json
+    values = {k: v for k, v in cfg.values.items() if k != "rig"}
+    return hashlib.sha256(json.dumps(values, sort_keys=True).encode()).hexdigest()[:8]
 
 
 def test_the_example_does_not_build_against_another_generation(files, tmp_path):

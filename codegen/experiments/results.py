@@ -74,6 +74,7 @@ class RoadIndices:
     rms_travel: float
     peak_travel: float
     dtl_ratio: float
+    rms_acc_c_wk: float | None = None     # ISO 2631-1 Wk-weighted RMS x_c''
 
 
 @dataclass(frozen=True)
@@ -120,6 +121,7 @@ class EstimationRun:
     identifier_faults: int | None = None               # MARC runs only
     time_theta_hat_at_lower_bound_s: float | None = None
     bad_fraction_after_onset: float | None = None
+    healthy: bool | None = None                         # metrics.HEALTH_RULE
 
 
 @dataclass(frozen=True)
@@ -138,7 +140,6 @@ class Estimation:
     noise_seed_offset: int
     k_f: float
     theta_1: float
-    pf_covariance: object
     c8_gamma_1: float
     road: EstimationRoad
     c7: list                        # the C7 systems, in order
@@ -147,6 +148,7 @@ class Estimation:
     runs: dict                      # other runs on `seed`: label -> EstimationRun
     spool_rms_ratio_ARC_over_MARC: float
     figures: list
+    health_rule: str = ""
 
     @classmethod
     def from_json(cls, d: dict) -> "Estimation":

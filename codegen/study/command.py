@@ -35,7 +35,9 @@ def cmd_replay(args) -> int:
         raise ConfigError(f"--out: {out} holds no study results: study replay checks a case against "
                           "its stored row; give the --out of the study's `study run`")
     t = results.read(out)
-    stored = {r["controller"]: r for r in t.filter(t.column("case").to_numpy() == args.case).to_pylist()}
+    # the controllers' own runs (a frozen-at-the-truth row is the study's second run of one)
+    stored = {r["controller"]: r for r in t.filter(t.column("case").to_numpy() == args.case).to_pylist()
+              if not r.get("frozen")}
     if results.read_meta(results.parts(out)[0]).get("study_digest") != study.digest:
         raise ConfigError(f"--out: {out} holds results of another study (give its --config)")
     logs = rerun.replay(study, args.case)
