@@ -16,8 +16,8 @@ weighted RMS values with the multiplying factors k: z 1.0 (m/s^2), roll 0.63 m/r
 and pitch 0.40 m/rad (rad/s^2 times m/rad), a_v = sqrt(sum (k a_w)^2).  Here the
 accelerations are the car body's at its centre of gravity: no seat, no cushion.
 
-A module of its own because the quarter car's Wk is being written on another branch
-(experiments.metrics, issue 23) at the same time; the two are to be unified.
+The one implementation of the weightings: the quarter car's ride (experiments.metrics,
+the study kernel) and the car's comfort (codegen/car/metrics.py) both use it.
 """
 from __future__ import annotations
 

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
+from codegen import comfort
 from codegen import exogenous as signals
 from codegen.experiments import claims, estimation, metrics
 from codegen.exogenous import disturbance, noise
@@ -21,13 +22,13 @@ def test_wk_matches_the_standards_factors():
     f = np.array(list(ISO_2631_WK))
     want = np.array(list(ISO_2631_WK.values())) / 1000
     # the table has three significant digits: half a unit in the last one is <= 0.4 %
-    np.testing.assert_allclose(metrics.wk_gain(f), want, rtol=5e-3)
+    np.testing.assert_allclose(comfort.gain("Wk", f), want, rtol=5e-3)
     # the sampled filter the time-domain RMS uses, at the default and a slow sample period
-    _, h = signal.sosfreqz(metrics.wk_sos(2e-4), worN=f, fs=5000.0)
+    _, h = signal.sosfreqz(comfort.sos("Wk", 2e-4), worN=f, fs=5000.0)
     np.testing.assert_allclose(np.abs(h), want, rtol=5e-3)
     # at 1 kHz the bilinear transform's warping shows above 30 Hz: (pi f T)^2 / 3
     low = f <= 31.5
-    _, h = signal.sosfreqz(metrics.wk_sos(1e-3), worN=f[low], fs=1000.0)
+    _, h = signal.sosfreqz(comfort.sos("Wk", 1e-3), worN=f[low], fs=1000.0)
     assert np.all(np.abs(np.abs(h) / want[low] - 1) <= 5e-3 + (np.pi * f[low] * 1e-3) ** 2 / 3)
 
 

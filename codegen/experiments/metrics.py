@@ -6,6 +6,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .. import comfort
+
 G = 9.81
 
 
@@ -205,73 +207,14 @@ def health(z1, F_m, x_sp, T: float, x_sp_max: float, F_max: float, fault=None) -
 
 
 # --- ride: ISO 2631-1 frequency weighting Wk (vertical acceleration) -----------------
-# ISO 2631-1:1997 Annex A (the parameters as ISO 8041 tabulates them): band limiting
-# (high pass f1 = 0.4 Hz, low pass f2 = 100 Hz, Q1 = Q2 = 1/sqrt 2), acceleration-velocity
-# transition (f3 = f4 = 12.5 Hz, Q4 = 0.63), upward step (f5 = 2.37 Hz, Q5 = 0.91,
-# f6 = 3.35 Hz, Q6 = 0.91), gain K = 1.
-WK = {"f1": 0.4, "Q1": 1 / math.sqrt(2), "f2": 100.0, "Q2": 1 / math.sqrt(2), "f3": 12.5, "f4": 12.5,
-      "Q4": 0.63, "f5": 2.37, "Q5": 0.91, "f6": 3.35, "Q6": 0.91, "K": 1.0}
+# The weighting is written once, in codegen/comfort.py (Wk and We, the car's too);
+# its second-order sections equal bit for bit those the recorded results were made with.
 
-
-def wk_analog() -> tuple[np.ndarray, np.ndarray]:
-    """(b, a): Wk as a rational function of s (polynomials, highest power first), the
-    product of the standard's four factors."""
-    w = {k: 2 * math.pi * WK[k] for k in ("f1", "f2", "f3", "f4", "f5", "f6")}
-    parts = [([1.0, 0.0, 0.0], [1.0, w["f1"] / WK["Q1"], w["f1"] ** 2]),                 # high pass
-             ([w["f2"] ** 2], [1.0, w["f2"] / WK["Q2"], w["f2"] ** 2]),                 # low pass
-             ([1 / w["f3"], 1.0], [1 / w["f4"] ** 2, 1 / (WK["Q4"] * w["f4"]), 1.0]),   # a-v transition
-             ([(w["f5"] / w["f6"]) ** 2 / w["f5"] ** 2, (w["f5"] / w["f6"]) ** 2 / (WK["Q5"] * w["f5"]),
-               (w["f5"] / w["f6"]) ** 2], [1 / w["f6"] ** 2, 1 / (WK["Q6"] * w["f6"]), 1.0])]  # upward step
-    b, a = np.array([WK["K"]]), np.array([1.0])
-    for pb, pa in parts:
-        b, a = np.polymul(b, pb), np.polymul(a, pa)
-    return b, a
-
-
-def wk_gain(f) -> np.ndarray:
-    """|Wk(j 2 pi f)|, the weighting factor at frequency f (Hz)."""
-    b, a = wk_analog()
-    s = 2j * np.pi * np.asarray(f, float)
-    return np.abs(np.polyval(b, s) / np.polyval(a, s))
-
-
-def wk_sos(T: float) -> np.ndarray:
-    """Wk sampled at period T: the bilinear transform, as second-order sections.  Its
-    frequency warping moves the response at f by about (pi f T)^2 / 3 relative: 8e-5 at
-    80 Hz and 5 kHz, 2 % at 80 Hz and 1 kHz (tests/test_health.py)."""
-    from scipy import signal
-    b, a = wk_analog()
-    z, p, k = signal.tf2zpk(b, a)
-    fs = 1.0 / T
-    zd, pd, kd = signal.bilinear_zpk(z, p, k, fs=fs)
-    return signal.zpk2sos(zd, pd, kd)
-
-
-class WeightedRMS:
-    """RMS of a signal weighted by Wk, fed in chunks (the filter's state carried):
-    the samples before `skip` run through the filter but are left out of the sum."""
-
-    def __init__(self, T: float, skip: int = 0):
-        from scipy import signal
-        self.sos = wk_sos(T)
-        self.zi = np.zeros((self.sos.shape[0], 2))
-        self._sosfilt = signal.sosfilt
-        self.skip, self.k, self.ss, self.m = skip, 0, 0.0, 0
-
-    def add(self, x) -> None:
-        x = np.asarray(x, float)
-        y, self.zi = self._sosfilt(self.sos, x, zi=self.zi)
-        w0 = min(max(self.skip - self.k, 0), len(y))
-        self.ss += float(np.add.reduce(np.square(y[w0:])))
-        self.m += len(y) - w0
-        self.k += len(x)
-
-    def rms(self) -> float:
-        return math.sqrt(self.ss / self.m) if self.m else math.nan
+def WeightedRMS(T: float, skip: int = 0) -> comfort.Weighted:
+    """Wk-weighted RMS of a signal fed in chunks (the filter's state carried)."""
+    return comfort.Weighted("Wk", T, skip)
 
 
 def weighted_rms(x, T: float, skip: int = 0) -> float:
     """Wk-weighted RMS of a whole record (ISO 2631-1's a_w for vertical acceleration)."""
-    w = WeightedRMS(T, skip)
-    w.add(x)
-    return w.rms()
+    return comfort.weighted_rms("Wk", x, T, skip)
