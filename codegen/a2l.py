@@ -19,12 +19,8 @@ DWARF and re-checks each object's data type against the ELF).
 """
 from __future__ import annotations
 
-import math
 import re
-import shutil
 import subprocess
-import sys
-import sysconfig
 import tempfile
 from dataclasses import dataclass
 from functools import lru_cache
@@ -309,11 +305,8 @@ def _struct(type_die, path: list[str]) -> tuple[str, list[Member]]:
 
 def a2ltool() -> str:
     """The a2ltool executable (its PyPI package installs it beside the interpreter)."""
-    for folder in (sysconfig.get_path("scripts"), str(Path(sys.executable).parent)):
-        exe = Path(folder) / "a2ltool"
-        if exe.is_file():
-            return str(exe)
-    exe = shutil.which("a2ltool")
+    from .extras import script
+    exe = script("a2ltool", "a2l")
     if exe is None:
         raise A2LError("a2l: a2ltool not found: pip install 'marc-codegen[a2l]'")
     return exe

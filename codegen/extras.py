@@ -3,6 +3,10 @@ before any loading, with the install line for a wheel and for a clone."""
 from __future__ import annotations
 
 import importlib.util
+import shutil
+import sys
+import sysconfig
+from pathlib import Path
 
 from .config import ConfigError
 
@@ -32,3 +36,14 @@ def for_scheduler(spec: str) -> None:
     check_scheduler(spec)
     if spec.startswith(("local:", "tcp://")):
         require("study", ["distributed"], f"--scheduler {spec[:40]}")
+
+
+def script(name: str, extra: str) -> str | None:
+    """The executable an extra's PyPI package installs (a2ltool, gcovr): beside this
+    interpreter first (a venv that is not activated), else on PATH; None if absent.
+    `extra` names the extra that installs it, for the caller's message."""
+    for folder in (sysconfig.get_path("scripts"), str(Path(sys.executable).parent)):
+        exe = Path(folder) / name
+        if exe.is_file():
+            return str(exe)
+    return shutil.which(name)

@@ -29,6 +29,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from ..extras import script
 from .. import __version__, config, eva, extension, generate, progress, publish, spec, toolchain
 from ..render import render
 from . import b2b, coverage, misra, trace
@@ -53,18 +54,14 @@ def toolchain_section() -> dict:
         host_cc=_tool(["cc", "--version"]), host_flags=toolchain.join(toolchain.HOST),
         strict_flags=toolchain.join(toolchain.STRICT),
         m4f_cc=_tool(["arm-none-eabi-gcc", "--version"]), m4f_flags=toolchain.join(toolchain.M4F),
-        coverage_flags=" ".join(coverage.FLAGS), gcovr=_tool([str(Path(sys.executable).parent / "gcovr"), "--version"])
-        if (Path(sys.executable).parent / "gcovr").exists() else _tool(["gcovr", "--version"]),
+        coverage_flags=" ".join(coverage.FLAGS), gcovr=_tool([script("gcovr", "evidence") or "gcovr", "--version"]),
         cppcheck=misra.version() or "not installed", frama_c=eva.version() if shutil.which("frama-c") else "not installed",
         eva_options=" ".join(eva.OPTIONS), python=platform.python_version(), machine=platform.machine(),
         qemu=_tool(["qemu-system-arm", "--version"]))
 
 
 def _gcovr() -> str:
-    beside = Path(sys.executable).parent / "gcovr"
-    if beside.exists():
-        return str(beside)
-    exe = shutil.which("gcovr")
+    exe = script("gcovr", "evidence")
     if exe is None:
         raise EvidenceError("evidence: gcovr not found: pip install 'marc-codegen[evidence]'")
     return exe
@@ -95,7 +92,7 @@ def _eva_record(r: eva.Result) -> dict:
 
 
 def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, boxes: Path | None = None,
-        pil_steps: int = 2000, say=progress.note) -> dict:
+        pil_steps: int = 2000, say=progress.note, no_eva: list[str] | None = None) -> dict:
     """Measure everything and write the report into out/ (a transaction: out/ is replaced
     only when every section was measured)."""
     t0 = time.perf_counter()
@@ -103,10 +100,13 @@ def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, box
     gcovr = _gcovr()
     model = generate.build_model(cfg)
     known = [c.name for c in model.controllers]
-    for c in controllers or []:
-        if c not in known:
-            raise EvidenceError(f"--controller: unknown controller {c!r} (known: {', '.join(known)})")
+    for opt, names in (("--controller", controllers), ("--no-eva", no_eva)):
+        for c in names or []:
+            if c not in known:
+                raise EvidenceError(f"{opt}: unknown controller {c!r} (known: {', '.join(known)})")
     chosen = model.only(*controllers) if controllers else model
+    # steps EVA is not run on (by request: the report lists them, nothing is claimed for them)
+    skipped = [c.name for c in chosen.controllers if c.name in (no_eva or [])]
     files = {p: generate.render_files(model, generate.CBackend(p)) for p in ("double", "float")}
     res: dict = dict(version=__version__, command=COMMAND, config=cfg.source,
                      config_sha256=generate.config_digest(cfg), controllers=[c.name for c in chosen.controllers])
@@ -132,8 +132,11 @@ def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, box
             counts = dict(zip(("double", "float"), ex.map(misra.count, [work / "misra_double", work / "misra_float"])))
         res["misra"] = dict(rows=misra.table(counts, misra.justifications()), counts=counts,
                             files=sorted(n for n in files["double"] if n.endswith(".c")))
-        res["eva"] = {"nan_probe": eva.nan_probe(work / "eva" / "probe"), "libm": eva.LIBM_SPEC, "runs": []}
+        res["eva"] = {"nan_probe": eva.nan_probe(work / "eva" / "probe"), "libm": eva.LIBM_SPEC, "runs": [],
+                      "not_run": skipped}
         for c in chosen.controllers:
+            if c.name in skipped:
+                continue
             say(f"Frama-C EVA: {c.name} (double) ...")
             derived = generate.block_functions(c, "double", False)["step"].derived
             r = eva.analyse(files["double"], c, derived, "double", work / "eva" / c.name, say=say,
@@ -149,6 +152,8 @@ def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, box
                                                 for x in res["eva"]["runs"]}}, indent=1, sort_keys=True) + "\n"}
         outputs["evidence.html"] = _html(md)
         for c in chosen.controllers:
+            if c.name in skipped:
+                continue
             for suffix in ("", "_guards"):
                 p = work / "eva" / c.name / f"eva_{c.name}{suffix}.c"
                 outputs[f"eva_{c.name}{suffix}.c"] = p.read_text(encoding="utf-8")
@@ -187,6 +192,10 @@ def differences(res: dict, recorded: dict) -> list[str]:
             if a != b:
                 out.append(f"MISRA {rule} ({p}): {b} findings, recorded {a}")
     rec = {x["controller"]: x for x in recorded.get("eva", {}).get("runs", [])}
+    now_names = {x["controller"] for x in res["eva"]["runs"]}
+    for name in sorted(set(rec) - now_names):
+        if name in res["controllers"]:
+            out.append(f"EVA {name}: not run, recorded as analysed")
     for x in res["eva"]["runs"]:
         r = rec.get(x["controller"])
         if r is None:
@@ -206,6 +215,9 @@ def add_arguments(p) -> None:
     p.add_argument("--against", metavar="FILE", help="a recorded evidence.json: exit 1 if a MISRA count or "
                                                      "an EVA result differs from it")
     p.add_argument("--pil-steps", type=int, default=2000, metavar="N", help="samples per PIL run (default 2000)")
+    p.add_argument("--no-eva", action="append", metavar="NAME",
+                   help="do not run Frama-C EVA on this controller's step (repeatable; the report lists it "
+                        "as not analysed)")
 
 
 def command(args) -> int:
@@ -227,7 +239,7 @@ def command(args) -> int:
                   file=sys.stderr)
             return 1
     res = run(Path(args.out), config.load(args.config), args.controller, Path(args.boxes) if args.boxes else None,
-              args.pil_steps)
+              args.pil_steps, no_eva=args.no_eva)
     print(f"wrote {args.out}/evidence.md, evidence.html, evidence.json in {res['seconds']:.0f} s")
     if recorded is not None:
         diff = differences(res, recorded)
