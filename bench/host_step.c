@@ -67,13 +67,17 @@ static double quantile(double *v, size_t n, double q)  /* v sorted */
     return v[i < n ? i : n - 1];
 }
 
+/* OUTPUT_SUM(s, y): s += each field of the outputs struct y in order, as a double
+ * (the integer ones, fault words and flags, too); host_fields.h is written by
+ * codegen/bench/host.py from the controller's outputs. */
+#include "host_fields.h"
+
 static double checksum(const outputs_t *y, size_t rows)
 {
-    const marc_real_t *r = (const marc_real_t *)y;
-    size_t n = rows * (sizeof(outputs_t) / sizeof(marc_real_t)), i;
+    size_t i;
     double s = 0.0;
-    for (i = 0; i < n; ++i) {
-        s += (double)r[i];
+    for (i = 0; i < rows; ++i) {
+        OUTPUT_SUM(s, y[i]);
     }
     return s;
 }

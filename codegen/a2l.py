@@ -44,6 +44,9 @@ INSTANCES = (("params", "cal.working"), ("state", "state"), ("inputs", "inputs")
 # after the law's own section (the block's parameters are named after their keys).
 SECTIONS = ("actuator", "limits", "sample", "mainloop")
 DATATYPE = {"double": "FLOAT64_IEEE", "float": "FLOAT32_IEEE"}
+# The integer fields (fault words and flags, Signal.ctype) by their C type.
+INT_DATATYPE = {"uint32_t": "ULONG"}
+INT_MAX = {"ULONG": 2 ** 32 - 1}
 TYPE_MAX = {"double": float(np.finfo(np.float64).max), "float": float(np.finfo(np.float32).max)}
 
 
@@ -147,25 +150,32 @@ def _doc(text: str) -> str:
 
 def context(cfg: config_mod.Config, b: Block, precision: str) -> dict:
     """What block.a2l.jinja lays out for block b."""
-    dtype = DATATYPE[precision]
+    real = DATATYPE[precision]
+
+    def dtype_of(s: Signal) -> str:
+        return INT_DATATYPE[s.ctype] if s.is_int else real
+
+    def full_range(s: Signal) -> tuple[float, float]:
+        return (0, INT_MAX[dtype_of(s)]) if s.is_int else (-TYPE_MAX[precision], TYPE_MAX[precision])
     everything = list(b.params) + list(b.state) + list(b.inputs) + list(b.outputs)
     cms = _compu_methods(everything)
     chars = []
     for s in b.params:
         key = config_key(cfg, b, s.name)
         if key is None:
-            lo, hi, rule = -TYPE_MAX[precision], TYPE_MAX[precision], "computed by the design, no rule"
+            lo, hi = full_range(s)
+            rule = "computed by the design, no rule"
         else:
             lo, hi, rule = rule_interval(key, cfg)
         chars.append(Item(f"{instance(b.name, 'params')}.{s.name}",
                           _doc(f"{s.doc} [{s.unit}] ({key or 'derived'}: {rule})"), s.unit,
-                          cms[s.unit], dtype, _number(lo), _number(hi)))
+                          cms[s.unit], dtype_of(s), _number(lo), _number(hi)))
     meas = []
     for group in ("state", "inputs", "outputs"):
         for s in getattr(b, group):
+            lo, hi = full_range(s)
             meas.append(Item(f"{instance(b.name, group)}.{s.name}", _doc(f"{s.doc} [{s.unit}]"),
-                             s.unit, cms[s.unit], dtype, _number(-TYPE_MAX[precision]),
-                             _number(TYPE_MAX[precision])))
+                             s.unit, cms[s.unit], dtype_of(s), _number(lo), _number(hi)))
     groups = []
     for g, _ in INSTANCES:
         inst = instance(b.name, g)
@@ -173,9 +183,16 @@ def context(cfg: config_mod.Config, b: Block, precision: str) -> dict:
         groups.append((inst, f"{b.name}_{g}_t", "REF_CHARACTERISTIC" if g == "params" else "REF_MEASUREMENT",
                        [i.name for i in items if i.name.startswith(inst + ".")]))
     return dict(n=b.name, doc=_doc(b.doc), characteristics=chars, measurements=meas,
-                compu_methods=sorted(cms.items(), key=lambda kv: kv[1]), datatype=dtype,
-                layout=f"RL_{dtype.split('_')[0]}", groups=groups,
+                compu_methods=sorted(cms.items(), key=lambda kv: kv[1]),
+                # one record layout per datatype of a CHARACTERISTIC (RL_FLOAT64, RL_ULONG)
+                layouts=[(layout_of(t), t) for t in sorted({c.datatype for c in chars})],
+                layout_of=layout_of, groups=groups,
                 format="%16.10" if precision == "double" else "%12.6")
+
+
+def layout_of(datatype: str) -> str:
+    """The RECORD_LAYOUT of a CHARACTERISTIC of this datatype."""
+    return f"RL_{datatype.split('_')[0]}"
 
 
 def files(model, precision: str, banner: str) -> dict[str, str]:

@@ -17,24 +17,28 @@ from .block import Block
 from .extension import Extension, load  # noqa: F401
 from .toolchain import ToolchainError  # noqa: F401
 
-class _Structs:
-    """numpy <-> C struct arrays for one block (all fields are marc_real_t)."""
+# The C types of the structs' integer fields (fault words and flags, block.WORD).
+_INT_CNAMES = frozenset({"uint32_t", "unsigned int", "uint8_t", "unsigned char"})
 
-    def __init__(self, ext: Extension, block: Block):
-        self.ext, self.block = ext, block
-        self.ffi, self.lib = ext.ffi, ext.lib
-        size = np.dtype(ext.dtype).itemsize
-        for group in ("params", "state", "inputs", "outputs"):
-            n = len(getattr(block, group))
-            ctype = f"{block.name}_{group}_t"
-            # params: the runtime fields, then the derived struct d (written by prepare)
-            end = self.ffi.offsetof(ctype, "d") if group == "params" else self.ffi.sizeof(ctype)
-            if end != n * size:
-                raise RuntimeError(f"{ctype} is padded; cannot map it to numpy")
 
-    def array(self, ptr, n_fields: int, count: int = 1) -> np.ndarray:
-        buf = self.ffi.buffer(ptr, count * n_fields * np.dtype(self.ext.dtype).itemsize)
-        return np.frombuffer(buf, dtype=self.ext.dtype).reshape(count, n_fields)
+def int_fields(ffi, ptr) -> frozenset:
+    """The names of the integer fields of the struct ptr points to (asked of cffi, so
+    that code without the model, a study's worker, knows them too)."""
+    t = ffi.typeof(ptr).item
+    return frozenset(n for n, f in t.fields if f.type.kind == "primitive" and f.type.cname in _INT_CNAMES)
+
+
+def set_field(ptr, key: str, value, ints: frozenset) -> None:
+    """ptr.key = value; into an integer field only a whole number (what the C holds),
+    else a ValueError naming the field."""
+    if key in ints:
+        v = float(value)
+        if not (0.0 <= v < 2.0 ** 32 and v.is_integer()):
+            raise ValueError(f"{key}: an integer field (a flag or fault word) takes a whole number "
+                             f"0 .. 2^32-1, got {value!r}")
+        setattr(ptr, key, int(v))
+    else:
+        setattr(ptr, key, float(value))
 
 
 class Controller:
@@ -47,21 +51,22 @@ class Controller:
     def __init__(self, ext: Extension, name: str, params: dict[str, float] | None = None):
         self.ext = ext
         self.block = ext.model.block(name)
-        self._s = _Structs(ext, self.block)
         ffi, lib = ext.ffi, ext.lib
         self._p = ffi.new(f"{name}_params_t *")
         self._x = ffi.new(f"{name}_state_t *")
         getattr(lib, f"{name}_init")(self._p, self._x)
-        self._step = getattr(lib, f"{name}_step")
-        self._run = getattr(lib, f"{name}_run")
+        self._step = getattr(lib, f"{name}_step")         # on structs (cdata)
+        # the struct <-> rows-of-reals entry points of the binding (codegen/flat.py)
+        self._run = getattr(lib, f"{name}_run_flat")
         self._reset = getattr(lib, f"{name}_reset")
         self._prepare = getattr(lib, f"{name}_prepare")
         self._check = getattr(lib, f"{name}_check_params")
         # Every parameter write re-prepares p (derived terms, range check), so a
         # stale p->d cannot be reached through this API.
-        self.params = _FieldView(self._p, self.block.names("params"), self._prepare)
-        # step(): preallocated C structs and numpy views of them (no per-call allocation)
-        self._u1 = ffi.new(f"{name}_inputs_t *")
+        self.params = _FieldView(self._p, self.block.names("params"), self._prepare,
+                                 int_fields(ffi, self._p))
+        # step(): a preallocated input row (no per-call allocation)
+        self._u1 = np.zeros(len(self.block.inputs), dtype=ext.dtype)
         self.step = self._stepper()
         if params:
             for k, v in params.items():
@@ -97,10 +102,10 @@ class Controller:
         one allocation per _BLOCK steps instead of one per step).  A closure over
         its buffers: no attribute lookups per call (the bench's wrapper overhead)."""
         ffi, dtype, B = self.ext.ffi, self.ext.dtype, self._BLOCK
-        cstep, p, x, u1 = self._step, self._p, self._x, self._u1
+        crun, p, x, u1v = self._run, self._p, self._x, self._u1
         nu = len(self.block.inputs)
-        u1v = self._s.array(u1, nu)[0]
-        n_out, out_t = len(self.block.outputs), f"{self.block.name}_outputs_t *"
+        u1 = ffi.cast("marc_real_t *", ffi.from_buffer(u1v, require_writable=True))
+        n_out = len(self.block.outputs)
         rows = rows_c = None
         k = B                          # no block of output rows yet
 
@@ -108,13 +113,13 @@ class Controller:
             nonlocal rows, rows_c, k
             if k == B:
                 rows = np.empty((B, n_out), dtype=dtype)
-                rows_c = ffi.cast(out_t, ffi.from_buffer(rows, require_writable=True))
+                rows_c = ffi.cast("marc_real_t *", ffi.from_buffer(rows, require_writable=True))
                 k = 0
             try:
                 u1v[...] = u
             except ValueError:         # (nu, 1) and the like; a wrong count raises here
                 u1v[...] = np.reshape(u, nu)
-            cstep(p, x, u1, rows_c + k)
+            crun(p, x, u1, rows_c + k * n_out, 1)
             k += 1
             return rows[k - 1]
         step.__doc__ = Controller._stepper.__doc__
@@ -127,17 +132,17 @@ class Controller:
             raise ValueError(f"inputs must be (n, {len(self.input_names)}): {self.input_names}")
         n = U.shape[0]
         Y = np.zeros((n, len(self.output_names)), dtype=self.ext.dtype)
-        ffi, name = self.ext.ffi, self.block.name
-        self._run(self._p, self._x, ffi.cast(f"{name}_inputs_t *", ffi.from_buffer(U)),
-                  ffi.cast(f"{name}_outputs_t *", ffi.from_buffer(Y, require_writable=True)), n)
+        ffi = self.ext.ffi
+        self._run(self._p, self._x, ffi.cast("marc_real_t *", ffi.from_buffer(U)),
+                  ffi.cast("marc_real_t *", ffi.from_buffer(Y, require_writable=True)), n)
         return Y
 
 
 class _FieldView:
     """dict-like access to the fields of a C struct."""
 
-    def __init__(self, ptr, names: list[str], changed=None):
-        self._ptr, self._names, self._changed = ptr, names, changed
+    def __init__(self, ptr, names: list[str], changed=None, ints: frozenset = frozenset()):
+        self._ptr, self._names, self._changed, self._ints = ptr, names, changed, ints
 
     def __getitem__(self, key: str) -> float:
         self._check(key)
@@ -145,7 +150,7 @@ class _FieldView:
 
     def __setitem__(self, key: str, value: float) -> None:
         self._check(key)
-        setattr(self._ptr, key, float(value))
+        set_field(self._ptr, key, value, self._ints)
         if self._changed is not None:
             self._changed(self._ptr)
 
@@ -170,13 +175,15 @@ def exogenous_matrix(names, signals, n: int, out: np.ndarray | None = None,
     return E
 
 
-def configure(lib, blocks) -> None:
+def configure(lib, blocks, ffi) -> None:
     """Set parameters, then reset: blocks is [(block name, params ptr, state ptr,
     {param: value})].  Every block is reset (its prepare recomputes the derived
-    terms) only after all its parameters are written, so nothing derived is stale."""
+    terms) only after all its parameters are written, so nothing derived is stale.
+    ffi: the extension's (it finds the integer fields)."""
     for name, p, _x, values in blocks:
+        ints = int_fields(ffi, p)
         for k, v in values.items():
-            setattr(p, k, float(v))
+            set_field(p, k, v, ints)
     for name, p, x, _values in blocks:
         getattr(lib, f"{name}_reset")(p, x)
 
@@ -219,9 +226,9 @@ class ChunkedLoop:
         if self.E.shape != (CHUNK, len(names.exo)) or self.E.dtype != np.dtype(dtype):
             raise ValueError(f"E must be ({CHUNK}, {len(names.exo)}) {np.dtype(dtype)}")
         self.L = np.empty((CHUNK, len(names.log)), dtype=dtype)
-        self._e = ffi.cast(f"{names.loop}_exo_t *", ffi.from_buffer(self.E))
-        self._l = ffi.cast(f"{names.loop}_log_t *", ffi.from_buffer(self.L, require_writable=True))
-        self._run = getattr(lib, f"{names.loop}_run")
+        self._e = ffi.cast("marc_real_t *", ffi.from_buffer(self.E))
+        self._l = ffi.cast("marc_real_t *", ffi.from_buffer(self.L, require_writable=True))
+        self._run = getattr(lib, f"{names.loop}_run_flat")   # rows of reals (codegen/flat.py)
 
     def run(self, m: int) -> np.ndarray:
         """Run the first m (<= CHUNK) rows of E: their log, a view of L that the next
@@ -238,7 +245,7 @@ class ClosedLoop:
         self.loop = ext.model.loop(controller)
         self.plant = Controller(ext, self.loop.plant.name)
         self.controller = Controller(ext, controller)
-        self._run = getattr(ext.lib, f"{self.loop.name}_run")
+        self._run = getattr(ext.lib, f"{self.loop.name}_run_flat")   # rows of reals (codegen/flat.py)
         self._chunked = None         # run_columns' ChunkedLoop (allocated once)
 
     @property
@@ -265,7 +272,7 @@ class ClosedLoop:
                 c.params._check(k)
                 values[k] = v
             blocks.append((c.block.name, c._p, c._x, values))
-        configure(self.ext.lib, blocks)
+        configure(self.ext.lib, blocks, self.ext.ffi)
 
     def exogenous(self, signals, n: int, out: np.ndarray | None = None) -> np.ndarray:
         """The exogenous record E for run(): {name: samples or scalar}, absent names 0."""
@@ -322,8 +329,8 @@ class ClosedLoop:
             raise ValueError(f"out must be a writable C-contiguous {shape} {np.dtype(self.ext.dtype)} array")
         else:
             log = out
-        ffi, name = self.ext.ffi, self.loop.name
+        ffi = self.ext.ffi
         self._run(self.plant._p, self.plant._x, self.controller._p, self.controller._x,
-                  ffi.cast(f"{name}_exo_t *", ffi.from_buffer(E)),
-                  ffi.cast(f"{name}_log_t *", ffi.from_buffer(log, require_writable=True)), n)
+                  ffi.cast("marc_real_t *", ffi.from_buffer(E)),
+                  ffi.cast("marc_real_t *", ffi.from_buffer(log, require_writable=True)), n)
         return log

@@ -27,12 +27,32 @@ import casadi as ca
 import numpy as np
 
 
+# The C type of a fault word or a flag (a bit mask, or 0/1): an unsigned 32-bit
+# integer in the generated structs, declared with the signal (ctype=WORD).  The
+# maths stays real: the generated step loads such a field as marc_real_t and stores
+# it with a cast; its values are small integers, so both conversions are exact.
+WORD = "uint32_t"
+INT_CTYPES = (WORD,)
+
+
 @dataclass(frozen=True)
 class Signal:
     name: str
     unit: str = "-"
     doc: str = ""
     default: float = 0.0     # parameters: the configured value
+    ctype: str | None = None  # None: marc_real_t; WORD: a fault word or flag
+
+    def __post_init__(self) -> None:
+        if self.ctype is not None and self.ctype not in INT_CTYPES:
+            raise ValueError(f"{self.name}: ctype {self.ctype!r} not in {INT_CTYPES}")
+        if self.ctype is not None and not (self.default >= 0 and float(self.default).is_integer()):
+            raise ValueError(f"{self.name}: an integer field's default must be a whole number >= 0, "
+                             f"got {self.default!r}")
+
+    @property
+    def is_int(self) -> bool:
+        return self.ctype is not None
 
 
 @dataclass(frozen=True)
@@ -84,6 +104,10 @@ class Block:
     def names(self, group: str) -> list[str]:
         return [s.name for s in getattr(self, group)]
 
+    def int_fields(self, group: str) -> list[str]:
+        """The fields of a group (params, state, inputs, outputs) that are integers in C."""
+        return [s.name for s in getattr(self, group) if s.is_int]
+
     def defaults(self) -> dict[str, float]:
         return {s.name: s.default for s in self.params}
 
@@ -108,23 +132,25 @@ class Builder:
         if name in self._params or name in self._state or name in self._inputs:
             raise ValueError(f"{self.name}: signal {name!r} defined twice")
 
-    def param(self, name: str, default: float, unit: str = "-", doc: str = "") -> ca.SX:
+    def param(self, name: str, default: float, unit: str = "-", doc: str = "",
+              ctype: str | None = None) -> ca.SX:
         self._check_new(name)
         sym = ca.SX.sym(name)
-        self._params[name] = (Signal(name, unit, doc, float(default)), sym)
+        self._params[name] = (Signal(name, unit, doc, float(default), ctype), sym)
         return sym
 
-    def shared_param(self, name: str, default: float, unit: str = "-", doc: str = "") -> ca.SX:
+    def shared_param(self, name: str, default: float, unit: str = "-", doc: str = "",
+                     ctype: str | None = None) -> ca.SX:
         """A parameter that several instances of one law in this block share (the full
         car's four corners, codegen.car.blocks): declared on first use, the same symbol
         afterwards; asked again with another value or unit, an error."""
         if name in self._params:
             sig, sym = self._params[name]
-            if sig.default != float(default) or sig.unit != unit:
+            if sig.default != float(default) or sig.unit != unit or sig.ctype != ctype:
                 raise ValueError(f"{self.name}: shared parameter {name!r} asked with {default!r} {unit}, "
                                  f"declared with {sig.default!r} {sig.unit}")
             return sym
-        return self.param(name, default, unit, doc)
+        return self.param(name, default, unit, doc, ctype)
 
     def params_from(self, values: Mapping[str, float], units: Mapping[str, str],
                     names: Iterable[str], docs: Mapping[str, str] | None = None) -> dict[str, ca.SX]:
@@ -132,17 +158,17 @@ class Builder:
         docs = docs or {}
         return {k: self.param(k, float(values[k]), units.get(k, "-"), docs.get(k, "")) for k in names}
 
-    def state(self, name: str, init, unit: str = "-", doc: str = "") -> ca.SX:
+    def state(self, name: str, init, unit: str = "-", doc: str = "", ctype: str | None = None) -> ca.SX:
         """A state variable and its initial value (an expression of the parameters)."""
         self._check_new(name)
         sym = ca.SX.sym(name)
-        self._state[name] = (Signal(name, unit, doc), sym, init)
+        self._state[name] = (Signal(name, unit, doc, ctype=ctype), sym, init)
         return sym
 
-    def input(self, name: str, unit: str = "-", doc: str = "") -> ca.SX:
+    def input(self, name: str, unit: str = "-", doc: str = "", ctype: str | None = None) -> ca.SX:
         self._check_new(name)
         sym = ca.SX.sym(name)
-        self._inputs[name] = (Signal(name, unit, doc), sym)
+        self._inputs[name] = (Signal(name, unit, doc, ctype=ctype), sym)
         return sym
 
     def guard(self, name: str, limit: ca.SX) -> None:
@@ -177,7 +203,7 @@ class Builder:
         self.output("fault", 0.0, "-", "bit i set: guarded input i invalid (" +
                     ", ".join(f"{2 ** i}={n}" for i, (n, _) in enumerate(self._guards)) +
                     f"), {2 ** len(self._guards)}=parameters (check_params, prepare); "
-                    "state held, spool 0")
+                    "state held, spool 0", ctype=WORD)
 
     def _guarded_step(self, core: ca.Function) -> ca.Function:
         """The step with its fault guards, the semantics the C template implements:
@@ -243,10 +269,10 @@ class Builder:
         return ca.Function(f"{self.name}_guarded", P + X + U, outs + nxt,
                            core.name_in(), core.name_out())
 
-    def output(self, name: str, expr, unit: str = "-", doc: str = "") -> None:
+    def output(self, name: str, expr, unit: str = "-", doc: str = "", ctype: str | None = None) -> None:
         if name in self._outputs:
             raise ValueError(f"{self.name}: output {name!r} defined twice")
-        self._outputs[name] = (Signal(name, unit, doc), ca.SX(expr))
+        self._outputs[name] = (Signal(name, unit, doc, ctype=ctype), ca.SX(expr))
 
     def next(self, name: str, expr) -> None:
         if name not in self._state:

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import casadi as ca
 import numpy as np
@@ -577,10 +577,10 @@ class _StepWriter:
     as it is computed, and the guarded outputs with their own values under the guard."""
 
     def __init__(self, pr: _Printer, printed: list[int], owner: dict, lazy: set[int], late: set[int],
-                 outputs: Sequence[str], guarded: set[int]):
+                 outputs: Sequence[str], guarded: set[int], casts: Mapping[int, str] = {}):
         self.pr, self.nodes, self.printed = pr, pr.nodes, printed
         self.owner, self.lazy, self.late = owner, lazy, late
-        self.outputs, self.guarded = outputs, guarded
+        self.outputs, self.guarded, self.casts = outputs, guarded, casts
         self.stored_at: dict[int, list[int]] = {}
         for i, k in enumerate(pr.g.outs):
             self.stored_at.setdefault(k, []).append(i)
@@ -650,14 +650,27 @@ class _StepWriter:
                 for i in self.stored_at.get(k, ()):
                     if i in self.guarded and not in_cond:
                         continue           # stored under the guard
-                    lines.append(f"{pad}{self.outputs[i]} = {self.pr.ref(k)};")
+                    lines.append(self.store(i, k, pad))
                     self.done.add(i)
+
+    def store(self, i: int, k: int, pad: str) -> str:
+        """`output_i = node k;`: into an integer field (casts[i], a fault word or flag)
+        with an explicit conversion, a constant as an integer literal."""
+        ctype = self.casts.get(i)
+        if ctype is None:
+            return f"{pad}{self.outputs[i]} = {self.pr.ref(k)};"
+        n = self.nodes[k]
+        if n.op == ca.OP_CONST:
+            if not (n.value >= 0 and float(n.value).is_integer()):
+                raise EmitError(f"{self.pr.g.name}: {self.outputs[i]} is {ctype} but takes {n.value!r}")
+            return f"{pad}{self.outputs[i]} = {int(n.value)}U;"
+        return f"{pad}{self.outputs[i]} = ({ctype}){self.pr.ref(k)};"
 
     def store_rest(self, pad: str, lines: list[str], skip: set[int] = frozenset()) -> None:
         """The outputs not stored yet (inputs, constants, derived values), but `skip`."""
         for i, k in enumerate(self.pr.g.outs):
             if i not in self.done and i not in skip:
-                lines.append(f"{pad}{self.outputs[i]} = {self.pr.ref(k)};")
+                lines.append(self.store(i, k, pad))
                 self.done.add(i)
 
 
@@ -665,7 +678,7 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
          real: str = "real_t", work: str = "w", hoist: Sequence[int] = (),
          derived: str = "d", guard: str | None = None,
          guarded: Sequence[int] = (), guard_head: Sequence[str] = (),
-         guard_tail: Sequence[str] = ()) -> Emitted:
+         guard_tail: Sequence[str] = (), casts: Mapping[int, str] | None = None) -> Emitted:
     """Statements computing `outputs[i] = f(inputs)[i]` for a function of scalars.
 
     inputs: one C rvalue per function input; outputs: one C lvalue per output.
@@ -676,6 +689,8 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     stored only inside `if (guard) { ... }`, which starts with the lines guard_head
     (declarations), ends with the lines guard_tail and
     also computes every value only those outputs need (guarded_next_state).
+    casts: {output index: C integer type} for outputs stored into integer fields
+    (converted explicitly; the caller casts such inputs to real in their rvalues).
     """
     if precision not in PRECISIONS:
         raise EmitError(f"precision must be one of {PRECISIONS}, got {precision!r}")
@@ -700,7 +715,7 @@ def emit(f: ca.Function, inputs: Sequence[str], outputs: Sequence[str], precisio
     late = guarded_next_state(g, printed, owner, sorted(cond_set))
 
     pr = _Printer(g, inputs, precision, real, work, mask_set, names)
-    w = _StepWriter(pr, printed, owner, lazy, late, outputs, cond_set)
+    w = _StepWriter(pr, printed, owner, lazy, late, outputs, cond_set, casts or {})
     lines: list[str] = []
     w.region(None, 0, "", lines)
     w.flush(None, "", lines)

@@ -192,9 +192,13 @@ def exact_params(files: dict[str, str], b: Block, derived: list[str], precision:
                     "-lm", "-o", str(exe)], check=True, capture_output=True, timeout=300)
     out = subprocess.run([str(exe)], check=True, capture_output=True, text=True, timeout=60).stdout
     vals = {}
+    ints = set(b.int_fields("params")) | {"d.sealed"}     # flags: an unsigned literal
     for line in out.splitlines():
         k, v = line.split()
-        vals[k] = f"{v}U" if k == "d.sealed" else _literal(float.fromhex(v), precision)
+        if k == "d.sealed":
+            vals[k] = f"{v}U"
+        else:
+            vals[k] = f"{int(float.fromhex(v))}U" if k in ints else _literal(float.fromhex(v), precision)
     return vals
 
 
@@ -339,7 +343,7 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
     suffix = "" if precision == "double" else "F"
     lim = {s: params[l] for s, l in zip(b.guarded, b.guard_limits)}
     lines = [f"/* EVA harness of {n}_step ({precision}), written by `marc-codegen evidence`. */",
-             '#include <string.h>', '#include "eva_libm.h"', f'#include "{n}.h"', '#include "__fc_builtin.h"', "",
+             '#include <stdint.h>', '#include <string.h>', '#include "eva_libm.h"', f'#include "{n}.h"', '#include "__fc_builtin.h"', "",
              f"static {n}_params_t p;", f"static {n}_state_t x;", f"static {n}_inputs_t u;",
              f"static {n}_outputs_t y;", "", "static void load_params(void)", "{"]
     lines += [f"    p.{k} = {v};" for k, v in params.items()]
@@ -360,12 +364,18 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
     lines += ["    {", f"        {n}_params_t q;", f"        {n}_state_t xq;", f"        {n}_init(&q, &xq);",
               "    }", "    load_params();"]
 
+    ints = set(b.int_fields("state"))
+
+    def flag_value(name: str, v: float) -> str:
+        """A flag state's value as C: an unsigned literal for an integer field."""
+        return f"{int(v)}U" if name in ints else f"{_fmt(v)}{suffix}"
+
     def flags_split(indent: str) -> list[str]:
         out = []
         for name, bx in flags.items():
             out += [f"{indent}{{", f"{indent}    int f_{name} = Frama_C_interval(0, 1);",
                     f"{indent}    /*@ split f_{name}; */",
-                    f"{indent}    x.{name} = f_{name} ? {_fmt(bx.hi)}{suffix} : {_fmt(bx.lo)}{suffix};",
+                    f"{indent}    x.{name} = f_{name} ? {flag_value(name, bx.hi)} : {flag_value(name, bx.lo)};",
                     f"{indent}}}"]
         return out
 
@@ -373,7 +383,10 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
         out = []
         for s in b.state:
             bx = boxes[s.name]
-            if bx.kind == "flag" and flags_exact:
+            if s.is_int:        # an integer field: its values, exactly (never NaN)
+                out.append(f"{indent}/*@ assert {tag}box_{s.name}: x.{s.name} == {int(bx.lo)} || "
+                           f"x.{s.name} == {int(bx.hi)}; */")
+            elif bx.kind == "flag" and flags_exact:
                 out.append(f"{indent}/*@ assert {tag}box_{s.name}: x.{s.name} == {_fmt(bx.lo)} || "
                            f"x.{s.name} == {_fmt(bx.hi)}; */")
             else:
@@ -421,7 +434,8 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
             f"    v = {interval}(beyond, {top});", "    return (kind == 3) ? v : -v;", "}", ""]
         held = []
         for name, bx in flags.items():      # the state is held: a flag need not be cut
-            held.append(f"        x.{name} = Frama_C_interval(0, 1) ? {_fmt(bx.hi)}{suffix} : {_fmt(bx.lo)}{suffix};")
+            held.append(f"        x.{name} = Frama_C_interval(0, 1) ? {flag_value(name, bx.hi)} : "
+                        f"{flag_value(name, bx.lo)};")
         for s in b.inputs:
             L = float.fromhex(lim[s.name].rstrip("F"))
             nxt = (float(np.nextafter(L, np.inf)) if precision == "double"
@@ -432,7 +446,7 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
                 lines += [f"    {{   /* {s.name}: {kind} */", "        inputs_in_box();", "        state_in_box();"]
                 lines += held
                 lines += [f"        u.{s.name} = special({code}, {_fmt(nxt)}{suffix});", f"        {n}_step(&p, &x, &u, &y);",
-                          "        {", "            unsigned int fb = (unsigned int)y.fault;",
+                          "        {", "            uint32_t fb = y.fault;",
                           f"            /*@ assert g_fault_{s.name}_{kind}: (fb & {bit}U) != 0; */", "        }"]
                 lines += _output_asserts(b, f"g_{s.name}_{kind}_", "        ", suffix)
                 lines += box_asserts("        ", f"g_{s.name}_{kind}_", flags_exact=False)
@@ -450,7 +464,8 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
 
 
 def _output_asserts(b: Block, tag: str, indent: str, suffix: str) -> list[str]:
-    out = [f"{indent}/*@ assert {tag}out_{o.name}: \\is_finite(y.{o.name}); */" for o in b.outputs]
+    # an integer output (fault word, flag) is finite by its type
+    out = [f"{indent}/*@ assert {tag}out_{o.name}: \\is_finite(y.{o.name}); */" for o in b.outputs if not o.is_int]
     for o, v in b.fault_values:
         out.append(f"{indent}/*@ assert {tag}hold_{o}: y.{o} == {_fmt(v)}; */")
     return out

@@ -25,7 +25,7 @@ from pathlib import Path
 import cffi
 import numpy as np
 
-from . import toolchain
+from . import flat, toolchain
 from .generate import CBackend, Model, build_model, cdef, render_files
 from .toolchain import ToolchainError, compiler, compiler_identity
 
@@ -235,7 +235,9 @@ def load(model: Model | None = None, backend: CBackend = CBackend(), *,
         files = render_files(model, backend)
     files = {n: t for n, t in files.items()
              if n.endswith((".c", ".h")) and n not in backend.target_only}
-    decls = cdef(model, backend)
+    files[flat.FILE] = flat.source(model)     # the binding's rows-of-reals entry points
+    files[flat.HEADER] = flat.header(model)
+    decls = cdef(model, backend) + flat.decls(model)
     name, path = build(files, decls, cflags=cflags, verbose=verbose)
     module = _import(name, path)
     return Extension(ffi=module.ffi, lib=module.lib, model=model, backend=backend, path=path)

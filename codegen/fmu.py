@@ -46,7 +46,7 @@ FIXED_FOREVER = ("T",)
 
 @dataclass(frozen=True)
 class Variable:
-    vr: int                 # value reference; the ScalarVariable index is vr + 1
+    vr: int                 # value reference, numbered per type (Real 0.., Integer 0..)
     name: str               # the C struct field
     group: str              # params, inputs, outputs, state (the C struct)
     causality: str
@@ -55,6 +55,13 @@ class Variable:
     unit: str | None        # None: dimensionless ("-")
     description: str
     depends_on: tuple[int, ...] = ()   # outputs: ScalarVariable indices of the inputs they read
+    index: int = 0          # the ScalarVariable index (1-based, all types together)
+    ctype: str | None = None   # the C field's integer type (an FMI Integer), None: Real
+
+    @property
+    def type(self) -> str:
+        """The FMI type: an integer field (fault word, flag) is an Integer variable."""
+        return "Integer" if self.ctype is not None else "Real"
 
     @property
     def fmi_name(self) -> str:
@@ -97,10 +104,18 @@ def variables(b: Block, precision: str = "double") -> list[Variable]:
     start_of = (lambda v: repr(float(v))) if precision == "double" else (
         lambda v: repr(float(np.float32(v))))
     out: list[Variable] = []
+    count = {"Real": 0, "Integer": 0}
 
     def add(group, sig, causality, variability, start=None, depends_on=()):
-        out.append(Variable(len(out), sig.name, group, causality, variability, start,
-                            None if sig.unit in ("-", "") else sig.unit, sig.doc, tuple(depends_on)))
+        t = "Integer" if sig.is_int else "Real"
+        if sig.is_int and variability == "continuous":
+            variability = "discrete"        # FMI 2.0: an Integer is never continuous
+        if sig.is_int and start is not None:
+            start = str(int(float(start)))
+        out.append(Variable(count[t], sig.name, group, causality, variability, start,
+                            None if sig.unit in ("-", "") or sig.is_int else sig.unit, sig.doc,
+                            tuple(depends_on), len(out) + 1, sig.ctype))
+        count[t] += 1
 
     for i, s in enumerate(b.params):
         # A parameter the step reads takes effect at the next step: tunable.  One only
@@ -176,7 +191,8 @@ def package(model: Model, b: Block, precision: str = "double",
         f" --precision {precision}" if precision != "double" else "") + (
         "" if model.config.source == "defaults" else f" --config {Path(model.config.source).name}")
     guid = _guid({**src, "command": command})   # the generated C decides the GUID
-    src[WRAPPER] = render(f"{WRAPPER}.jinja", n=b.name, vars=vs, guid=guid, command=command,
+    src[WRAPPER] = render(f"{WRAPPER}.jinja", n=b.name, vars=[v for v in vs if v.type == "Real"],
+                          ints=[v for v in vs if v.type == "Integer"], guid=guid, command=command,
                           version=__version__)
     T = float(b.defaults()["T"])
     from .units import base_unit      # <BaseUnit> (SI exponents) where the unit has one

@@ -175,20 +175,25 @@ class _Fn:
 DERIVED = "p->d."
 
 
-def _emit_fn(f: ca.Function, groups: list[tuple[str, list[str]]], outputs: list[str],
+def _emit_fn(f: ca.Function, groups: list[tuple[str, tuple]], outputs: list[tuple[str, object]],
              precision: str, hoist_first: int = 0, held_from: int | None = None,
              state_type: str = "") -> _Fn:
     """Emit f whose inputs are the concatenation of `groups` (C pointer, field names).
     hoist_first: the first inputs (the parameters) whose terms go to NAME_prepare.
     held_from: outputs from this index on are the next state, computed and stored
     only on a sample without fault (`bad == 0U`, the guarded step's mask), into a
-    local `xn` of type state_type declared in that block."""
-    inputs = [f"{ptr}->{name}" for ptr, names in groups for name in names]
+    local `xn` of type state_type declared in that block.  The fields are Signals:
+    an integer one (a fault word or flag, Signal.ctype) is read as marc_real_t and
+    stored with a cast, at the struct boundary; the maths between is real."""
+    inputs = [f"((marc_real_t){ptr}->{s.name})" if s.is_int else f"{ptr}->{s.name}"
+              for ptr, sigs in groups for s in sigs]
+    casts = {i: s.ctype for i, (_, s) in enumerate(outputs) if s.is_int}
+    outputs = [lv for lv, _ in outputs]
     held = {} if held_from is None else dict(
         guard="bad == 0U", guarded=range(held_from, len(outputs)),
         guard_head=[f"{state_type} xn;"], guard_tail=["*x = xn;"])
     e = emit_c.emit(f, inputs, outputs, precision, real="marc_real_t",
-                    hoist=range(hoist_first), derived=DERIVED + "d", **held)
+                    hoist=range(hoist_first), derived=DERIVED + "d", casts=casts, **held)
     fn = _Fn(lines=e.lines,
              prepare=e.prepare, derived=[d[len(DERIVED):] for d in e.derived])
     # Silence nothing: a struct argument the maths does not read is cast to void.
@@ -201,21 +206,21 @@ def _emit_fn(f: ca.Function, groups: list[tuple[str, list[str]]], outputs: list[
 
 
 def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
-    P, X, U = b.names("params"), b.names("state"), b.names("inputs")
-    Y = b.names("outputs")
+    P, X, U, Y = b.params, b.state, b.inputs, b.outputs
+
+    def to(ptr, sigs):
+        return [(f"{ptr}{s.name}", s) for s in sigs]
     fns = {
-        "reset": _emit_fn(b.reset, [("p", P)], [f"x->{n}" for n in X], precision),
+        "reset": _emit_fn(b.reset, [("p", P)], to("x->", X), precision),
         # parameter-only terms of a controller's step are computed by NAME_prepare
         "step": _emit_fn(b.printed_step, [("p", P), ("x", X), ("u", U)],
-                         [f"y->{n}" for n in Y] + [f"xn.{n}" for n in X], precision,
+                         to("y->", Y) + to("xn.", X), precision,
                          hoist_first=0 if split else len(P),
                          held_from=len(Y) if b.guarded else None, state_type=f"{b.name}_state_t"),
     }
     if split:
-        fns["output"] = _emit_fn(b.output, [("p", P), ("x", X), ("u", U)], [f"y->{n}" for n in Y],
-                                 precision)
-        fns["update"] = _emit_fn(b.update, [("p", P), ("x", X), ("u", U)], [f"xn.{n}" for n in X],
-                                 precision)
+        fns["output"] = _emit_fn(b.output, [("p", P), ("x", X), ("u", U)], to("y->", Y), precision)
+        fns["update"] = _emit_fn(b.update, [("p", P), ("x", X), ("u", U)], to("xn.", X), precision)
     return fns
 
 
@@ -251,7 +256,8 @@ def render_files(model: Model, backend: CBackend = CBackend()) -> dict[str, str]
         split = b is model.plant
         ctx = dict(banner=head, b=b, n=b.name, split=split,
                    fns=block_functions(b, prec, split),
-                   literals={s.name: emit_c.literal(s.default, prec) for s in b.params},
+                   literals={s.name: f"{int(s.default)}U" if s.is_int else emit_c.literal(s.default, prec)
+                             for s in b.params},
                    zero=emit_c.literal(0.0, prec), seal="0x4D415243U",
                    rule_rhs=[f"p->{r.rhs}" if isinstance(r.rhs, str) else emit_c.literal(r.rhs, prec)
                              for r in b.rules],

@@ -244,11 +244,15 @@ class Reader:
 
 
 class Writer:
-    """An MF4 output: master time t = k T and one channel per output, with units."""
+    """An MF4 output: master time t = k T and one channel per output, with units.
+    ints: the names of the columns that are integer fields in C (fault words, flags):
+    written as uint32 channels (their values are whole numbers: exact)."""
 
-    def __init__(self, out: Path, names: list[str], units: list[str], T: float, comment: str = ""):
+    def __init__(self, out: Path, names: list[str], units: list[str], T: float, comment: str = "",
+                 ints=()):
         asammdf = _asammdf()
         self.out, self.names, self.units, self.T, self.comment = Path(out), names, units, T, comment
+        self.dtypes = [np.uint32 if n in set(ints) else np.float64 for n in names]
         if self.out.is_dir():
             raise MdfError(f"--output: {self.out} is a folder, not a file")
         self.mdf = asammdf.MDF(version="4.10")
@@ -260,14 +264,17 @@ class Writer:
         Y = np.asarray(Y, dtype=float)
         t = np.arange(self.n, self.n + len(Y), dtype=float) * self.T   # t = k T, as the CSV writes it
         if self.index is None:
-            sigs = [Signal(np.ascontiguousarray(Y[:, j]), t, name=n, unit=u)
+            sigs = [Signal(self._column(Y, j), t, name=n, unit=u)
                     for j, (n, u) in enumerate(zip(self.names, self.units))]
             self.index = self.mdf.append(sigs, comment=self.comment)
             self.index = len(self.mdf.groups) - 1 if self.index is None else self.index
         else:
-            self.mdf.extend(self.index, [(t, None)] + [(np.ascontiguousarray(Y[:, j]), None)
+            self.mdf.extend(self.index, [(t, None)] + [(self._column(Y, j), None)
                                                        for j in range(Y.shape[1])])
         self.n += len(Y)
+
+    def _column(self, Y: np.ndarray, j: int) -> np.ndarray:
+        return np.ascontiguousarray(Y[:, j]).astype(self.dtypes[j], copy=False)
 
     def commit(self) -> None:
         """Save to a temporary file beside the output, then rename it over the output."""
@@ -322,7 +329,8 @@ def replay(ext, controller: str, log: Path, out: Path, resample: bool = False) -
     n = 0
     try:
         if is_mdf(out):
-            w = Writer(out, c.output_names, out_units, T, comment=f"marc-codegen replay --controller {controller}")
+            w = Writer(out, c.output_names, out_units, T, comment=f"marc-codegen replay --controller {controller}",
+                       ints=block.int_fields("outputs"))
             try:
                 t0 = None
                 for first, U, t in blocks:
@@ -360,17 +368,28 @@ def replay(ext, controller: str, log: Path, out: Path, resample: bool = False) -
 
 
 def write_log(path: Path, columns: dict[str, np.ndarray], units: dict[str, str], T: float,
-              comment: str = "") -> Path:
+              comment: str = "", ints=()) -> Path:
     """One MF4 file: master time t = k T and each column with its unit (transaction: a
-    temporary file renamed over `path`)."""
+    temporary file renamed over `path`); ints: the integer columns (uint32 channels)."""
     names = list(columns)
-    w = Writer(Path(path), names, [units.get(n, "") for n in names], T, comment)
+    w = Writer(Path(path), names, [units.get(n, "") for n in names], T, comment, ints)
     try:
         w.write(np.column_stack([np.asarray(columns[n], dtype=float) for n in names]))
         w.commit()
     finally:
         w.close()
     return Path(path)
+
+
+def loop_ints(loop) -> set[str]:
+    """The log columns of a closed loop that are integer fields in C (fault words, flags),
+    with and without their struct prefix for the outputs (as Recorder names them)."""
+    out = set()
+    for prefix, block, group in (("x.", loop.plant, "state"), ("xc.", loop.controller, "state"),
+                                 ("plant.", loop.plant, "outputs"), ("ctrl.", loop.controller, "outputs")):
+        for n in block.int_fields(group):
+            out.add(prefix + n)
+    return out
 
 
 def loop_units(loop) -> dict[str, str]:
@@ -416,8 +435,13 @@ class Recorder:
         cols = {k: v for k, v in log.items() if "." in k} if any("." in k for k in log) else dict(log)
         comment = json.dumps({"loop": name, "samples": n, "ctrl_params": ctrl_params or {},
                               "plant_params": plant_params or {}}, sort_keys=True)
+        loop = self.ext.model.loop(name)
+        ints = loop_ints(loop)
+        # a short name (an output without its struct) is an integer one if its column is
+        ints |= {k for k in cols if "." not in k and any(c.endswith("." + k) and c.startswith(("plant.", "ctrl."))
+                                                         for c in ints)}
         return write_log(self.folder / f"{name}-{h.hexdigest()[:12]}.mf4", cols, self.units(name), self.T,
-                         comment=comment)
+                         comment=comment, ints=ints)
 
 
 def write_study_log(path: Path, study, case: int, controller: str, log: np.ndarray, names) -> Path:
@@ -426,6 +450,6 @@ def write_study_log(path: Path, study, case: int, controller: str, log: np.ndarr
     from .generate import build_model
     from .study import cases
     T = cases.params(cases.probe(study), controller, cases.values(study, case))[0]["T"]
-    units = loop_units(build_model(study.base).loop(controller))
-    return write_log(path, {n: log[:, j] for j, n in enumerate(names)}, units, T,
-                     comment=f"marc-codegen study replay --case {case}: {controller}")
+    loop = build_model(study.base).loop(controller)
+    return write_log(path, {n: log[:, j] for j, n in enumerate(names)}, loop_units(loop), T,
+                     comment=f"marc-codegen study replay --case {case}: {controller}", ints=loop_ints(loop))

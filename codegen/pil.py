@@ -138,8 +138,14 @@ def run_pil(controller: str = "marc", steps: int = 4000, bad_every: int = 97,
         elf = build_elf(files, controller, work, max_steps=steps)
         (work / baremetal.IN_FILE).write_bytes(np.ascontiguousarray(U, dtype="<f4").tobytes())
         r = _run(["timeout", "--kill-after=5", "300", *baremetal.QEMU, "-kernel", str(elf)], work)
-        out = np.frombuffer((work / baremetal.OUT_FILE).read_bytes(), dtype="<f4")
-        target = out.reshape(-1, len(block.outputs))
+        raw = (work / baremetal.OUT_FILE).read_bytes()
+        # float build: every field 4 bytes (float32, or uint32 for a fault word or flag)
+        out = np.frombuffer(raw, dtype="<f4").reshape(-1, len(block.outputs)).copy()
+        words = np.frombuffer(raw, dtype="<u4").reshape(-1, len(block.outputs))
+        for j, s in enumerate(block.outputs):
+            if s.is_int:
+                out[:, j] = words[:, j].astype(np.float32)
+        target = out
         if target.shape != host.shape:
             raise PILError(f"target wrote {target.shape[0]} rows, expected {host.shape[0]}")
         d = ulp_distance(target, host)

@@ -17,7 +17,7 @@ import dataclasses
 import casadi as ca
 
 from . import spec
-from .block import Block, Builder
+from .block import WORD, Block, Builder
 from .config import Config
 from .discretise import rk4
 from .models import actuator, main_loop
@@ -67,8 +67,8 @@ def _finish(b: Builder, system: SystemSpec, lim: dict[str, ca.SX]) -> Block:
 
 
 def _law_outputs(b: Builder, system: SystemSpec, sig: dict[str, ca.SX]) -> None:
-    for name, unit, doc in system.law.outputs:
-        b.output(name, sig[name], unit, doc)
+    for name, unit, doc, *ctype in system.law.outputs:
+        b.output(name, sig[name], unit, doc, *ctype)
 
 
 def _law_signals(b: Builder, cfg: Config, system: SystemSpec, F_d, u: dict[str, ca.SX]) -> dict:
@@ -112,7 +112,7 @@ def plant_block(cfg: Config) -> Block:
                        ("A_p", "V", "k_as", "k_p", "K_xd", "P_s", "tau", "x_sp_max"), cfg.docs["actuator"])
     p["beta"] = b.param("beta", cfg["rig"]["beta"], "Pa", "true bulk modulus of the rig")
     p["k_f"] = b.param("k_f", cfg["rig"]["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
-    p["valve_lag"] = b.param("valve_lag", _flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau")
+    p["valve_lag"] = b.param("valve_lag", _flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau", ctype=WORD)
     T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     X = [b.state(n, 0.0, u, d) for n, u, d in PLANT_STATE]
     x_sp_cmd = b.input("x_sp_cmd", "m", "spool command")

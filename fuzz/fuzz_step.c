@@ -64,7 +64,9 @@ static marc_real_t take(const uint8_t *d, size_t n, size_t *pos, marc_real_t typ
     }
 }
 
-#define STATE_N(T) (sizeof(T) / sizeof(marc_real_t))
+/* The real fields of the state: everything from x_f on (started, a uint32_t flag,
+ * comes first and is checked on its own). */
+#define STATE_N(T) ((sizeof(T) - offsetof(T, x_f)) / sizeof(marc_real_t))
 
 #define FUZZ_LAW(LAW, IS_MARC)                                                                   \
 static void fuzz_##LAW(const uint8_t *d, size_t n)                                                \
@@ -94,8 +96,9 @@ static void fuzz_##LAW(const uint8_t *d, size_t n)                              
         LAW##_step(&p, &x, &u[k], &y[k]);                                                          \
         CHECK(finite_r(y[k].x_sp) && rabs(y[k].x_sp) <= p.x_sp_max, "x_sp finite, within x_sp_max"); \
         CHECK(finite_r(y[k].i_sv), "i_sv finite");                                                 \
-        CHECK(y[k].fault == (marc_real_t)bits, "fault bits == invalid inputs");                    \
-        memcpy(s, &x, sizeof s);                                                                   \
+        CHECK(y[k].fault == bits, "fault bits == invalid inputs");                                 \
+        CHECK(x.started <= 1U, "started is 0 or 1");                                               \
+        memcpy(s, &x.x_f, sizeof s);                                                               \
         for (j = 0U; j < STATE_N(LAW##_state_t); ++j) { CHECK(finite_r(s[j]), "state finite"); }    \
         CHECK(x.theta_hat >= lo && x.theta_hat <= hi, "theta_hat within the projection range");   \
         if (IS_MARC) { MARC_CHECKS }                                                               \

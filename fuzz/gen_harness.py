@@ -82,7 +82,8 @@ def harness(model) -> str:
             lim = f"p.{limit[name]}"
             reads.append(f"        u.{name} = take(d, n, &pos, {lim});\n"
                          f"        if (!(rabs(u.{name}) <= {lim})) bad |= {bit}u;")
-        finite = "\n".join(f"        if (!isfinite(y.{o})) abort();" for o in c.names("outputs"))
+        finite = "\n".join(f"        if (!isfinite(y.{o.name})) abort();" for o in c.outputs
+                            if not o.is_int)          # a fault word or flag is an integer
         spool = "\n".join(f"            if (y.{o} != (marc_real_t)0) abort();"
                           for o in ("x_sp", "i_sv") if o in c.names("outputs"))
         parts.append(FN % {"n": c.name, "reads": "\n".join(reads), "finite": finite, "spool": spool})

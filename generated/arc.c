@@ -31,7 +31,6 @@ unsigned int arc_check_params(const arc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->theta_hat0;
     if (!(z == 0.0)) {
@@ -87,7 +86,7 @@ unsigned int arc_prepare(arc_params_t *p)
     const marc_real_t w89 = w88 * p->T;
     const marc_real_t w90 = p->kappa / w89;
     const marc_real_t w112 = -p->x_sp_max;
-    const marc_real_t w121 = p->adapt * p->T;
+    const marc_real_t w121 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w123 = w121 * p->gamma_1;
     p->d.d0 = w6;
     p->d.d1 = w11;
@@ -129,7 +128,7 @@ const arc_params_t arc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    0.0, /* adapt */
+    0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
     { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
@@ -144,7 +143,7 @@ void arc_init(arc_params_t *p, arc_state_t *x)
 void arc_reset(arc_params_t *p, arc_state_t *x)
 {
     (void)arc_prepare(p);
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
 }
@@ -154,7 +153,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 8
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     arc_inputs_t v = *u_in;
     const arc_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -176,7 +175,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w13 = p->d.d1 * u->F;
     const marc_real_t w14 = w8 - w13;
     const marc_real_t w15 = p->beta * w14;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
     y->F_df = w29;
@@ -246,7 +245,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     const marc_real_t w117 = -w32;
     y->dF_df = w117;
     y->theta_hat = x->theta_hat;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         arc_state_t xn;
         const marc_real_t w119 = w29 - w31;
@@ -257,10 +256,10 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
         const marc_real_t w127 = ((w126 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w126 : p->theta_1m;
         const marc_real_t w128 = ((w127 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w127 : p->theta_1M;
         xn.theta_hat = w128;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

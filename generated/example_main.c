@@ -82,7 +82,7 @@ int main(void)
         u->v_rel = sensor_read(2U);
         marc_step(marc_cal_active(cal), x, u, y);
         valve_write(y->i_sv);
-        if (y->fault != 0.0) {
+        if (y->fault != 0U) {
             ++faulty;
             if (faulty >= EXAMPLE_FAULT_LIMIT) {
                 status = 1;        /* persistent fault: the application's decision */

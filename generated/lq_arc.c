@@ -37,7 +37,6 @@ unsigned int lq_arc_check_params(const lq_arc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->theta_hat0;
     if (!(z == 0.0)) {
@@ -99,7 +98,7 @@ unsigned int lq_arc_prepare(lq_arc_params_t *p)
     const marc_real_t w104 = w103 * p->T;
     const marc_real_t w105 = p->kappa / w104;
     const marc_real_t w125 = -p->x_sp_max;
-    const marc_real_t w133 = p->adapt * p->T;
+    const marc_real_t w133 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w135 = w133 * p->gamma_1;
     p->d.d0 = w4;
     p->d.d1 = w51;
@@ -147,7 +146,7 @@ const lq_arc_params_t lq_arc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    0.0, /* adapt */
+    0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
     { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
@@ -162,7 +161,7 @@ void lq_arc_init(lq_arc_params_t *p, lq_arc_state_t *x)
 void lq_arc_reset(lq_arc_params_t *p, lq_arc_state_t *x)
 {
     (void)lq_arc_prepare(p);
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
 }
@@ -172,7 +171,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 512
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lq_arc_inputs_t v = *u_in;
     const lq_arc_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -221,7 +220,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * u->X4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -294,7 +293,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     const marc_real_t w129 = w127 / p->K_sv;
     y->i_sv = w129;
     y->theta_hat = x->theta_hat;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lq_arc_state_t xn;
         const marc_real_t w131 = w28 + w30;
@@ -305,10 +304,10 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
         const marc_real_t w139 = ((w138 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w138 : p->theta_1m;
         const marc_real_t w140 = ((w139 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w139 : p->theta_1M;
         xn.theta_hat = w140;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

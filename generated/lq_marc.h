@@ -6,6 +6,7 @@
 #define LQ_MARC_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -76,7 +77,7 @@ typedef struct {
     marc_real_t pi_delta; /* [1] width of the smooth projection's tails */
     marc_real_t kappa; /* [1] largest error gain per sample, theta_1M (c1 / theta_hat + b s1) T (not in the paper) */
     marc_real_t T; /* [s] sample period */
-    marc_real_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
+    uint32_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
     marc_real_t Pi_1; /* [1] bound |theta_1 - pi(theta_hat)| < Pi_1 used by u_1s */
     marc_real_t gamma_2; /* [1] adaptation rate, Eq. (21) */
     marc_real_t p_1; /* [1/(N^2 s)] covariance floor, Eq. (20) */
@@ -94,7 +95,7 @@ typedef struct {
 
 /* State: everything the controller remembers between steps. */
 typedef struct {
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t x_f; /* [N] command filter state, Eq. (18) */
     marc_real_t theta_hat; /* [1] estimate of theta_1 = beta / beta_nom */
     marc_real_t P1; /* [1/(N^2 s)] covariance of theta_hat, Eq. (22) */
@@ -134,9 +135,9 @@ typedef struct {
     marc_real_t k_f_hat; /* [N/(m/s)] friction estimate */
     marc_real_t P1; /* [1/(N^2 s)] covariance of theta_hat */
     marc_real_t zeta; /* [m/s] friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two */
-    marc_real_t fault_id; /* [-] 1: the identifier's next state was not finite; its state held */
+    uint32_t fault_id; /* [-] 1: the identifier's next state was not finite; its state held */
     marc_real_t F_d; /* [N] desired force of the main loop, -K X */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
 } lq_marc_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

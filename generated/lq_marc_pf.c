@@ -37,7 +37,6 @@ unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->gamma_2;
     z = z * p->p_1;
@@ -112,7 +111,7 @@ unsigned int lq_marc_pf_prepare(lq_marc_pf_params_t *p)
     const marc_real_t w152 = p->T / p->tau;
     const marc_real_t w153 = -w152;
     const marc_real_t w154 = expm1(w153);
-    const marc_real_t w192 = p->adapt * p->T;
+    const marc_real_t w192 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w201 = w192 * p->gamma_2;
     const marc_real_t w236 = -p->m_1;
     const marc_real_t w243 = p->theta_1m - w51;
@@ -168,7 +167,7 @@ const lq_marc_pf_params_t lq_marc_pf_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     800.0, /* gamma_2 */
     0.0005, /* p_1 */
@@ -193,7 +192,7 @@ void lq_marc_pf_init(lq_marc_pf_params_t *p, lq_marc_pf_state_t *x)
 void lq_marc_pf_reset(lq_marc_pf_params_t *p, lq_marc_pf_state_t *x)
 {
     (void)lq_marc_pf_prepare(p);
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->P1 = p->P1_0;
@@ -209,7 +208,7 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 1024
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lq_marc_pf_inputs_t v = *u_in;
     const lq_marc_pf_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -262,7 +261,7 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * u->X4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -421,12 +420,12 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
     const marc_real_t w256f = (w256p0 - w256p0) + (w256p1 - w256p1) + (w256p2 - w256p2) + (w256p3 - w256p3) + (w256p4 - w256p4) + (w256p5 - w256p5) + (w256p6 - w256p6) + (w256p7 - w256p7);
     const unsigned char w256 = (w256f == 0.0) ? 1U : 0U;
     const marc_real_t w257 = ((w256 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w257;
+    y->fault_id = (uint32_t)w257;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->zeta = u->v_rel;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lq_marc_pf_state_t xn;
         const marc_real_t w258 = w28 + w30;
@@ -453,10 +452,10 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
         const marc_real_t w281s = (w259 != 0U) ? w157 : x->x_m;
         const marc_real_t w281 = w281s + 0.0;
         xn.x_m = w281;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

@@ -89,7 +89,7 @@ void lq_pd_reset(lq_pd_params_t *p, lq_pd_state_t *x)
 {
     (void)lq_pd_prepare(p);
     (void)p;
-    x->started = 0.0;
+    x->started = 0U;
     x->e_prev = 0.0;
     x->D = 0.0;
 }
@@ -99,7 +99,7 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 512
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lq_pd_inputs_t v = *u_in;
     const lq_pd_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -151,7 +151,7 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w18 = w14 + w17;
     const marc_real_t w20 = w18 + u->F;
     const marc_real_t w21 = w3 - w20;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w28 = -w20;
     y->e = w28;
     const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
@@ -172,15 +172,15 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
     const marc_real_t w46 = -w18;
     y->F_df = w46;
     y->F_d = w46;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lq_pd_state_t xn;
-        xn.started = 1.0;
+        xn.started = 1U;
         xn.e_prev = w28;
         xn.D = w34;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

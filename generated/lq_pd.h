@@ -6,6 +6,7 @@
 #define LQ_PD_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -50,7 +51,7 @@ typedef struct {
 
 /* State: everything the controller remembers between steps. */
 typedef struct {
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t e_prev; /* [N] force error of the previous step */
     marc_real_t D; /* [N/s] filtered force-error rate */
 } lq_pd_state_t;
@@ -77,7 +78,7 @@ typedef struct {
     marc_real_t z1; /* [N] force tracking error F - F_df */
     marc_real_t F_df; /* [N] the force command it tracks: F_d itself (no command filter) */
     marc_real_t F_d; /* [N] desired force of the main loop, -K X */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel, 32=X1, 64=X2, 128=X3, 256=X4), 512=parameters (check_params, prepare); state held, spool 0 */
 } lq_pd_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

@@ -69,7 +69,6 @@ unsigned int lqg_arc_check_params(const lqg_arc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->theta_hat0;
     if (!(z == 0.0)) {
@@ -131,7 +130,7 @@ unsigned int lqg_arc_prepare(lqg_arc_params_t *p)
     const marc_real_t w104 = w103 * p->T;
     const marc_real_t w105 = p->kappa / w104;
     const marc_real_t w125 = -p->x_sp_max;
-    const marc_real_t w228 = p->adapt * p->T;
+    const marc_real_t w228 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w230 = w228 * p->gamma_1;
     p->d.d0 = w4;
     p->d.d1 = w51;
@@ -211,7 +210,7 @@ const lqg_arc_params_t lqg_arc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    0.0, /* adapt */
+    0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
     { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
@@ -230,7 +229,7 @@ void lqg_arc_reset(lqg_arc_params_t *p, lqg_arc_state_t *x)
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
     x->X_hat4 = 0.0;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
 }
@@ -240,7 +239,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 32
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lqg_arc_inputs_t v = *u_in;
     const lqg_arc_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -273,7 +272,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * x->X_hat4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -350,7 +349,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lqg_arc_state_t xn;
         const marc_real_t w131 = p->Phi11 * x->X_hat1;
@@ -425,10 +424,10 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
         const marc_real_t w234 = ((w233 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w233 : p->theta_1m;
         const marc_real_t w235 = ((w234 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w234 : p->theta_1M;
         xn.theta_hat = w235;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

@@ -6,6 +6,7 @@
 #define LQG_ARC_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -101,7 +102,7 @@ typedef struct {
     marc_real_t pi_delta; /* [1] width of the smooth projection's tails */
     marc_real_t kappa; /* [1] largest error gain per sample, theta_1M (c1 / theta_hat + b s1) T (not in the paper) */
     marc_real_t T; /* [s] sample period */
-    marc_real_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
+    uint32_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
     marc_real_t Pi_1; /* [1] bound |theta_1 - pi(theta_hat)| < Pi_1 used by u_1s */
     marc_real_t theta_hat0; /* [1] theta_hat(t0) */
     lqg_arc_derived_t d; /* written by lqg_arc_prepare() */
@@ -113,7 +114,7 @@ typedef struct {
     marc_real_t X_hat2; /* [m/s] estimate of X2 = x_w', wheel velocity */
     marc_real_t X_hat3; /* [m] estimate of X3 = x_w - x_c, suspension stroke */
     marc_real_t X_hat4; /* [m/s] estimate of X4 = x_c', body velocity */
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t x_f; /* [N] command filter state, Eq. (18) */
     marc_real_t theta_hat; /* [1] estimate of theta_1 = beta / beta_nom */
 } lqg_arc_state_t;
@@ -142,7 +143,7 @@ typedef struct {
     marc_real_t X_hat2; /* [m/s] state estimate at the start of the step */
     marc_real_t X_hat3; /* [m] state estimate at the start of the step */
     marc_real_t X_hat4; /* [m/s] state estimate at the start of the step */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel), 32=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel), 32=parameters (check_params, prepare); state held, spool 0 */
 } lqg_arc_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

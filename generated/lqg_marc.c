@@ -69,7 +69,6 @@ unsigned int lqg_marc_check_params(const lqg_marc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->gamma_2;
     z = z * p->p_1;
@@ -146,7 +145,7 @@ unsigned int lqg_marc_prepare(lqg_marc_params_t *p)
     const marc_real_t w160 = -w159;
     const marc_real_t w161 = expm1(w160);
     const marc_real_t w168 = p->A_p + p->A_p;
-    const marc_real_t w225 = p->adapt * p->T;
+    const marc_real_t w225 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w234 = w225 * p->gamma_2;
     const marc_real_t w269 = -p->m_1;
     const marc_real_t w276 = p->theta_1m - w51;
@@ -236,7 +235,7 @@ const lqg_marc_params_t lqg_marc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     800.0, /* gamma_2 */
     0.0005, /* p_1 */
@@ -265,7 +264,7 @@ void lqg_marc_reset(lqg_marc_params_t *p, lqg_marc_state_t *x)
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
     x->X_hat4 = 0.0;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->P1 = p->P1_0;
@@ -283,7 +282,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 32
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lqg_marc_inputs_t v = *u_in;
     const lqg_marc_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -316,7 +315,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * x->X_hat4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -503,7 +502,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     const marc_real_t w291f = (w291p0 - w291p0) + (w291p1 - w291p1) + (w291p2 - w291p2) + (w291p3 - w291p3) + (w291p4 - w291p4) + (w291p5 - w291p5) + (w291p6 - w291p6) + (w291p7 - w291p7) + (w291p8 - w291p8) + (w291p9 - w291p9);
     const unsigned char w291 = (w291f == 0.0) ? 1U : 0U;
     const marc_real_t w292 = ((w291 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w292;
+    y->fault_id = (uint32_t)w292;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
@@ -511,7 +510,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lqg_marc_state_t xn;
         const marc_real_t w294 = p->Phi11 * x->X_hat1;
@@ -608,10 +607,10 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
         const marc_real_t w417s = (w389 != 0U) ? w188 : x->chi;
         const marc_real_t w417 = w417s + 0.0;
         xn.chi = w417;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

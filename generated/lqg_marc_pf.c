@@ -69,7 +69,6 @@ unsigned int lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->gamma_2;
     z = z * p->p_1;
@@ -144,7 +143,7 @@ unsigned int lqg_marc_pf_prepare(lqg_marc_pf_params_t *p)
     const marc_real_t w152 = p->T / p->tau;
     const marc_real_t w153 = -w152;
     const marc_real_t w154 = expm1(w153);
-    const marc_real_t w192 = p->adapt * p->T;
+    const marc_real_t w192 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w201 = w192 * p->gamma_2;
     const marc_real_t w236 = -p->m_1;
     const marc_real_t w243 = p->theta_1m - w51;
@@ -232,7 +231,7 @@ const lqg_marc_pf_params_t lqg_marc_pf_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     800.0, /* gamma_2 */
     0.0005, /* p_1 */
@@ -261,7 +260,7 @@ void lqg_marc_pf_reset(lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x)
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
     x->X_hat4 = 0.0;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->P1 = p->P1_0;
@@ -277,7 +276,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 64
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lqg_marc_pf_inputs_t v = *u_in;
     const lqg_marc_pf_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -314,7 +313,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * x->X_hat4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -473,7 +472,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w256f = (w256p0 - w256p0) + (w256p1 - w256p1) + (w256p2 - w256p2) + (w256p3 - w256p3) + (w256p4 - w256p4) + (w256p5 - w256p5) + (w256p6 - w256p6) + (w256p7 - w256p7);
     const unsigned char w256 = (w256f == 0.0) ? 1U : 0U;
     const marc_real_t w257 = ((w256 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w257;
+    y->fault_id = (uint32_t)w257;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
@@ -482,7 +481,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lqg_marc_pf_state_t xn;
         const marc_real_t w259 = p->Phi11 * x->X_hat1;
@@ -573,10 +572,10 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
         const marc_real_t w376s = (w354 != 0U) ? w157 : x->x_m;
         const marc_real_t w376 = w376s + 0.0;
         xn.x_m = w376;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

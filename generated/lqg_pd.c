@@ -157,7 +157,7 @@ void lqg_pd_reset(lqg_pd_params_t *p, lqg_pd_state_t *x)
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
     x->X_hat4 = 0.0;
-    x->started = 0.0;
+    x->started = 0U;
     x->e_prev = 0.0;
     x->D = 0.0;
 }
@@ -167,7 +167,7 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 32
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lqg_pd_inputs_t v = *u_in;
     const lqg_pd_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -203,7 +203,7 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     const marc_real_t w18 = w14 + w17;
     const marc_real_t w20 = w18 + u->F;
     const marc_real_t w21 = w3 - w20;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w28 = -w20;
     y->e = w28;
     const marc_real_t w30s = (w24 != 0.0) ? x->e_prev : w28;
@@ -228,7 +228,7 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lqg_pd_state_t xn;
         const marc_real_t w49 = p->Phi11 * x->X_hat1;
@@ -295,12 +295,12 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
         const marc_real_t w141 = w138 + w140;
         const marc_real_t w142 = w133 + w141;
         xn.X_hat4 = w142;
-        xn.started = 1.0;
+        xn.started = 1U;
         xn.e_prev = w28;
         xn.D = w34;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

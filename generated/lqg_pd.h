@@ -6,6 +6,7 @@
 #define LQG_PD_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -86,7 +87,7 @@ typedef struct {
     marc_real_t X_hat2; /* [m/s] estimate of X2 = x_w', wheel velocity */
     marc_real_t X_hat3; /* [m] estimate of X3 = x_w - x_c, suspension stroke */
     marc_real_t X_hat4; /* [m/s] estimate of X4 = x_c', body velocity */
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t e_prev; /* [N] force error of the previous step */
     marc_real_t D; /* [N/s] filtered force-error rate */
 } lqg_pd_state_t;
@@ -113,7 +114,7 @@ typedef struct {
     marc_real_t X_hat2; /* [m/s] state estimate at the start of the step */
     marc_real_t X_hat3; /* [m] state estimate at the start of the step */
     marc_real_t X_hat4; /* [m/s] state estimate at the start of the step */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel), 32=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=stroke, 2=acc_w, 4=acc_c, 8=F, 16=v_rel), 32=parameters (check_params, prepare); state held, spool 0 */
 } lqg_pd_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

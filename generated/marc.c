@@ -31,7 +31,6 @@ unsigned int marc_check_params(const marc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->gamma_2;
     z = z * p->p_1;
@@ -102,7 +101,7 @@ unsigned int marc_prepare(marc_params_t *p)
     const marc_real_t w148 = -w147;
     const marc_real_t w149 = expm1(w148);
     const marc_real_t w156 = p->A_p + p->A_p;
-    const marc_real_t w213 = p->adapt * p->T;
+    const marc_real_t w213 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w222 = w213 * p->gamma_2;
     const marc_real_t w257 = -p->m_1;
     const marc_real_t w264 = p->theta_1m - w51;
@@ -154,7 +153,7 @@ const marc_params_t marc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     800.0, /* gamma_2 */
     0.0005, /* p_1 */
@@ -179,7 +178,7 @@ void marc_init(marc_params_t *p, marc_state_t *x)
 void marc_reset(marc_params_t *p, marc_state_t *x)
 {
     (void)marc_prepare(p);
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->P1 = p->P1_0;
@@ -197,7 +196,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 8
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_inputs_t v = *u_in;
     const marc_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -219,7 +218,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w13 = p->d.d1 * u->F;
     const marc_real_t w14 = w8 - w13;
     const marc_real_t w15 = p->beta * w14;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
     y->F_df = w29;
@@ -403,11 +402,11 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w279f = (w279p0 - w279p0) + (w279p1 - w279p1) + (w279p2 - w279p2) + (w279p3 - w279p3) + (w279p4 - w279p4) + (w279p5 - w279p5) + (w279p6 - w279p6) + (w279p7 - w279p7) + (w279p8 - w279p8) + (w279p9 - w279p9);
     const unsigned char w279 = (w279f == 0.0) ? 1U : 0U;
     const marc_real_t w280 = ((w279 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w280;
+    y->fault_id = (uint32_t)w280;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         marc_state_t xn;
         const marc_real_t w281 = w29 - w31;
@@ -440,10 +439,10 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
         const marc_real_t w310s = (w282 != 0U) ? w176 : x->chi;
         const marc_real_t w310 = w310s + 0.0;
         xn.chi = w310;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

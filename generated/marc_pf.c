@@ -31,7 +31,6 @@ unsigned int marc_pf_check_params(const marc_pf_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->gamma_2;
     z = z * p->p_1;
@@ -100,7 +99,7 @@ unsigned int marc_pf_prepare(marc_pf_params_t *p)
     const marc_real_t w140 = p->T / p->tau;
     const marc_real_t w141 = -w140;
     const marc_real_t w142 = expm1(w141);
-    const marc_real_t w180 = p->adapt * p->T;
+    const marc_real_t w180 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w189 = w180 * p->gamma_2;
     const marc_real_t w224 = -p->m_1;
     const marc_real_t w231 = p->theta_1m - w51;
@@ -150,7 +149,7 @@ const marc_pf_params_t marc_pf_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     800.0, /* gamma_2 */
     0.0005, /* p_1 */
@@ -175,7 +174,7 @@ void marc_pf_init(marc_pf_params_t *p, marc_pf_state_t *x)
 void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x)
 {
     (void)marc_pf_prepare(p);
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->P1 = p->P1_0;
@@ -191,7 +190,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 16
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_pf_inputs_t v = *u_in;
     const marc_pf_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -217,7 +216,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w13 = p->d.d1 * u->F;
     const marc_real_t w14 = w8 - w13;
     const marc_real_t w15 = p->beta * w14;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
     y->F_df = w29;
@@ -373,12 +372,12 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w244f = (w244p0 - w244p0) + (w244p1 - w244p1) + (w244p2 - w244p2) + (w244p3 - w244p3) + (w244p4 - w244p4) + (w244p5 - w244p5) + (w244p6 - w244p6) + (w244p7 - w244p7);
     const unsigned char w244 = (w244f == 0.0) ? 1U : 0U;
     const marc_real_t w245 = ((w244 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w245;
+    y->fault_id = (uint32_t)w245;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->P1 = x->P1;
     y->zeta = u->v_rel;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         marc_pf_state_t xn;
         const marc_real_t w246 = w29 - w31;
@@ -405,10 +404,10 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
         const marc_real_t w269s = (w247 != 0U) ? w145 : x->x_m;
         const marc_real_t w269 = w269s + 0.0;
         xn.x_m = w269;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

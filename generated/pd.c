@@ -71,7 +71,7 @@ void pd_reset(pd_params_t *p, pd_state_t *x)
 {
     (void)pd_prepare(p);
     (void)p;
-    x->started = 0.0;
+    x->started = 0U;
     x->e_prev = 0.0;
     x->D = 0.0;
 }
@@ -81,7 +81,7 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 8
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     pd_inputs_t v = *u_in;
     const pd_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -104,7 +104,7 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
     const marc_real_t w4 = p->kp * w3;
     const marc_real_t w8 = p->tau_d * x->D;
     const marc_real_t w9 = w8 + w3;
-    const marc_real_t w12 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w12 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w17s = (w12 != 0.0) ? x->e_prev : w3;
     const marc_real_t w17 = w17s + 0.0;
     const marc_real_t w18 = w9 - w17;
@@ -120,15 +120,15 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
     const marc_real_t w30 = u->F - u->F_d;
     y->z1 = w30;
     y->F_df = u->F_d;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         pd_state_t xn;
-        xn.started = 1.0;
+        xn.started = 1U;
         xn.e_prev = w3;
         xn.D = w21;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

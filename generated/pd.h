@@ -6,6 +6,7 @@
 #define PD_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -44,7 +45,7 @@ typedef struct {
 
 /* State: everything the controller remembers between steps. */
 typedef struct {
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t e_prev; /* [N] force error of the previous step */
     marc_real_t D; /* [N/s] filtered force-error rate */
 } pd_state_t;
@@ -64,7 +65,7 @@ typedef struct {
     marc_real_t de; /* [N/s] its filtered rate D */
     marc_real_t z1; /* [N] force tracking error F - F_df */
     marc_real_t F_df; /* [N] the force command it tracks: F_d itself (no command filter) */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel), 8=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel), 8=parameters (check_params, prepare); state held, spool 0 */
 } pd_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

@@ -6,6 +6,7 @@
 #define PLANT_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -45,7 +46,7 @@ typedef struct {
     marc_real_t x_sp_max; /* [m] spool stroke limit (not in the paper; assumption) */
     marc_real_t beta; /* [Pa] true bulk modulus of the rig */
     marc_real_t k_f; /* [N/(m/s)] friction, F_m = F_a + k_f v_rel */
-    marc_real_t valve_lag; /* [-] 1: spool lags by tau */
+    uint32_t valve_lag; /* [-] 1: spool lags by tau */
     marc_real_t T; /* [s] sample period */
     plant_derived_t d; /* written by plant_prepare() */
 } plant_params_t;

@@ -150,12 +150,16 @@ def test_addresses_limits_and_units_from_the_elf_parsed_back(build, folders, elv
     assert sorted(chars) == sorted(f"marc_cal.working.{s.name}" for s in b.params)   # no d, no seal
     assert sorted(meas) == sorted(f"marc_{g}.{s.name}" for g in ("state", "inputs", "outputs")
                                   for s in getattr(b, g))
+    real = "FLOAT64_IEEE" if prec == "double" else "FLOAT32_IEEE"
+    ints = {f"marc_cal.working.{n}" for n in b.int_fields("params")} | {
+        f"marc_{g}.{n}" for g in ("state", "inputs", "outputs") for n in b.int_fields(g)}
+    assert {"marc_outputs.fault", "marc_cal.working.adapt"} <= ints   # fault words and flags: uint32_t
     for name, c in chars.items():
         assert c.address == addr[name] != 0, name
-        assert layouts[c.deposit] == ("FLOAT64_IEEE" if prec == "double" else "FLOAT32_IEEE")
+        assert layouts[c.deposit] == ("ULONG" if name in ints else real), name
     for name, x in meas.items():
         assert x.ecu_address.address == addr[name] != 0, name
-        assert x.datatype == ("FLOAT64_IEEE" if prec == "double" else "FLOAT32_IEEE")
+        assert x.datatype == ("ULONG" if name in ints else real), name
     # units: the C header's for every object, the configuration's for every configured key
     header = files["marc.h"]
     for group, objs in (("params", chars), ("state", meas), ("inputs", meas), ("outputs", meas)):

@@ -49,6 +49,8 @@ class Slave:
             _UNZIPPED[str(path)] = fmpy.extract(str(path))
         self.dir = _UNZIPPED[str(path)]
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        # fault words and flags are Integer variables (their own value references)
+        self.ints = {v.name for v in self.md.modelVariables if v.type == "Integer"}
         self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                            modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.s.instantiate()
@@ -66,10 +68,21 @@ class Slave:
         return [v.name for v in self.md.modelVariables if v.causality == causality]
 
     def set(self, values: dict):
-        self.s.setReal([self.vr[k] for k in values], [float(v) for v in values.values()])
+        reals = {k: v for k, v in values.items() if k not in self.ints}
+        ints = {k: v for k, v in values.items() if k in self.ints}
+        if reals:
+            self.s.setReal([self.vr[k] for k in reals], [float(v) for v in reals.values()])
+        if ints:
+            self.s.setInteger([self.vr[k] for k in ints], [int(v) for v in ints.values()])
 
     def get(self, names):
-        return np.array(self.s.getReal([self.vr[n] for n in names]))
+        """The values by name, Integer ones (fault words, flags) as floats."""
+        reals = [n for n in names if n not in self.ints]
+        ints = [n for n in names if n in self.ints]
+        got = dict(zip(reals, self.s.getReal([self.vr[n] for n in reals]) if reals else []))
+        got |= dict(zip(ints, (float(v) for v in self.s.getInteger([self.vr[n] for n in ints]))
+                        if ints else []))
+        return np.array([got[n] for n in names])
 
     def step(self, h):
         self.s.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
@@ -180,7 +193,7 @@ def test_tunable_where_the_step_reads_it(built):
     assert by["c1"].variability == "tunable"          # read by every step
     assert by["theta_hat0"].variability == "fixed"    # only sets the initial state
     # the spool command reads the measurements directly; nothing reads the future
-    deps = {md.modelVariables[u.variable.valueReference].name: {d.name for d in u.dependencies}
+    deps = {u.variable.name: {d.name for d in u.dependencies}
             for u in md.outputs}
     assert deps["x_sp"] == {"F_d", "F", "v_rel"}
 
@@ -405,7 +418,7 @@ def test_a_step_at_another_time_than_the_instance_s_is_refused(built, ext, capsy
         assert getattr(err.value, "status", None) == FMI2_ERROR, t
     assert "current time" in capsys.readouterr().out
     s.s.doStep(currentCommunicationPoint=3 * T, communicationStepSize=2 * T)      # where it is: runs
-    assert s.s.getReal([s.vr["x.started"]])[0] == 1.0
+    assert s.s.getInteger([s.vr["x.started"]])[0] == 1
     s.close()
 
 
@@ -513,10 +526,12 @@ def test_memory_only_from_the_host_and_none_in_a_step(built, ext):
     s.exitInitializationMode()
     U, T = controller_log(ext, "lqg_marc", n=50)
     vrs = [v.valueReference for v in md.modelVariables if v.causality == "input"]
-    outs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    words = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Integer"]
     for k, u in enumerate(U):
         s.setReal(vrs, list(u))
         s.getReal(outs)
+        s.getInteger(words)
         s.doStep(currentCommunicationPoint=k * T, communicationStepSize=T)
     assert calls["alloc"] == after_instantiate
     state = s.getFMUstate()

@@ -88,9 +88,10 @@ def test_signed_zero_outputs_and_held_states_are_exact(model, ext):
             assert np.array_equal(_bits(list(c.state.values())), _bits(x_ref)), (name, u)
             x = x_ref
         # every state -0, then a bad sample: held bit for bit (an SX select gives +0)
-        for s in block.names("state"):
-            setattr(c._x, s, -0.0)
-        x = np.full(len(block.state), -0.0)
+        # (a flag, started, is a uint32_t: 0, it has no sign)
+        for s in block.state:
+            setattr(c._x, s.name, 0 if s.is_int else -0.0)
+        x = np.array([0.0 if s.is_int else -0.0 for s in block.state])
         u = [math.nan] + [0.0] * (n - 1)
         y_ref, x_ref = _reference_step(block, p, x, u)
         y = c.step(np.array(u))

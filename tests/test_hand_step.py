@@ -60,13 +60,13 @@ def _fuzz(block, X, rng, n):
     pick = rng.random(n)
     X0[pick < 0.15, th] = rng.uniform(lo - 0.5 * delta, lo, int((pick < 0.15).sum()))
     X0[(pick >= 0.15) & (pick < 0.3), th] = rng.uniform(hi, hi + delta, int(((pick >= 0.15) & (pick < 0.3)).sum()))
-    X0[:, names.index("started")] = rng.choice([0.0, 1.0, -0.0], n, p=[0.1, 0.85, 0.05])
+    X0[:, names.index("started")] = rng.choice([0.0, 1.0], n, p=[0.15, 0.85])   # a uint32_t flag
     return U, X0
 
 
 def _same(lib, block, U, X0=None, unsealed=False):
     _, so, dtype = lib
-    Yg, Yh, Xg, Xh = hand.pair(so, dtype, len(block.outputs), len(block.names("state")), U, X0, unsealed)
+    Yg, Yh, Xg, Xh = hand.pair(so, dtype, block, U, X0, unsealed)
     for what, a, b in (("outputs", Yg, Yh), ("next state", Xg, Xh)):
         bad = np.argwhere(_bits(a) != _bits(b))
         assert bad.size == 0, f"{what} differ at (row, column) {bad[:5].tolist()}: {a[tuple(bad[0])]} vs {b[tuple(bad[0])]}"

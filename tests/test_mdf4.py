@@ -85,7 +85,9 @@ def test_csv_and_the_same_log_as_mf4_give_bit_identical_outputs(tmp_path, model)
         assert list(ys) == block.names("outputs")
         for j, s in enumerate(block.outputs):
             col = a[:, header.index(s.name)]
-            assert ys[s.name].tobytes() == col.tobytes(), (name, s.name)
+            # a fault word or flag is a uint32 channel (its C type), its values those of the CSV
+            assert ys[s.name].dtype == (np.uint32 if s.is_int else np.float64), (name, s.name)
+            assert ys[s.name].astype(float).tobytes() == col.tobytes(), (name, s.name)
             assert units[s.name] == s.unit, s.name
 
 
@@ -107,8 +109,8 @@ def test_another_rate_is_refused_with_the_rate_and_resampled_when_asked(tmp_path
     header, a = _read_csv(tmp_path / "slow_out.csv")
     tb, ys, _, _ = _read_mf4(out)
     assert len(tb) == len(a) == n // 2
-    for name in ys:
-        assert ys[name].tobytes() == a[:, header.index(name)].tobytes(), name
+    for name in ys:        # fault words and flags: uint32 channels of the same values
+        assert ys[name].astype(float).tobytes() == a[:, header.index(name)].tobytes(), name
 
 
 def test_channels_in_two_groups_on_one_time_base(tmp_path, model, capsys):
@@ -243,6 +245,7 @@ def test_study_replay_writes_the_case_log_as_mf4(tmp_path, capsys):
     tb, ys, units, tunit = _read_mf4(out / "replay" / "case-000000001-lqg_marc.mf4")
     assert set(ys) == set(ref) and len(tb) == len(ref["ctrl.x_sp"]) == 500     # 0.2 s at T = 4e-4 s
     assert tb.tobytes() == (np.arange(500, dtype=float) * 4.0e-4).tobytes() and tunit == "s"
-    for k in ys:
-        assert ys[k].tobytes() == np.asarray(ref[k], dtype=float).tobytes(), k
+    for k in ys:           # fault words and flags: uint32 channels of the same values
+        assert ys[k].dtype == (np.uint32 if k in ("xc.started", "ctrl.fault", "ctrl.fault_id") else np.float64), k
+        assert ys[k].astype(float).tobytes() == np.asarray(ref[k], dtype=float).tobytes(), k
     assert units["plant.acc_c"] == "m/s^2" and units["ctrl.F_d"] == "N" and units["x.F_a"] == "N"

@@ -103,8 +103,9 @@ def test_unprepared_parameters_are_a_fault(ext, model):
         c = binding.Controller(ext, name)
         ffi = ext.ffi
         raw = ffi.new(f"{name}_params_t *")
+        ints = binding.int_fields(ffi, raw)          # adapt: a uint32_t flag
         for n in c.block.names("params"):
-            setattr(raw, n, c.params[n])
+            binding.set_field(raw, n, c.params[n], ints)
         y = ffi.new(f"{name}_outputs_t *")
         u = ffi.new(f"{name}_inputs_t *")
         for n, v in zip(c.input_names, _u(c.block)):

@@ -86,7 +86,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     if (d->sealed != SEAL) {
         bad |= 32U;
     }
-    const int started = K(0.5) < x->started;
+    const int started = K(0.5) < (real)x->started;
     const real X1 = x->X_hat1;
     const real X2 = x->X_hat2;
     const real X3 = x->X_hat3;
@@ -176,7 +176,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
                                 d->d16), d->d17);
     const int ok = FIN(e1) && FIN(chi_n) && FIN(psi_n) && FIN(x_m_n) && FIN(Omega_0_n) && FIN(Omega_n) &&
                    FIN(P2_n) && FIN(k_f_n) && FIN(P1_n) && FIN(th_n);
-    y->fault_id = ok ? K(0.0) : K(1.0);
+    y->fault_id = ok ? 0U : 1U;
     y->theta_hat = th;
     y->k_f_hat = k_f;
     y->P1 = P1;
@@ -184,7 +184,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     y->X_hat2 = X2;
     y->X_hat3 = X3;
     y->X_hat4 = X4;
-    y->fault = (real)bad;
+    y->fault = bad;
     if (bad == 0U) {
         /* the sampled observer: X_hat+ = Phi X_hat + G_F F + L_d (stroke, acc_w, acc_c) */
         const real s = u_in->stroke;
@@ -198,7 +198,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
                     ((p->Ld31 * s + p->Ld32 * aw) + p->Ld33 * ac);
         x->X_hat4 = ((((p->Phi41 * X1 + p->Phi42 * X2) + p->Phi43 * X3) + p->Phi44 * X4) + p->GF4 * F) +
                     ((p->Ld41 * s + p->Ld42 * aw) + p->Ld43 * ac);
-        x->started = K(1.0);
+        x->started = 1U;
         x->x_f = F_df + df;
         if (ok) {
             x->theta_hat = th_n + K(0.0);

@@ -79,7 +79,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     if (d->sealed != SEAL) {
         bad |= 8U;
     }
-    const int started = K(0.5) < x->started;
+    const int started = K(0.5) < (real)x->started;
     const real th = x->theta_hat;
     const real Omega = x->Omega;
     const real k_f = x->k_f_hat;
@@ -162,13 +162,13 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
                                 d->d16), d->d17);
     const int ok = FIN(e1) && FIN(chi_n) && FIN(psi_n) && FIN(x_m_n) && FIN(Omega_0_n) && FIN(Omega_n) &&
                    FIN(P2_n) && FIN(k_f_n) && FIN(P1_n) && FIN(th_n);
-    y->fault_id = ok ? K(0.0) : K(1.0);
+    y->fault_id = ok ? 0U : 1U;
     y->theta_hat = th;
     y->k_f_hat = k_f;
     y->P1 = P1;
-    y->fault = (real)bad;
+    y->fault = bad;
     if (bad == 0U) {
-        x->started = K(1.0);
+        x->started = 1U;
         x->x_f = F_df - df;
         if (ok) {
             x->theta_hat = th_n + K(0.0);

@@ -46,16 +46,35 @@ def pair_library(files: dict[str, str], name: str, precision: str, work: Path) -
     return lib
 
 
-def pair(lib: ctypes.CDLL, dtype, n_y: int, n_x: int, U: np.ndarray,
+def struct_dtype(signals, dtype) -> np.dtype:
+    """The numpy record of a generated struct: each field marc_real_t (dtype) or, for a
+    fault word or flag, uint32, laid out as C lays it out (align=True)."""
+    return np.dtype([(s.name, np.uint32 if s.is_int else dtype) for s in signals], align=True)
+
+
+def _records(rows: np.ndarray, rec: np.dtype) -> np.ndarray:
+    out = np.zeros(rows.shape[0], dtype=rec)
+    for j, name in enumerate(rec.names):
+        out[name] = rows[:, j]              # whole numbers for the integer fields: exact
+    return out
+
+
+def _rows(recs: np.ndarray, dtype) -> np.ndarray:
+    return np.column_stack([recs[name].astype(dtype) for name in recs.dtype.names])
+
+
+def pair(lib: ctypes.CDLL, dtype, block, U: np.ndarray,
          X0: np.ndarray | None = None, unsealed: bool = False):
     """(Yg, Yh, Xg, Xh): outputs and next states of the generated and the hand-written
-    step on the rows of U (from X0's rows, or one closed trajectory from init)."""
-    U = np.ascontiguousarray(U, dtype=dtype)
+    step on the rows of U (from X0's rows, or one closed trajectory from init), as rows
+    of reals (the integer fields converted)."""
+    ty, tx, tu = (struct_dtype(getattr(block, g), dtype) for g in ("outputs", "state", "inputs"))
+    U = _records(np.asarray(U, dtype=dtype), tu)
     n = U.shape[0]
-    out = [np.zeros((n, k), dtype=dtype) for k in (n_y, n_y, n_x, n_x)]
-    x0 = None if X0 is None else np.ascontiguousarray(X0, dtype=dtype)
+    out = [np.zeros(n, dtype=t) for t in (ty, ty, tx, tx)]
+    x0 = None if X0 is None else _records(np.asarray(X0, dtype=dtype), tx)
 
     def ptr(a):
         return None if a is None else a.ctypes.data_as(ctypes.c_void_p)
     lib.hand_pair(ctypes.c_size_t(n), ptr(U), ptr(x0), ctypes.c_int(int(unsealed)), *map(ptr, out))
-    return tuple(out)
+    return tuple(_rows(a, dtype) for a in out)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 from .. import toolchain
@@ -18,12 +19,27 @@ def build_host_harness(files: dict[str, str], name: str, work: Path,
     """The harness for the generated step, or (hand_written) for the step of
     bench/hand/<name>_hand.c linked next to the generated <name>.c."""
     gen = write_sources(files, work / "gen_double")
+    (gen / "host_fields.h").write_text(output_sum_macro(files, name), encoding="utf-8")
     exe = work / f"host_step_{name}{'_hand' if hand_written else ''}"
     extra = ([f"-DCTRL_STEP={hand.step_symbol(name)}", str(hand.source(name))]
              if hand_written else [])
     run_cmd([*toolchain.compiler(), *HOST_CFLAGS, "-g", f"-DCTRL={name}", f"-I{gen}", "-o", str(exe),
              str(BENCH_DIR / "host_step.c"), str(gen / f"{name}.c"), *extra, "-lm"])
     return exe
+
+
+_OUTPUTS = re.compile(r"typedef struct \{\n([^{}]*)\n\} (\w+)_outputs_t;")
+_FIELD = re.compile(r"^\s+\w+ (\w+);", re.M)
+
+
+def output_sum_macro(files: dict[str, str], name: str) -> str:
+    """host_step.c's OUTPUT_SUM: the fields of NAME_outputs_t as the generated header
+    declares them, in order (the binding's row order), each added as a double."""
+    body = next((m.group(1) for m in _OUTPUTS.finditer(files[f"{name}.h"]) if m.group(2) == name), None)
+    if body is None:
+        raise RuntimeError(f"{name}.h: no {name}_outputs_t")
+    terms = " ".join(f"(s) += (double)(y).{f};" for f in _FIELD.findall(body))
+    return f"#define OUTPUT_SUM(s, y) do {{ {terms} }} while (0)\n"
 
 
 def host_checksum(exe: Path, inputs: Path, rows: int) -> float:

@@ -22,7 +22,7 @@ import dataclasses
 import numpy as np
 
 from .. import loops
-from ..block import Block, Builder
+from ..block import WORD, Block, Builder
 from ..config import Config
 from ..discretise import rk4
 from ..loops import Term
@@ -45,15 +45,15 @@ class CornerBuilder:
     def __init__(self, b: Builder, corner: str):
         self.b, self.corner, self.prefix = b, corner, corner + "_"
 
-    def param(self, name, default, unit="-", doc=""):
-        return self.b.shared_param(name, default, unit, doc)
+    def param(self, name, default, unit="-", doc="", ctype=None):
+        return self.b.shared_param(name, default, unit, doc, ctype)
 
     def params_from(self, values, units, names, docs=None):
         docs = docs or {}
         return {k: self.param(k, float(values[k]), units.get(k, "-"), docs.get(k, "")) for k in names}
 
-    def state(self, name, init, unit="-", doc=""):
-        return self.b.state(self.prefix + name, init, unit, f"{self.corner}: {doc}")
+    def state(self, name, init, unit="-", doc="", ctype=None):
+        return self.b.state(self.prefix + name, init, unit, f"{self.corner}: {doc}", ctype)
 
     def next(self, name, expr):
         self.b.next(self.prefix + name, expr)
@@ -78,7 +78,7 @@ def plant_block(cfg: Config) -> Block:
     geo = vehicle.geometry(cfg)
     g = {k: b.param(k, geo[k], cfg.units["vehicle"][k], cfg.docs["vehicle"][k]) for k in vehicle.GEOMETRY}
     shared = b.params_from(cfg["actuator"], cfg.units["actuator"], SHARED_ACTUATOR, cfg.docs["actuator"])
-    shared["valve_lag"] = b.param("valve_lag", flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau")
+    shared["valve_lag"] = b.param("valve_lag", flag(cfg["rig"]["valve_lag"]), "-", "1: spool lags by tau", ctype=WORD)
     T = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
     corners = []
     for c in car.CORNERS:
@@ -170,8 +170,8 @@ def controller_block(cfg: Config, system: CarSpec, design: CarDesign) -> Block:
 
     for i, c in enumerate(car.CORNERS):
         sig = law.declare(CornerBuilder(b, c), cfg, F_d[i], u[f"{c}_F"], u[f"{c}_v_rel"], None)
-        for name, unit, doc in law.outputs:
-            b.output(f"{c}_{name}", sig[name], unit, f"{c}: {doc}")
+        for name, unit, doc, *ctype in law.outputs:
+            b.output(f"{c}_{name}", sig[name], unit, f"{c}: {doc}", *ctype)
         b.output(f"{c}_F_d", F_d[i], "N", f"{c}: force command of the body loop, D u")
     for j, mode in enumerate(car.MODES):
         b.output(f"u_{mode}", u_used[j], MODE_UNITS[mode], "body command in use (held between body samples)")

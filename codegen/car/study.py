@@ -265,7 +265,7 @@ def run_case(job: Job, i: int, controllers, keep_log: bool = False) -> list:
         spec = job.loops[c]
         mod = _lib(spec)
         loop = binding.ChunkedLoop(mod.ffi, mod.lib, spec)
-        binding.configure(mod.lib, [(spec.plant, loop.pp, loop.px, p), (spec.controller, loop.cp, loop.cx, {})])
+        binding.configure(mod.lib, [(spec.plant, loop.pp, loop.px, p), (spec.controller, loop.cp, loop.cx, {})], mod.ffi)
         col = {name: j for j, name in enumerate(spec.log)}
         meter = metrics.CarMeter(job.T, skip, k_us, mass, p["x_sp_max"])
         need = {name: col[name] for name in metrics.columns()}

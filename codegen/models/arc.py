@@ -9,6 +9,7 @@ from __future__ import annotations
 import casadi as ca
 
 from . import actuator, command_filter, projection
+from ..block import WORD
 from .law import ForceLaw, docs, flag
 
 
@@ -106,14 +107,14 @@ def declare_law(b, cfg, section: str, F_d, F, v_rel, extra_keys=()) -> dict:
     p = b.params_from(cfg["actuator"], cfg.units["actuator"], ACTUATOR_NOMINAL, docs(cfg, "actuator", DOCS))
     p |= b.params_from(s, units, LAW_KEYS, docs(cfg, section, DOCS))
     p["T"] = b.param("T", cfg["sample"]["T"], "s", DOCS["T"])
-    p["adapt"] = b.param("adapt", flag(s["adapt"]), "-", DOCS["adapt"])
+    p["adapt"] = b.param("adapt", flag(s["adapt"]), "-", DOCS["adapt"], ctype=WORD)
     p["Pi_1"] = b.param("Pi_1", pi_1(s), "1", DOCS["Pi_1"])
     p |= b.params_from(s, units, extra_keys, docs(cfg, section, DOCS))
     theta_hat0 = b.param("theta_hat0", s["theta_hat0"], "1", "theta_hat(t0)")
 
     # started = 0 until the first step: the command filter then starts at F_d(t0)
     # (no start-up transient) and Omega_0(t0) = -z1(t0) as Eq. (13) asks.
-    started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
+    started = b.state("started", 0.0, "-", "0 before the first step, 1 after", ctype=WORD)
     xf = b.state("x_f", 0.0, "N", "command filter state, Eq. (18)")
     theta_hat = b.state("theta_hat", theta_hat0, "1", "estimate of theta_1 = beta / beta_nom")
     xf_now = command_filter.started_state(started, xf, F_d)

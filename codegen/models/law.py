@@ -57,7 +57,7 @@ class ForceLaw:
     title: str
     section: str
     declare: Callable
-    outputs: tuple[tuple[str, str, str], ...]
+    outputs: tuple[tuple, ...]   # (name, unit, doc) or (name, unit, doc, ctype: block.WORD)
     defaults: str = ""
     positive: tuple[str, ...] = ()
     non_negative: tuple[str, ...] = ()

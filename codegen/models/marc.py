@@ -37,6 +37,7 @@ from __future__ import annotations
 import casadi as ca
 
 from . import actuator, arc, projection
+from ..block import WORD
 from .law import Estimate, ForceLaw
 
 # |x| beyond this is treated as not finite: no physical identifier state comes near
@@ -187,7 +188,7 @@ OUTPUTS = arc.OUTPUTS + (
     ("k_f_hat", "N/(m/s)", "friction estimate"),
     ("P1", "1/(N^2 s)", "covariance of theta_hat"),
     ("zeta", "m/s", "friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two"),
-    ("fault_id", "-", "1: the identifier's next state was not finite; its state held"),
+    ("fault_id", "-", "1: the identifier's next state was not finite; its state held", WORD),
 )
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import casadi as ca
 
 from . import actuator
+from ..block import WORD
 from .law import ForceLaw
 
 
@@ -44,7 +45,7 @@ def declare(b, cfg, F_d, F, v_rel, F_m=None) -> dict:
     tau_d = b.param("tau_d", s["tau_d"], units["tau_d"], "PD derivative filter time constant")
     p = b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max", "K_sv"), cfg.docs["actuator"])
     T = b.param("T", cfg["sample"]["T"], "s", "sample period")
-    started = b.state("started", 0.0, "-", "0 before the first step, 1 after")
+    started = b.state("started", 0.0, "-", "0 before the first step, 1 after", ctype=WORD)
     e_prev = b.state("e_prev", 0.0, "N", "force error of the previous step")
     D_prev = b.state("D", 0.0, "N/s", "filtered force-error rate")
     sig = step(kp, kd, tau_d, T, p["x_sp_max"], F_d, F, started, e_prev, D_prev)

@@ -103,7 +103,7 @@ class Loop:
     def start(self, plant: dict, ctrl: dict) -> None:
         """Every parameter set (nothing left from a previous case), then reset."""
         binding.configure(self.lib, [(self.spec.plant, self.pp, self.px, plant),
-                                     (self.spec.controller, self.cp, self.cx, ctrl)])
+                                     (self.spec.controller, self.cp, self.cx, ctrl)], self.ffi)
 
     def run(self, m: int) -> np.ndarray:
         """The log of the first m rows of self.E (a view of self.log, overwritten by
