@@ -17,7 +17,7 @@ import dataclasses
 import casadi as ca
 
 from . import spec
-from .block import Block, Builder
+from .block import WORD, Block, Builder
 from .config import Config
 from .discretise import rk4
 from .models import actuator, main_loop
@@ -67,8 +67,8 @@ def _finish(b: Builder, system: SystemSpec, lim: dict[str, ca.SX]) -> Block:
 
 
 def _law_outputs(b: Builder, system: SystemSpec, sig: dict[str, ca.SX]) -> None:
-    for name, unit, doc in system.law.outputs:
-        b.output(name, sig[name], unit, doc)
+    for name, unit, doc, *ctype in system.law.outputs:
+        b.output(name, sig[name], unit, doc, *ctype)
 
 
 def _law_signals(b: Builder, cfg: Config, system: SystemSpec, F_d, u: dict[str, ca.SX]) -> dict:
@@ -144,7 +144,7 @@ def plant_block(cfg: Config, features: dict | None = None) -> Block:
     p |= b.params_from(cfg["actuator"], cfg.units["actuator"], ("x_sp_max",), cfg.docs["actuator"])
     p["beta"] = b.param("beta", rig["beta"], "Pa", "true bulk modulus of the rig")
     p["k_f"] = b.param("k_f", rig["k_f"], "N/(m/s)", "friction, F_m = F_a + k_f v_rel")
-    p["valve_lag"] = b.param("valve_lag", _flag(rig["valve_lag"]), "-", "1: spool lags by tau")
+    p["valve_lag"] = b.param("valve_lag", _flag(rig["valve_lag"]), "-", "1: spool lags by tau", ctype=WORD)
     if feat["second_order"]:
         p["valve_wn"] = b.param("valve_wn", rig["valve_wn"], "Hz", "second-order valve natural frequency; 0: first order")
         p["valve_zeta"] = b.param("valve_zeta", rig["valve_zeta"], "1", "second-order valve damping ratio")

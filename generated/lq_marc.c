@@ -37,7 +37,6 @@ unsigned int lq_marc_check_params(const lq_marc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->k_f_m;
     z = z * p->k_f_M;
@@ -134,7 +133,7 @@ unsigned int lq_marc_prepare(lq_marc_params_t *p)
     const marc_real_t w391 = p->tau_d * p->tau;
     const marc_real_t w396 = p->theta_1m - w51;
     const marc_real_t w398 = p->theta_1M + p->pi_delta;
-    const marc_real_t w421 = p->adapt * p->T;
+    const marc_real_t w421 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w422 = p->k_f_M - p->k_f_m;
     const marc_real_t w423 = w422 * w422;
     const marc_real_t w425 = w423 / 12.0;
@@ -226,7 +225,7 @@ const lq_marc_params_t lq_marc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     0.0, /* k_f_m */
     30000.0, /* k_f_M */
@@ -269,7 +268,7 @@ void lq_marc_reset(lq_marc_params_t *p, lq_marc_state_t *x)
     const marc_real_t w22 = w21 * w21;
     const marc_real_t w23 = w22 / 12.0;
     x->P44 = w23;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->k_f_hat = p->k_f_hat0;
@@ -301,7 +300,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 512
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lq_marc_inputs_t v = *u_in;
     const lq_marc_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -350,7 +349,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * u->X4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -424,7 +423,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     y->i_sv = w129;
     const marc_real_t w131 = x->Omega * x->theta_hat;
     const marc_real_t w132 = w34 - w131;
-    const marc_real_t w133 = (x->started <= 0.5) ? 1.0 : 0.0;
+    const marc_real_t w133 = (((marc_real_t)x->started) <= 0.5) ? 1.0 : 0.0;
     const marc_real_t w134 = -w34;
     const marc_real_t w139s = (w133 != 0.0) ? w134 : x->Omega_0;
     const marc_real_t w139 = w139s + 0.0;
@@ -447,7 +446,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     y->theta_sd = w162;
     const unsigned char w164 = (w162 <= p->sd_excited) ? 1U : 0U;
     const marc_real_t w166 = ((w164 & 1U) != 0U) ? 1.0 : 0.0;
-    y->excited = w166;
+    y->excited = (uint32_t)w166;
     const marc_real_t w168 = w147 + x->chi;
     y->zeta = w168;
     const marc_real_t w173 = x->x_m - w127;
@@ -560,7 +559,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w335 = w332 + w334;
     const marc_real_t w337 = x->P44 * w225;
     const marc_real_t w338 = w335 + w337;
-    const marc_real_t w339 = p->adapt * w338;
+    const marc_real_t w339 = ((marc_real_t)p->adapt) * w338;
     const marc_real_t w340 = x->P11 * w257;
     const marc_real_t w342 = x->P12 * w248;
     const marc_real_t w343 = w340 + w342;
@@ -596,11 +595,11 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w379 = x->k_f_hat + w378;
     const marc_real_t w381 = ((w379 >= p->k_f_m) || (isnan(p->k_f_m) != 0)) ? w379 : p->k_f_m;
     const marc_real_t w383 = ((w381 <= p->k_f_M) || (isnan(p->k_f_M) != 0)) ? w381 : p->k_f_M;
-    const marc_real_t w386 = p->adapt * w368;
+    const marc_real_t w386 = ((marc_real_t)p->adapt) * w368;
     const marc_real_t w387 = w386 / w376;
     const marc_real_t w388 = w387 * w287;
     const marc_real_t w389 = x->mu_hat + w388;
-    const marc_real_t w392 = p->adapt * w348;
+    const marc_real_t w392 = ((marc_real_t)p->adapt) * w348;
     const marc_real_t w393 = w392 / w376;
     const marc_real_t w394 = w393 * w287;
     const marc_real_t w395 = x->theta_hat + w394;
@@ -610,7 +609,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w401 = -w400;
     const marc_real_t w402 = ((w389 >= w401) || (isnan(w401) != 0)) ? w389 : w401;
     const marc_real_t w403 = ((w402 <= w400) || (isnan(w400) != 0)) ? w402 : w400;
-    const marc_real_t w406 = p->adapt * w358;
+    const marc_real_t w406 = ((marc_real_t)p->adapt) * w358;
     const marc_real_t w407 = w406 / w376;
     const marc_real_t w408 = w407 * w287;
     const marc_real_t w409 = x->lam_hat + w408;
@@ -713,11 +712,11 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
     const marc_real_t w559f = (w559p0 - w559p0) + (w559p1 - w559p1) + (w559p2 - w559p2) + (w559p3 - w559p3) + (w559p4 - w559p4) + (w559p5 - w559p5) + (w559p6 - w559p6) + (w559p7 - w559p7) + (w559p8 - w559p8) + (w559p9 - w559p9) + (w559p10 - w559p10) + (w559p11 - w559p11) + (w559p12 - w559p12) + (w559p13 - w559p13) + (w559p14 - w559p14) + (w559p15 - w559p15) + (w559p16 - w559p16) + (w559p17 - w559p17) + (w559p18 - w559p18) + (w559p19 - w559p19) + (w559p20 - w559p20) + (w559p21 - w559p21) + (w559p22 - w559p22) + (w559p23 - w559p23) + (w559p24 - w559p24) + (w559p25 - w559p25) + (w559p26 - w559p26) + (w559p27 - w559p27);
     const unsigned char w559 = (w559f == 0.0) ? 1U : 0U;
     const marc_real_t w560 = ((w559 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w560;
+    y->fault_id = (uint32_t)w560;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->lam_hat = x->lam_hat;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lq_marc_state_t xn;
         const marc_real_t w561 = w28 + w30;
@@ -804,10 +803,10 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
         const marc_real_t w644s = (w562 != 0U) ? w251 : x->Ob_f;
         const marc_real_t w644 = w644s + 0.0;
         xn.Ob_f = w644;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

@@ -69,7 +69,6 @@ unsigned int lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->k_f_m;
     z = z * p->k_f_M;
@@ -164,7 +163,7 @@ unsigned int lqg_marc_pf_prepare(lqg_marc_pf_params_t *p)
     const marc_real_t w316 = p->tau_d * p->tau;
     const marc_real_t w321 = p->theta_1m - w51;
     const marc_real_t w323 = p->theta_1M + p->pi_delta;
-    const marc_real_t w335 = p->adapt * p->T;
+    const marc_real_t w335 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w336 = p->k_f_M - p->k_f_m;
     const marc_real_t w337 = w336 * w336;
     const marc_real_t w339 = w337 / 12.0;
@@ -277,7 +276,7 @@ const lqg_marc_pf_params_t lqg_marc_pf_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     0.0, /* k_f_m */
     30000.0, /* k_f_M */
@@ -320,7 +319,7 @@ void lqg_marc_pf_reset(lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x)
     x->X_hat2 = 0.0;
     x->X_hat3 = 0.0;
     x->X_hat4 = 0.0;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->k_f_hat = p->k_f_hat0;
@@ -344,7 +343,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 64
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     lqg_marc_pf_inputs_t v = *u_in;
     const lqg_marc_pf_inputs_t *const u = &v;
     if (!(fabs(u_in->stroke) <= p->x_max)) {
@@ -381,7 +380,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w15 = w11 + w14;
     const marc_real_t w18 = p->K4 * x->X_hat4;
     const marc_real_t w19 = w15 + w18;
-    const marc_real_t w22 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w22 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w26 = -w19;
     y->F_d = w26;
     const marc_real_t w28s = (w22 != 0.0) ? x->x_f : w26;
@@ -457,7 +456,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w132 = w131 - u->F_p;
     const marc_real_t w134 = x->Omega * x->theta_hat;
     const marc_real_t w135 = w132 - w134;
-    const marc_real_t w136 = (x->started <= 0.5) ? 1.0 : 0.0;
+    const marc_real_t w136 = (((marc_real_t)x->started) <= 0.5) ? 1.0 : 0.0;
     const marc_real_t w137 = -w34;
     const marc_real_t w142s = (w136 != 0.0) ? w137 : x->Omega_0;
     const marc_real_t w142 = w142s + 0.0;
@@ -474,7 +473,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     y->theta_sd = w155;
     const unsigned char w157 = (w155 <= p->sd_excited) ? 1U : 0U;
     const marc_real_t w159 = ((w157 & 1U) != 0U) ? 1.0 : 0.0;
-    y->excited = w159;
+    y->excited = (uint32_t)w159;
     const marc_real_t w166s = (w136 != 0.0) ? u->v_rel : x->zf_f;
     const marc_real_t w166 = w166s + 0.0;
     const marc_real_t w172 = u->v_rel - w166;
@@ -548,7 +547,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w276 = w273 + w275;
     const marc_real_t w278 = x->P33 * w166;
     const marc_real_t w279 = w276 + w278;
-    const marc_real_t w280 = p->adapt * w279;
+    const marc_real_t w280 = ((marc_real_t)p->adapt) * w279;
     const marc_real_t w281 = x->P11 * w189;
     const marc_real_t w283 = x->P12 * w180;
     const marc_real_t w284 = w281 + w283;
@@ -571,11 +570,11 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w304 = x->k_f_hat + w303;
     const marc_real_t w306 = ((w304 >= p->k_f_m) || (isnan(p->k_f_m) != 0)) ? w304 : p->k_f_m;
     const marc_real_t w308 = ((w306 <= p->k_f_M) || (isnan(p->k_f_M) != 0)) ? w306 : p->k_f_M;
-    const marc_real_t w311 = p->adapt * w293;
+    const marc_real_t w311 = ((marc_real_t)p->adapt) * w293;
     const marc_real_t w312 = w311 / w301;
     const marc_real_t w313 = w312 * w215;
     const marc_real_t w314 = x->mu_hat + w313;
-    const marc_real_t w317 = p->adapt * w286;
+    const marc_real_t w317 = ((marc_real_t)p->adapt) * w286;
     const marc_real_t w318 = w317 / w301;
     const marc_real_t w319 = w318 * w215;
     const marc_real_t w320 = x->theta_hat + w319;
@@ -649,7 +648,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     const marc_real_t w428f = (w428p0 - w428p0) + (w428p1 - w428p1) + (w428p2 - w428p2) + (w428p3 - w428p3) + (w428p4 - w428p4) + (w428p5 - w428p5) + (w428p6 - w428p6) + (w428p7 - w428p7) + (w428p8 - w428p8) + (w428p9 - w428p9) + (w428p10 - w428p10) + (w428p11 - w428p11) + (w428p12 - w428p12) + (w428p13 - w428p13) + (w428p14 - w428p14) + (w428p15 - w428p15) + (w428p16 - w428p16) + (w428p17 - w428p17) + (w428p18 - w428p18);
     const unsigned char w428 = (w428f == 0.0) ? 1U : 0U;
     const marc_real_t w429 = ((w428 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w429;
+    y->fault_id = (uint32_t)w429;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->lam_hat = 0.0;
@@ -658,7 +657,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
     y->X_hat2 = x->X_hat2;
     y->X_hat3 = x->X_hat3;
     y->X_hat4 = x->X_hat4;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         lqg_marc_pf_state_t xn;
         const marc_real_t w431 = p->Phi11 * x->X_hat1;
@@ -782,10 +781,10 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
         const marc_real_t w581s = (w526 != 0U) ? w174 : x->zf_f;
         const marc_real_t w581 = w581s + 0.0;
         xn.zf_f = w581;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

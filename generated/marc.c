@@ -31,7 +31,6 @@ unsigned int marc_check_params(const marc_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->k_f_m;
     z = z * p->k_f_M;
@@ -122,7 +121,7 @@ unsigned int marc_prepare(marc_params_t *p)
     const marc_real_t w379 = p->tau_d * p->tau;
     const marc_real_t w384 = p->theta_1m - w51;
     const marc_real_t w386 = p->theta_1M + p->pi_delta;
-    const marc_real_t w409 = p->adapt * p->T;
+    const marc_real_t w409 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w410 = p->k_f_M - p->k_f_m;
     const marc_real_t w411 = w410 * w410;
     const marc_real_t w413 = w411 / 12.0;
@@ -208,7 +207,7 @@ const marc_params_t marc_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     0.0, /* k_f_m */
     30000.0, /* k_f_M */
@@ -251,7 +250,7 @@ void marc_reset(marc_params_t *p, marc_state_t *x)
     const marc_real_t w22 = w21 * w21;
     const marc_real_t w23 = w22 / 12.0;
     x->P44 = w23;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->k_f_hat = p->k_f_hat0;
@@ -283,7 +282,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 8
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_inputs_t v = *u_in;
     const marc_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -305,7 +304,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w13 = p->d.d1 * u->F;
     const marc_real_t w14 = w8 - w13;
     const marc_real_t w15 = p->beta * w14;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
     y->F_df = w29;
@@ -376,7 +375,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     y->dF_df = w117;
     const marc_real_t w119 = x->Omega * x->theta_hat;
     const marc_real_t w120 = w34 - w119;
-    const marc_real_t w121 = (x->started <= 0.5) ? 1.0 : 0.0;
+    const marc_real_t w121 = (((marc_real_t)x->started) <= 0.5) ? 1.0 : 0.0;
     const marc_real_t w122 = -w34;
     const marc_real_t w127s = (w121 != 0.0) ? w122 : x->Omega_0;
     const marc_real_t w127 = w127s + 0.0;
@@ -399,7 +398,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     y->theta_sd = w150;
     const unsigned char w152 = (w150 <= p->sd_excited) ? 1U : 0U;
     const marc_real_t w154 = ((w152 & 1U) != 0U) ? 1.0 : 0.0;
-    y->excited = w154;
+    y->excited = (uint32_t)w154;
     const marc_real_t w156 = w135 + x->chi;
     y->zeta = w156;
     const marc_real_t w161 = x->x_m - w114;
@@ -512,7 +511,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w323 = w320 + w322;
     const marc_real_t w325 = x->P44 * w213;
     const marc_real_t w326 = w323 + w325;
-    const marc_real_t w327 = p->adapt * w326;
+    const marc_real_t w327 = ((marc_real_t)p->adapt) * w326;
     const marc_real_t w328 = x->P11 * w245;
     const marc_real_t w330 = x->P12 * w236;
     const marc_real_t w331 = w328 + w330;
@@ -548,11 +547,11 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w367 = x->k_f_hat + w366;
     const marc_real_t w369 = ((w367 >= p->k_f_m) || (isnan(p->k_f_m) != 0)) ? w367 : p->k_f_m;
     const marc_real_t w371 = ((w369 <= p->k_f_M) || (isnan(p->k_f_M) != 0)) ? w369 : p->k_f_M;
-    const marc_real_t w374 = p->adapt * w356;
+    const marc_real_t w374 = ((marc_real_t)p->adapt) * w356;
     const marc_real_t w375 = w374 / w364;
     const marc_real_t w376 = w375 * w275;
     const marc_real_t w377 = x->mu_hat + w376;
-    const marc_real_t w380 = p->adapt * w336;
+    const marc_real_t w380 = ((marc_real_t)p->adapt) * w336;
     const marc_real_t w381 = w380 / w364;
     const marc_real_t w382 = w381 * w275;
     const marc_real_t w383 = x->theta_hat + w382;
@@ -562,7 +561,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w389 = -w388;
     const marc_real_t w390 = ((w377 >= w389) || (isnan(w389) != 0)) ? w377 : w389;
     const marc_real_t w391 = ((w390 <= w388) || (isnan(w388) != 0)) ? w390 : w388;
-    const marc_real_t w394 = p->adapt * w346;
+    const marc_real_t w394 = ((marc_real_t)p->adapt) * w346;
     const marc_real_t w395 = w394 / w364;
     const marc_real_t w396 = w395 * w275;
     const marc_real_t w397 = x->lam_hat + w396;
@@ -665,11 +664,11 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
     const marc_real_t w547f = (w547p0 - w547p0) + (w547p1 - w547p1) + (w547p2 - w547p2) + (w547p3 - w547p3) + (w547p4 - w547p4) + (w547p5 - w547p5) + (w547p6 - w547p6) + (w547p7 - w547p7) + (w547p8 - w547p8) + (w547p9 - w547p9) + (w547p10 - w547p10) + (w547p11 - w547p11) + (w547p12 - w547p12) + (w547p13 - w547p13) + (w547p14 - w547p14) + (w547p15 - w547p15) + (w547p16 - w547p16) + (w547p17 - w547p17) + (w547p18 - w547p18) + (w547p19 - w547p19) + (w547p20 - w547p20) + (w547p21 - w547p21) + (w547p22 - w547p22) + (w547p23 - w547p23) + (w547p24 - w547p24) + (w547p25 - w547p25) + (w547p26 - w547p26) + (w547p27 - w547p27);
     const unsigned char w547 = (w547f == 0.0) ? 1U : 0U;
     const marc_real_t w548 = ((w547 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w548;
+    y->fault_id = (uint32_t)w548;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->lam_hat = x->lam_hat;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         marc_state_t xn;
         const marc_real_t w549 = w29 - w31;
@@ -756,10 +755,10 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
         const marc_real_t w632s = (w550 != 0U) ? w239 : x->Ob_f;
         const marc_real_t w632 = w632s + 0.0;
         xn.Ob_f = w632;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

@@ -6,6 +6,7 @@
 #define MARC_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "marc_real.h"
 
 /* Which generation this header is: marc-codegen 0.1.0 (major * 10000 +
@@ -83,7 +84,7 @@ typedef struct {
     marc_real_t pi_delta; /* [1] width of the smooth projection's tails */
     marc_real_t kappa; /* [1] largest error gain per sample, theta_1M (c1 / theta_hat + b s1) T (not in the paper) */
     marc_real_t T; /* [s] sample period */
-    marc_real_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
+    uint32_t adapt; /* [-] 1: adaptation on, 0: estimates frozen */
     marc_real_t Pi_1; /* [1] bound |theta_1 - pi(theta_hat)| < Pi_1 used by u_1s */
     marc_real_t k_f_m; /* [N/(m/s)] lower bound of k_f_hat (projection; not in the paper) */
     marc_real_t k_f_M; /* [N/(m/s)] upper bound of k_f_hat (projection; not in the paper) */
@@ -102,7 +103,7 @@ typedef struct {
 
 /* State: everything the controller remembers between steps. */
 typedef struct {
-    marc_real_t started; /* [-] 0 before the first step, 1 after */
+    uint32_t started; /* [-] 0 before the first step, 1 after */
     marc_real_t x_f; /* [N] command filter state, Eq. (18) */
     marc_real_t theta_hat; /* [1] estimate of theta_1 = beta / beta_nom */
     marc_real_t k_f_hat; /* [N/(m/s)] friction estimate */
@@ -155,10 +156,10 @@ typedef struct {
     marc_real_t lam_hat; /* [1] orifice flow gain estimate, F_a' = theta w_1 + lam flow (one sensor; 0 with two) */
     marc_real_t tau_hat; /* [s] valve time constant estimate, tau + mu_hat / theta_hat */
     marc_real_t theta_sd; /* [1] excitation: sqrt(P_11), the standard deviation of theta_hat (its prior when unexcited) */
-    marc_real_t excited; /* [-] 1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly */
+    uint32_t excited; /* [-] 1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly */
     marc_real_t zeta; /* [m/s] friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two */
-    marc_real_t fault_id; /* [-] 1: the identifier's next state was not finite; its state held */
-    marc_real_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel), 8=parameters (check_params, prepare); state held, spool 0 */
+    uint32_t fault_id; /* [-] 1: the identifier's next state was not finite; its state held */
+    uint32_t fault; /* [-] bit i set: guarded input i invalid (1=F_d, 2=F, 4=v_rel), 8=parameters (check_params, prepare); state held, spool 0 */
 } marc_outputs_t;
 
 /* Bit mask of the parameter rules p violates (0: all in range):

@@ -31,7 +31,6 @@ unsigned int marc_pf_check_params(const marc_pf_params_t *p)
     z = z * p->pi_delta;
     z = z * p->kappa;
     z = z * p->T;
-    z = z * p->adapt;
     z = z * p->Pi_1;
     z = z * p->k_f_m;
     z = z * p->k_f_M;
@@ -120,7 +119,7 @@ unsigned int marc_pf_prepare(marc_pf_params_t *p)
     const marc_real_t w304 = p->tau_d * p->tau;
     const marc_real_t w309 = p->theta_1m - w51;
     const marc_real_t w311 = p->theta_1M + p->pi_delta;
-    const marc_real_t w323 = p->adapt * p->T;
+    const marc_real_t w323 = ((marc_real_t)p->adapt) * p->T;
     const marc_real_t w324 = p->k_f_M - p->k_f_m;
     const marc_real_t w325 = w324 * w324;
     const marc_real_t w327 = w325 / 12.0;
@@ -195,7 +194,7 @@ const marc_pf_params_t marc_pf_defaults = {
     0.05, /* pi_delta */
     0.5, /* kappa */
     0.0002, /* T */
-    1.0, /* adapt */
+    1U, /* adapt */
     1.9, /* Pi_1 */
     0.0, /* k_f_m */
     30000.0, /* k_f_M */
@@ -234,7 +233,7 @@ void marc_pf_reset(marc_pf_params_t *p, marc_pf_state_t *x)
     const marc_real_t w18 = w17 * w17;
     const marc_real_t w19 = w18 / 12.0;
     x->P33 = w19;
-    x->started = 0.0;
+    x->started = 0U;
     x->x_f = 0.0;
     x->theta_hat = p->theta_hat0;
     x->k_f_hat = p->k_f_hat0;
@@ -258,7 +257,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     /* The guards (the law below is unguarded): bit i of bad for an invalid input i
      * (NaN, infinite or beyond its limit), which the law then reads as 0; bit 16
      * for parameters out of range or not prepared.  On a fault the state is held. */
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_pf_inputs_t v = *u_in;
     const marc_pf_inputs_t *const u = &v;
     if (!(fabs(u_in->F_d) <= p->F_max)) {
@@ -284,7 +283,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w13 = p->d.d1 * u->F;
     const marc_real_t w14 = w8 - w13;
     const marc_real_t w15 = p->beta * w14;
-    const marc_real_t w24 = (0.5 < x->started) ? 1.0 : 0.0;
+    const marc_real_t w24 = (0.5 < ((marc_real_t)x->started)) ? 1.0 : 0.0;
     const marc_real_t w29s = (w24 != 0.0) ? x->x_f : u->F_d;
     const marc_real_t w29 = w29s + 0.0;
     y->F_df = w29;
@@ -357,7 +356,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w120 = w119 - u->F;
     const marc_real_t w122 = x->Omega * x->theta_hat;
     const marc_real_t w123 = w120 - w122;
-    const marc_real_t w124 = (x->started <= 0.5) ? 1.0 : 0.0;
+    const marc_real_t w124 = (((marc_real_t)x->started) <= 0.5) ? 1.0 : 0.0;
     const marc_real_t w125 = -w34;
     const marc_real_t w130s = (w124 != 0.0) ? w125 : x->Omega_0;
     const marc_real_t w130 = w130s + 0.0;
@@ -374,7 +373,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     y->theta_sd = w143;
     const unsigned char w145 = (w143 <= p->sd_excited) ? 1U : 0U;
     const marc_real_t w147 = ((w145 & 1U) != 0U) ? 1.0 : 0.0;
-    y->excited = w147;
+    y->excited = (uint32_t)w147;
     const marc_real_t w154s = (w124 != 0.0) ? u->v_rel : x->zf_f;
     const marc_real_t w154 = w154s + 0.0;
     const marc_real_t w160 = u->v_rel - w154;
@@ -448,7 +447,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w264 = w261 + w263;
     const marc_real_t w266 = x->P33 * w154;
     const marc_real_t w267 = w264 + w266;
-    const marc_real_t w268 = p->adapt * w267;
+    const marc_real_t w268 = ((marc_real_t)p->adapt) * w267;
     const marc_real_t w269 = x->P11 * w177;
     const marc_real_t w271 = x->P12 * w168;
     const marc_real_t w272 = w269 + w271;
@@ -471,11 +470,11 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w292 = x->k_f_hat + w291;
     const marc_real_t w294 = ((w292 >= p->k_f_m) || (isnan(p->k_f_m) != 0)) ? w292 : p->k_f_m;
     const marc_real_t w296 = ((w294 <= p->k_f_M) || (isnan(p->k_f_M) != 0)) ? w294 : p->k_f_M;
-    const marc_real_t w299 = p->adapt * w281;
+    const marc_real_t w299 = ((marc_real_t)p->adapt) * w281;
     const marc_real_t w300 = w299 / w289;
     const marc_real_t w301 = w300 * w203;
     const marc_real_t w302 = x->mu_hat + w301;
-    const marc_real_t w305 = p->adapt * w274;
+    const marc_real_t w305 = ((marc_real_t)p->adapt) * w274;
     const marc_real_t w306 = w305 / w289;
     const marc_real_t w307 = w306 * w203;
     const marc_real_t w308 = x->theta_hat + w307;
@@ -549,12 +548,12 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
     const marc_real_t w416f = (w416p0 - w416p0) + (w416p1 - w416p1) + (w416p2 - w416p2) + (w416p3 - w416p3) + (w416p4 - w416p4) + (w416p5 - w416p5) + (w416p6 - w416p6) + (w416p7 - w416p7) + (w416p8 - w416p8) + (w416p9 - w416p9) + (w416p10 - w416p10) + (w416p11 - w416p11) + (w416p12 - w416p12) + (w416p13 - w416p13) + (w416p14 - w416p14) + (w416p15 - w416p15) + (w416p16 - w416p16) + (w416p17 - w416p17) + (w416p18 - w416p18);
     const unsigned char w416 = (w416f == 0.0) ? 1U : 0U;
     const marc_real_t w417 = ((w416 ^ 1U) != 0U) ? 1.0 : 0.0;
-    y->fault_id = w417;
+    y->fault_id = (uint32_t)w417;
     y->theta_hat = x->theta_hat;
     y->k_f_hat = x->k_f_hat;
     y->lam_hat = 0.0;
     y->zeta = u->v_rel;
-    y->fault = 0.0;
+    y->fault = 0U;
     if (bad == 0U) {
         marc_pf_state_t xn;
         const marc_real_t w418 = w29 - w31;
@@ -614,10 +613,10 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
         const marc_real_t w474s = (w419 != 0U) ? w162 : x->zf_f;
         const marc_real_t w474 = w474s + 0.0;
         xn.zf_f = w474;
-        xn.started = 1.0;
+        xn.started = 1U;
         *x = xn;
     }
-    y->fault = (marc_real_t)bad;
+    y->fault = bad;
     if (bad != 0U) {
         y->x_sp = 0.0;
         y->i_sv = 0.0;

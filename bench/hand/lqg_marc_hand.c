@@ -87,7 +87,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     if (d->sealed != SEAL) {
         bad |= 32U;
     }
-    const int started = K(0.5) < x->started;
+    const int started = K(0.5) < (real)x->started;
     const real X1 = x->X_hat1;
     const real X2 = x->X_hat2;
     const real X3 = x->X_hat3;
@@ -200,7 +200,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
                      + max_(x->R_hat, d->d15);
     real gain[4];
     for (int i = 0; i < 4; ++i) {
-        gain[i] = (p->adapt * Pphi[i]) / den;
+        gain[i] = ((real)p->adapt * Pphi[i]) / den;
     }
     const real k_f_n = min_(max_(k_f + gain[3] * e, p->k_f_m), p->k_f_M);
     const real th_n = min_(max_(th + gain[0] * e, d->d17), d->d18);
@@ -232,7 +232,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
             ok = FIN(Pn[i][j]);
         }
     }
-    y->fault_id = ok ? K(0.0) : K(1.0);
+    y->fault_id = ok ? 0U : 1U;
     y->theta_hat = th;
     y->k_f_hat = k_f;
     y->lam_hat = lam;
@@ -240,7 +240,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     y->X_hat2 = X2;
     y->X_hat3 = X3;
     y->X_hat4 = X4;
-    y->fault = (real)bad;
+    y->fault = bad;
     if (bad == 0U) {
         /* the sampled observer: X_hat+ = Phi X_hat + G_F F + L_d (stroke, acc_w, acc_c) */
         const real s = u_in->stroke;
@@ -254,7 +254,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
                     ((p->Ld31 * s + p->Ld32 * aw) + p->Ld33 * ac);
         x->X_hat4 = ((((p->Phi41 * X1 + p->Phi42 * X2) + p->Phi43 * X3) + p->Phi44 * X4) + p->GF4 * F) +
                     ((p->Ld41 * s + p->Ld42 * aw) + p->Ld43 * ac);
-        x->started = K(1.0);
+        x->started = 1U;
         x->x_f = F_df + df;
         if (ok) {
             x->theta_hat = th_n + K(0.0);

@@ -80,7 +80,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     if (d->sealed != SEAL) {
         bad |= 8U;
     }
-    const int started = K(0.5) < x->started;
+    const int started = K(0.5) < (real)x->started;
     const real th = x->theta_hat;
     const real Omega = x->Omega;
     const real k_f = x->k_f_hat;
@@ -186,7 +186,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
                      + max_(x->R_hat, d->d15);
     real gain[4];
     for (int i = 0; i < 4; ++i) {
-        gain[i] = (p->adapt * Pphi[i]) / den;
+        gain[i] = ((real)p->adapt * Pphi[i]) / den;
     }
     const real k_f_n = min_(max_(k_f + gain[3] * e, p->k_f_m), p->k_f_M);
     const real th_n = min_(max_(th + gain[0] * e, d->d17), d->d18);
@@ -218,13 +218,13 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
             ok = FIN(Pn[i][j]);
         }
     }
-    y->fault_id = ok ? K(0.0) : K(1.0);
+    y->fault_id = ok ? 0U : 1U;
     y->theta_hat = th;
     y->k_f_hat = k_f;
     y->lam_hat = lam;
-    y->fault = (real)bad;
+    y->fault = bad;
     if (bad == 0U) {
-        x->started = K(1.0);
+        x->started = 1U;
         x->x_f = F_df - df;
         if (ok) {
             x->theta_hat = th_n + K(0.0);

@@ -50,6 +50,7 @@ from __future__ import annotations
 import casadi as ca
 
 from . import actuator, arc, projection
+from ..block import WORD
 from .law import Estimate, ForceLaw
 
 # |x| beyond this is treated as not finite: no physical identifier state comes near
@@ -291,9 +292,9 @@ OUTPUTS = arc.OUTPUTS + (
     ("lam_hat", "1", "orifice flow gain estimate, F_a' = theta w_1 + lam flow (one sensor; 0 with two)"),
     ("tau_hat", "s", "valve time constant estimate, tau + mu_hat / theta_hat"),
     ("theta_sd", "1", "excitation: sqrt(P_11), the standard deviation of theta_hat (its prior when unexcited)"),
-    ("excited", "-", "1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly"),
+    ("excited", "-", "1: theta_sd <= sd_excited (the estimate is excited); 0: it holds or moves slowly", WORD),
     ("zeta", "m/s", "friction regressor of Eq. (21): zeta + chi with one sensor, v_rel with two"),
-    ("fault_id", "-", "1: the identifier's next state was not finite; its state held"),
+    ("fault_id", "-", "1: the identifier's next state was not finite; its state held", WORD),
 )
 ESTIMATE_UNITS = {"theta_hat": "1", "lam_hat": "1", "mu_hat": "s", "k_f_hat": "N s/m"}
 STATE_DOCS = {

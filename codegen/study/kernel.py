@@ -105,7 +105,7 @@ class Loop:
     def start(self, plant: dict, ctrl: dict) -> None:
         """Every parameter set (nothing left from a previous case), then reset."""
         binding.configure(self.lib, [(self.spec.plant, self.pp, self.px, plant),
-                                     (self.spec.controller, self.cp, self.cx, ctrl)])
+                                     (self.spec.controller, self.cp, self.cx, ctrl)], self.ffi)
         self.T = float(plant["T"])
 
     def run(self, m: int) -> np.ndarray:
