@@ -4,9 +4,9 @@
 #include <math.h>
 #include "arc.h"
 
-unsigned int arc_check_params(const arc_params_t *p)
+uint32_t arc_check_params(const arc_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -60,9 +60,9 @@ unsigned int arc_check_params(const arc_params_t *p)
     return bad;
 }
 
-unsigned int arc_prepare(arc_params_t *p)
+uint32_t arc_prepare(arc_params_t *p)
 {
-    const unsigned int bad = arc_check_params(p);
+    const uint32_t bad = arc_check_params(p);
     const marc_real_t w3 = p->A_p * p->A_p;
     const marc_real_t w4 = p->k_as * w3;
     const marc_real_t w6 = w4 / p->V;
@@ -274,10 +274,10 @@ void arc_cal_init(arc_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int arc_cal_switch(arc_cal_t *c)
+uint32_t arc_cal_switch(arc_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

@@ -33,7 +33,7 @@ typedef struct {
     marc_real_t d8;
     marc_real_t d9;
     marc_real_t d10;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } arc_derived_t;
 
@@ -106,11 +106,11 @@ typedef struct {
  * 32 = projection width pi_delta > 0
  * 64 = limit F_max > 0
  * 128 = limit v_max > 0 */
-unsigned int arc_check_params(const arc_params_t *p);
+uint32_t arc_check_params(const arc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns arc_check_params(p).
  * While the mask is not 0 (or p was never prepared), arc_step sets bit 8
  * of fault: a fault (see arc_step). */
-unsigned int arc_prepare(arc_params_t *p);
+uint32_t arc_prepare(arc_params_t *p);
 /* The configured parameters, as arc_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const arc_params_t arc_defaults;
@@ -139,7 +139,7 @@ void arc_run(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u, arc_o
 typedef struct {
     arc_params_t working;  /* written by the calibration tool */
     arc_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by arc_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by arc_cal_switch */
 } arc_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -147,7 +147,7 @@ void arc_cal_init(arc_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if arc_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int arc_cal_switch(arc_cal_t *c);
+uint32_t arc_cal_switch(arc_cal_t *c);
 /* The page the step reads now. */
 const arc_params_t *arc_cal_active(const arc_cal_t *c);
 

@@ -69,9 +69,9 @@ int main(void)
     marc_state_t *const x = &marc_state;
     marc_inputs_t *const u = &marc_inputs;
     marc_outputs_t *const y = &marc_outputs;
-    unsigned int k;
-    unsigned int faulty = 0U;
-    unsigned int refused = 0U;
+    uint32_t k;
+    uint32_t faulty = 0U;
+    uint32_t refused = 0U;
     int status = 0;
 
     marc_cal_init(cal);

@@ -33,7 +33,7 @@ typedef struct {
     marc_real_t d8;
     marc_real_t d9;
     marc_real_t d10;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lq_arc_derived_t;
 
@@ -121,11 +121,11 @@ typedef struct {
  * 128 = limit v_max > 0
  * 256 = limit x_max > 0
  * 512 = limit a_max > 0 */
-unsigned int lq_arc_check_params(const lq_arc_params_t *p);
+uint32_t lq_arc_check_params(const lq_arc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lq_arc_check_params(p).
  * While the mask is not 0 (or p was never prepared), lq_arc_step sets bit 512
  * of fault: a fault (see lq_arc_step). */
-unsigned int lq_arc_prepare(lq_arc_params_t *p);
+uint32_t lq_arc_prepare(lq_arc_params_t *p);
 /* The configured parameters, as lq_arc_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const lq_arc_params_t lq_arc_defaults;
@@ -154,7 +154,7 @@ void lq_arc_run(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_inputs
 typedef struct {
     lq_arc_params_t working;  /* written by the calibration tool */
     lq_arc_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by lq_arc_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by lq_arc_cal_switch */
 } lq_arc_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -162,7 +162,7 @@ void lq_arc_cal_init(lq_arc_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if lq_arc_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int lq_arc_cal_switch(lq_arc_cal_t *c);
+uint32_t lq_arc_cal_switch(lq_arc_cal_t *c);
 /* The page the step reads now. */
 const lq_arc_params_t *lq_arc_cal_active(const lq_arc_cal_t *c);
 

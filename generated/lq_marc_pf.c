@@ -4,9 +4,9 @@
 #include <math.h>
 #include "lq_marc_pf.h"
 
-unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p)
+uint32_t lq_marc_pf_check_params(const lq_marc_pf_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -92,9 +92,9 @@ unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p)
     return bad;
 }
 
-unsigned int lq_marc_pf_prepare(lq_marc_pf_params_t *p)
+uint32_t lq_marc_pf_prepare(lq_marc_pf_params_t *p)
 {
-    const unsigned int bad = lq_marc_pf_check_params(p);
+    const uint32_t bad = lq_marc_pf_check_params(p);
     const marc_real_t w2 = p->a_f * p->T;
     const marc_real_t w3 = -w2;
     const marc_real_t w4 = expm1(w3);
@@ -679,10 +679,10 @@ void lq_marc_pf_cal_init(lq_marc_pf_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c)
+uint32_t lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

@@ -48,7 +48,7 @@ typedef struct {
     marc_real_t d23;
     marc_real_t d24;
     marc_real_t d25;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lq_marc_pf_derived_t;
 
@@ -176,11 +176,11 @@ typedef struct {
  * 1024 = limit v_max > 0
  * 2048 = limit x_max > 0
  * 4096 = limit a_max > 0 */
-unsigned int lq_marc_pf_check_params(const lq_marc_pf_params_t *p);
+uint32_t lq_marc_pf_check_params(const lq_marc_pf_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lq_marc_pf_check_params(p).
  * While the mask is not 0 (or p was never prepared), lq_marc_pf_step sets bit 1024
  * of fault: a fault (see lq_marc_pf_step). */
-unsigned int lq_marc_pf_prepare(lq_marc_pf_params_t *p);
+uint32_t lq_marc_pf_prepare(lq_marc_pf_params_t *p);
 /* The configured parameters, as lq_marc_pf_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const lq_marc_pf_params_t lq_marc_pf_defaults;
@@ -209,7 +209,7 @@ void lq_marc_pf_run(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const l
 typedef struct {
     lq_marc_pf_params_t working;  /* written by the calibration tool */
     lq_marc_pf_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by lq_marc_pf_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by lq_marc_pf_cal_switch */
 } lq_marc_pf_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -217,7 +217,7 @@ void lq_marc_pf_cal_init(lq_marc_pf_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if lq_marc_pf_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c);
+uint32_t lq_marc_pf_cal_switch(lq_marc_pf_cal_t *c);
 /* The page the step reads now. */
 const lq_marc_pf_params_t *lq_marc_pf_cal_active(const lq_marc_pf_cal_t *c);
 

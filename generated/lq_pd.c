@@ -4,9 +4,9 @@
 #include <math.h>
 #include "lq_pd.h"
 
-unsigned int lq_pd_check_params(const lq_pd_params_t *p)
+uint32_t lq_pd_check_params(const lq_pd_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -49,9 +49,9 @@ unsigned int lq_pd_check_params(const lq_pd_params_t *p)
     return bad;
 }
 
-unsigned int lq_pd_prepare(lq_pd_params_t *p)
+uint32_t lq_pd_prepare(lq_pd_params_t *p)
 {
-    const unsigned int bad = lq_pd_check_params(p);
+    const uint32_t bad = lq_pd_check_params(p);
     const marc_real_t w33 = p->tau_d + p->T;
     const marc_real_t w40 = -p->x_sp_max;
     p->d.d0 = w33;
@@ -195,10 +195,10 @@ void lq_pd_cal_init(lq_pd_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int lq_pd_cal_switch(lq_pd_cal_t *c)
+uint32_t lq_pd_cal_switch(lq_pd_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

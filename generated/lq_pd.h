@@ -24,7 +24,7 @@ extern "C" {
 typedef struct {
     marc_real_t d0;
     marc_real_t d1;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lq_pd_derived_t;
 
@@ -90,11 +90,11 @@ typedef struct {
  * 32 = limit v_max > 0
  * 64 = limit x_max > 0
  * 128 = limit a_max > 0 */
-unsigned int lq_pd_check_params(const lq_pd_params_t *p);
+uint32_t lq_pd_check_params(const lq_pd_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lq_pd_check_params(p).
  * While the mask is not 0 (or p was never prepared), lq_pd_step sets bit 512
  * of fault: a fault (see lq_pd_step). */
-unsigned int lq_pd_prepare(lq_pd_params_t *p);
+uint32_t lq_pd_prepare(lq_pd_params_t *p);
 /* The configured parameters, as lq_pd_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const lq_pd_params_t lq_pd_defaults;
@@ -123,7 +123,7 @@ void lq_pd_run(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t *
 typedef struct {
     lq_pd_params_t working;  /* written by the calibration tool */
     lq_pd_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by lq_pd_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by lq_pd_cal_switch */
 } lq_pd_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -131,7 +131,7 @@ void lq_pd_cal_init(lq_pd_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if lq_pd_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int lq_pd_cal_switch(lq_pd_cal_t *c);
+uint32_t lq_pd_cal_switch(lq_pd_cal_t *c);
 /* The page the step reads now. */
 const lq_pd_params_t *lq_pd_cal_active(const lq_pd_cal_t *c);
 

@@ -33,7 +33,7 @@ typedef struct {
     marc_real_t d8;
     marc_real_t d9;
     marc_real_t d10;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lqg_arc_derived_t;
 
@@ -157,11 +157,11 @@ typedef struct {
  * 128 = limit v_max > 0
  * 256 = limit x_max > 0
  * 512 = limit a_max > 0 */
-unsigned int lqg_arc_check_params(const lqg_arc_params_t *p);
+uint32_t lqg_arc_check_params(const lqg_arc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lqg_arc_check_params(p).
  * While the mask is not 0 (or p was never prepared), lqg_arc_step sets bit 32
  * of fault: a fault (see lqg_arc_step). */
-unsigned int lqg_arc_prepare(lqg_arc_params_t *p);
+uint32_t lqg_arc_prepare(lqg_arc_params_t *p);
 /* The configured parameters, as lqg_arc_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const lqg_arc_params_t lqg_arc_defaults;
@@ -190,7 +190,7 @@ void lqg_arc_run(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_in
 typedef struct {
     lqg_arc_params_t working;  /* written by the calibration tool */
     lqg_arc_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by lqg_arc_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by lqg_arc_cal_switch */
 } lqg_arc_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -198,7 +198,7 @@ void lqg_arc_cal_init(lqg_arc_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if lqg_arc_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int lqg_arc_cal_switch(lqg_arc_cal_t *c);
+uint32_t lqg_arc_cal_switch(lqg_arc_cal_t *c);
 /* The page the step reads now. */
 const lqg_arc_params_t *lqg_arc_cal_active(const lqg_arc_cal_t *c);
 

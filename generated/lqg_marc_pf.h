@@ -48,7 +48,7 @@ typedef struct {
     marc_real_t d23;
     marc_real_t d24;
     marc_real_t d25;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lqg_marc_pf_derived_t;
 
@@ -212,11 +212,11 @@ typedef struct {
  * 1024 = limit v_max > 0
  * 2048 = limit x_max > 0
  * 4096 = limit a_max > 0 */
-unsigned int lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p);
+uint32_t lqg_marc_pf_check_params(const lqg_marc_pf_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns lqg_marc_pf_check_params(p).
  * While the mask is not 0 (or p was never prepared), lqg_marc_pf_step sets bit 64
  * of fault: a fault (see lqg_marc_pf_step). */
-unsigned int lqg_marc_pf_prepare(lqg_marc_pf_params_t *p);
+uint32_t lqg_marc_pf_prepare(lqg_marc_pf_params_t *p);
 /* The configured parameters, as lqg_marc_pf_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const lqg_marc_pf_params_t lqg_marc_pf_defaults;
@@ -245,7 +245,7 @@ void lqg_marc_pf_run(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, cons
 typedef struct {
     lqg_marc_pf_params_t working;  /* written by the calibration tool */
     lqg_marc_pf_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by lqg_marc_pf_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by lqg_marc_pf_cal_switch */
 } lqg_marc_pf_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -253,7 +253,7 @@ void lqg_marc_pf_cal_init(lqg_marc_pf_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if lqg_marc_pf_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int lqg_marc_pf_cal_switch(lqg_marc_pf_cal_t *c);
+uint32_t lqg_marc_pf_cal_switch(lqg_marc_pf_cal_t *c);
 /* The page the step reads now. */
 const lqg_marc_pf_params_t *lqg_marc_pf_cal_active(const lqg_marc_pf_cal_t *c);
 

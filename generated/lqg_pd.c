@@ -4,9 +4,9 @@
 #include <math.h>
 #include "lqg_pd.h"
 
-unsigned int lqg_pd_check_params(const lqg_pd_params_t *p)
+uint32_t lqg_pd_check_params(const lqg_pd_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -81,9 +81,9 @@ unsigned int lqg_pd_check_params(const lqg_pd_params_t *p)
     return bad;
 }
 
-unsigned int lqg_pd_prepare(lqg_pd_params_t *p)
+uint32_t lqg_pd_prepare(lqg_pd_params_t *p)
 {
-    const unsigned int bad = lqg_pd_check_params(p);
+    const uint32_t bad = lqg_pd_check_params(p);
     const marc_real_t w33 = p->tau_d + p->T;
     const marc_real_t w40 = -p->x_sp_max;
     p->d.d0 = w33;
@@ -315,10 +315,10 @@ void lqg_pd_cal_init(lqg_pd_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int lqg_pd_cal_switch(lqg_pd_cal_t *c)
+uint32_t lqg_pd_cal_switch(lqg_pd_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

@@ -4,9 +4,9 @@
 #include <math.h>
 #include "marc.h"
 
-unsigned int marc_check_params(const marc_params_t *p)
+uint32_t marc_check_params(const marc_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -80,9 +80,9 @@ unsigned int marc_check_params(const marc_params_t *p)
     return bad;
 }
 
-unsigned int marc_prepare(marc_params_t *p)
+uint32_t marc_prepare(marc_params_t *p)
 {
-    const unsigned int bad = marc_check_params(p);
+    const uint32_t bad = marc_check_params(p);
     const marc_real_t w3 = p->A_p * p->A_p;
     const marc_real_t w4 = p->k_as * w3;
     const marc_real_t w6 = w4 / p->V;
@@ -773,10 +773,10 @@ void marc_cal_init(marc_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int marc_cal_switch(marc_cal_t *c)
+uint32_t marc_cal_switch(marc_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

@@ -53,7 +53,7 @@ typedef struct {
     marc_real_t d28;
     marc_real_t d29;
     marc_real_t d30;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } marc_derived_t;
 
@@ -174,11 +174,11 @@ typedef struct {
  * 256 = bound order k_f_m < k_f_M
  * 512 = limit F_max > 0
  * 1024 = limit v_max > 0 */
-unsigned int marc_check_params(const marc_params_t *p);
+uint32_t marc_check_params(const marc_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns marc_check_params(p).
  * While the mask is not 0 (or p was never prepared), marc_step sets bit 8
  * of fault: a fault (see marc_step). */
-unsigned int marc_prepare(marc_params_t *p);
+uint32_t marc_prepare(marc_params_t *p);
 /* The configured parameters, as marc_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const marc_params_t marc_defaults;
@@ -207,7 +207,7 @@ void marc_run(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u, m
 typedef struct {
     marc_params_t working;  /* written by the calibration tool */
     marc_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by marc_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by marc_cal_switch */
 } marc_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -215,7 +215,7 @@ void marc_cal_init(marc_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if marc_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int marc_cal_switch(marc_cal_t *c);
+uint32_t marc_cal_switch(marc_cal_t *c);
 /* The page the step reads now. */
 const marc_params_t *marc_cal_active(const marc_cal_t *c);
 

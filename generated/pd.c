@@ -4,9 +4,9 @@
 #include <math.h>
 #include "pd.h"
 
-unsigned int pd_check_params(const pd_params_t *p)
+uint32_t pd_check_params(const pd_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->F_max;
     z = z * p->v_max;
@@ -37,9 +37,9 @@ unsigned int pd_check_params(const pd_params_t *p)
     return bad;
 }
 
-unsigned int pd_prepare(pd_params_t *p)
+uint32_t pd_prepare(pd_params_t *p)
 {
-    const unsigned int bad = pd_check_params(p);
+    const uint32_t bad = pd_check_params(p);
     const marc_real_t w20 = p->tau_d + p->T;
     const marc_real_t w25 = -p->x_sp_max;
     p->d.d0 = w20;
@@ -143,10 +143,10 @@ void pd_cal_init(pd_cal_t *c)
     c->active = 0U;
 }
 
-unsigned int pd_cal_switch(pd_cal_t *c)
+uint32_t pd_cal_switch(pd_cal_t *c)
 {
-    unsigned int next = 0U;
-    unsigned int bad;
+    uint32_t next = 0U;
+    uint32_t bad;
     if (c->active == 0U) {
         next = 1U;
     }

@@ -24,7 +24,7 @@ extern "C" {
 typedef struct {
     marc_real_t d0;
     marc_real_t d1;
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } pd_derived_t;
 
@@ -75,11 +75,11 @@ typedef struct {
  * 8 = valve gain K_sv != 0 (i_sv = x_sp / K_sv)
  * 16 = limit F_max > 0
  * 32 = limit v_max > 0 */
-unsigned int pd_check_params(const pd_params_t *p);
+uint32_t pd_check_params(const pd_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns pd_check_params(p).
  * While the mask is not 0 (or p was never prepared), pd_step sets bit 8
  * of fault: a fault (see pd_step). */
-unsigned int pd_prepare(pd_params_t *p);
+uint32_t pd_prepare(pd_params_t *p);
 /* The configured parameters, as pd_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const pd_params_t pd_defaults;
@@ -108,7 +108,7 @@ void pd_run(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u, pd_output
 typedef struct {
     pd_params_t working;  /* written by the calibration tool */
     pd_params_t page[2];  /* prepared copies; the step reads page[active] */
-    unsigned int active;      /* 0 or 1; changed only by pd_cal_switch */
+    uint32_t active;      /* 0 or 1; changed only by pd_cal_switch */
 } pd_cal_t;
 
 /* The configured parameters on the working page and on both pages, page 0 active. */
@@ -116,7 +116,7 @@ void pd_cal_init(pd_cal_t *c);
 /* Prepare a copy of the working page into the inactive page; if pd_check_params
  * is 0 there, make it the active page.  Returns that mask (not 0: nothing switched,
  * the step goes on with the active page).  Call it between steps, never inside one. */
-unsigned int pd_cal_switch(pd_cal_t *c);
+uint32_t pd_cal_switch(pd_cal_t *c);
 /* The page the step reads now. */
 const pd_params_t *pd_cal_active(const pd_cal_t *c);
 

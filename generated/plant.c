@@ -4,9 +4,9 @@
 #include <math.h>
 #include "plant.h"
 
-unsigned int plant_check_params(const plant_params_t *p)
+uint32_t plant_check_params(const plant_params_t *p)
 {
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     marc_real_t z = 0.0; /* +-0 times x is NaN for a NaN or infinite x, else +-0 */
     z = z * p->m_s;
     z = z * p->m_us;
@@ -34,9 +34,9 @@ unsigned int plant_check_params(const plant_params_t *p)
     return bad;
 }
 
-unsigned int plant_prepare(plant_params_t *p)
+uint32_t plant_prepare(plant_params_t *p)
 {
-    const unsigned int bad = plant_check_params(p);
+    const uint32_t bad = plant_check_params(p);
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }

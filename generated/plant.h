@@ -22,7 +22,7 @@ extern "C" {
 /* Derived parameters: terms of the step computed from the parameters alone, and
  * the seal of the parameter check.  Written by plant_prepare() only. */
 typedef struct {
-    unsigned int sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
+    uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } plant_derived_t;
 
@@ -84,9 +84,9 @@ typedef struct {
 /* Bit mask of the parameter rules p violates (0: all in range):
  * 1 = a parameter is NaN or infinite
  * 2 = sample period T > 0 */
-unsigned int plant_check_params(const plant_params_t *p);
+uint32_t plant_check_params(const plant_params_t *p);
 /* Fill p->d from the other fields of p and seal it; returns plant_check_params(p). */
-unsigned int plant_prepare(plant_params_t *p);
+uint32_t plant_prepare(plant_params_t *p);
 /* The configured parameters, as plant_init loads them (the derived terms not yet filled:
  * prepare a copy before stepping with it). */
 extern const plant_params_t plant_defaults;

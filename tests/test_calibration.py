@@ -91,5 +91,5 @@ def test_every_controller_has_the_pages(model):
     files = generate.render_files(model)
     for c in model.controllers:
         h = files[f"{c.name}.h"]
-        assert f"}} {c.name}_cal_t;" in h and f"unsigned int {c.name}_cal_switch({c.name}_cal_t *c);" in h
+        assert f"}} {c.name}_cal_t;" in h and f"uint32_t {c.name}_cal_switch({c.name}_cal_t *c);" in h
     assert "_cal_switch" in files["example_main.c"] and "marc_cal_active(cal)" in files["example_main.c"]

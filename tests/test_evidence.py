@@ -120,6 +120,14 @@ def test_misra_counts_and_the_unchanged_check(files, tmp_path):
     changed = json.loads(json.dumps(res))
     changed["misra"]["counts"]["double"]["misra-c2012-8.7"] += 1
     assert differences(res, changed) and "misra-c2012-8.7" in differences(res, changed)[0]
+    # a step the record analysed and this run did not (--no-eva) is a difference too
+    ran = {"controller": "pd", **{k: [] for k in ("alarms", "unproven", "guard_alarms", "guard_unproven")}}
+    res.update(controllers=["pd"])
+    recorded = json.loads(json.dumps(res))
+    recorded["eva"]["runs"] = [ran]
+    assert differences(res, recorded) == ["EVA pd: not run, recorded as analysed"]
+    res["eva"]["runs"] = [ran]
+    assert differences(res, recorded) == []
 
 
 def test_trace_reaches_every_equation_and_controller(cfg, model):
@@ -147,4 +155,5 @@ def test_bad_evidence_input_is_one_line_exit_2_nothing_written(tmp_path, capsys)
     _bad(["--boxes", str(tmp_path / "b.json")], capsys, out, "b.json")
     _bad(["--against", str(tmp_path / "b.json")], capsys, out, "--against")
     _bad(["--controller", "pid"], capsys, out, "'pid'")
+    _bad(["--no-eva", "pid"], capsys, out, "--no-eva: unknown controller 'pid'")
     _bad(["--pil-steps", "0"], capsys, out, "--pil-steps")

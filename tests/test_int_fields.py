@@ -16,9 +16,11 @@ import pytest
 from codegen import a2l, binding, config, eva, generate
 from codegen.block import WORD
 
-CFG = config.load()
-MODEL = generate.build_model(CFG)
-FILES = generate.render_files(MODEL)
+
+
+@pytest.fixture(scope="module")
+def files(model):
+    return generate.render_files(model)
 
 
 def _struct_fields(header: str, type_name: str) -> dict[str, str]:
@@ -28,51 +30,61 @@ def _struct_fields(header: str, type_name: str) -> dict[str, str]:
     return {f: t for t, f in re.findall(r"^\s+(\w+) (\w+);", m.group(1), re.M)}
 
 
-def _flags_by_nature(b) -> set[tuple[str, str]]:
+def _flags_by_nature(b, cfg, model) -> set[tuple[str, str]]:
     """(group, field) of b that are flags by what they are, not by their annotation."""
     out = set()
     if b.guarded:
         out.add(("outputs", "fault"))
     for s in b.params:
-        key = a2l.config_key(CFG, b, s.name) if b is not MODEL.plant else (
-            f"rig.{s.name}" if s.name in CFG["rig"] else None)
+        key = a2l.config_key(cfg, b, s.name) if b is not model.plant else (
+            f"rig.{s.name}" if s.name in cfg["rig"] else None)
         if key is not None:
             section, k = key.split(".")
-            if isinstance(CFG[section][k], bool):
+            if isinstance(cfg[section][k], bool):
                 out.add(("params", s.name))
     for name in eva.flag_states(b):           # the update is a constant: started
         out.add(("state", name))
     if "fault_id" in b.names("outputs"):       # MARC's identifier fault flag
         out.add(("outputs", "fault_id"))
+    if "excited" in b.names("outputs"):        # MARC's excitation flag: theta_sd <= sd_excited
+        out.add(("outputs", "excited"))
     return out
 
 
-@pytest.mark.parametrize("b", MODEL.blocks, ids=lambda b: b.name)
-def test_header_declares_flags_uint32(b):
-    header = FILES[f"{b.name}.h"]
-    assert "#include <stdint.h>" in header
-    want = _flags_by_nature(b)
-    for group in ("params", "state", "inputs", "outputs"):
-        fields = _struct_fields(header, f"{b.name}_{group}_t")
-        if group == "params":
-            fields.pop("d")                   # the derived terms' struct
-        assert list(fields) == b.names(group)
-        for name, ctype in fields.items():
-            expect = "uint32_t" if (group, name) in want else "marc_real_t"
-            assert ctype == expect, f"{b.name}_{group}_t.{name} is {ctype}, expected {expect}"
+def test_header_declares_flags_uint32(model, files, cfg):
+    for b in model.blocks:
+        header = files[f"{b.name}.h"]
+        assert "#include <stdint.h>" in header
+        want = _flags_by_nature(b, cfg, model)
+        for group in ("params", "state", "inputs", "outputs"):
+            fields = _struct_fields(header, f"{b.name}_{group}_t")
+            if group == "params":
+                fields.pop("d")                   # the derived terms' struct
+            assert list(fields) == b.names(group)
+            for name, ctype in fields.items():
+                expect = "uint32_t" if (group, name) in want else "marc_real_t"
+                assert ctype == expect, f"{b.name}_{group}_t.{name} is {ctype}, expected {expect}"
 
 
-def test_the_flags_the_issue_names_are_integers():
-    marc = MODEL.block("marc")
+def test_no_unsigned_int_in_the_generated_c(files):
+    """Every unsigned word of the generated C is uint32_t (the fault words, the parameter
+    masks, the seal, the calibration page index): its width is stated, not the compiler's."""
+    for name, text in files.items():
+        if name.endswith((".c", ".h")):
+            assert not re.search(r"\bunsigned\s+(int|long)\b|\bunsigned\s+[a-z_]+\s*\(", text), name
+
+
+def test_the_flags_the_issue_names_are_integers(model):
+    marc = model.block("marc")
     assert {"fault", "fault_id"} <= set(marc.int_fields("outputs"))
     assert marc.int_fields("params") == ["adapt"]
     assert marc.int_fields("state") == ["started"]
-    assert MODEL.plant.int_fields("params") == ["valve_lag"]
-    assert all(c.int_fields("outputs")[-1] == "fault" for c in MODEL.controllers)
+    assert model.plant.int_fields("params") == ["valve_lag"]
+    assert all(c.int_fields("outputs")[-1] == "fault" for c in model.controllers)
 
 
-def test_step_converts_at_the_struct_boundary():
-    c = FILES["marc.c"]
+def test_step_converts_at_the_struct_boundary(files):
+    c = files["marc.c"]
     assert "y->fault = bad;" in c and "uint32_t bad = 0U;" in c
     assert "y->fault_id = (uint32_t)" in c
     assert "((marc_real_t)x->started)" in c and "((marc_real_t)p->adapt)" in c
@@ -91,8 +103,8 @@ def test_car_flags_are_integers():
 
 
 @pytest.fixture(scope="module")
-def ext_float():
-    model = generate.build_model(CFG).only("marc")
+def ext_float(model):
+    model = model.only("marc")
     return binding.load(model, generate.CBackend("float"))
 
 
@@ -128,8 +140,8 @@ def test_float_build_fault_masks_round_trip(ext_float):
     assert len(seen) == 2 ** (len(c.block.guarded) + 1)
 
 
-def test_binding_refuses_a_fraction_for_a_flag():
-    ext = binding.load(MODEL.only("marc"))
+def test_binding_refuses_a_fraction_for_a_flag(model):
+    ext = binding.load(model.only("marc"))
     c = binding.Controller(ext, "marc")
     c.params["adapt"] = 0
     assert c.params["adapt"] == 0.0
@@ -137,8 +149,8 @@ def test_binding_refuses_a_fraction_for_a_flag():
         c.params["adapt"] = 0.5
 
 
-def test_a2l_types_flags_ulong():
-    text = FILES["marc.a2l"]
+def test_a2l_types_flags_ulong(files):
+    text = files["marc.a2l"]
     assert re.search(r"/begin MEASUREMENT marc_outputs\.fault \"[^\"]*\" ULONG ", text)
     assert re.search(r"/begin MEASUREMENT marc_state\.started \"[^\"]*\" ULONG ", text)
     assert re.search(r"/begin CHARACTERISTIC marc_cal\.working\.adapt \"[^\"]*\" VALUE 0x0 RL_ULONG ", text)
@@ -146,10 +158,10 @@ def test_a2l_types_flags_ulong():
     assert re.search(r"/begin MEASUREMENT marc_outputs\.x_sp \"[^\"]*\" FLOAT64_IEEE ", text)
 
 
-def test_fmu_fault_is_an_integer(tmp_path):
+def test_fmu_fault_is_an_integer(tmp_path, cfg):
     fmpy = pytest.importorskip("fmpy")
     from codegen import fmu
-    path = fmu.build_fmu(CFG, "marc", out=tmp_path / "marc.fmu")
+    path = fmu.build_fmu(cfg, "marc", out=tmp_path / "marc.fmu")
     md = fmpy.read_model_description(str(path))
     by = {v.name: v for v in md.modelVariables}
     for name in ("fault", "fault_id", "adapt", "x.started"):

@@ -64,7 +64,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
                         lqg_marc_outputs_t *y)
 {
     const lqg_marc_derived_t *d = &p->d;
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     real F = u_in->F;
     real v_rel = u_in->v_rel;
     if (!(FABS(u_in->stroke) <= p->x_max)) {

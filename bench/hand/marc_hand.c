@@ -61,7 +61,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
                     marc_outputs_t *y)
 {
     const marc_derived_t *d = &p->d;
-    unsigned int bad = 0U;
+    uint32_t bad = 0U;
     real F_d = u_in->F_d;
     real F = u_in->F;
     real v_rel = u_in->v_rel;
