@@ -16,11 +16,40 @@ invariant subspace of the Hamiltonian, a Taylor series with scaling and squaring
 """
 from __future__ import annotations
 
+import functools
+
 import mpmath as mp
 import numpy as np
 
+from ..memo import Memo
+
 DPS = 50
 TOL = mp.mpf(10) ** (-(DPS - 5))
+
+# A 50-digit design takes about 0.3 s of mpmath; a process asks for the same one again
+# and again (a study's probe builds its controllers for every varied value, most of
+# which do not reach the main loop; lqg_marc and lqg_arc share one design).
+_DESIGNS = Memo(64, "(function, exact bytes of the double inputs) -> correctly rounded constants")
+
+
+def _key(a):
+    if a is None:
+        return None
+    if isinstance(a, (int, float)):
+        return ("scalar", float(a).hex())
+    a = np.atleast_2d(np.asarray(a, dtype=float))
+    return (a.shape, a.tobytes())
+
+
+def _memoised(fn):
+    """fn's results kept by the exact bits of its inputs (a pure function of them); each
+    caller gets its own copies of the arrays."""
+    @functools.wraps(fn)
+    def wrapper(*args, **kw):
+        key = (fn.__name__, *map(_key, args), *((k, _key(v)) for k, v in sorted(kw.items())))
+        out = _DESIGNS.get(key, lambda: fn(*args, **kw))
+        return tuple(o.copy() for o in out) if isinstance(out, tuple) else out.copy()
+    return wrapper
 
 
 def _mat(a) -> mp.matrix:
@@ -48,6 +77,7 @@ def _lyap(M: mp.matrix, W: mp.matrix) -> mp.matrix:
     return mp.matrix([[x[i * n + j] for j in range(n)] for i in range(n)])
 
 
+@_memoised
 def care(A, B, Q, R, N=None, P0=None) -> np.ndarray:
     """Stabilising solution of A'P + PA - (PB + N) R^-1 (B'P + N') + Q = 0, correctly
     rounded.  P0: a stabilising start (scipy's solution)."""
@@ -55,6 +85,7 @@ def care(A, B, Q, R, N=None, P0=None) -> np.ndarray:
         return _np(_refined(A, B, Q, R, N, P0))
 
 
+@_memoised
 def lq_gain(A, B, Q, R, N, P0) -> tuple[np.ndarray, np.ndarray]:
     """(K, P) of the LQ problem, K = R^-1 (B'P + N'), both correctly rounded."""
     with mp.workdps(DPS):
@@ -63,6 +94,7 @@ def lq_gain(A, B, Q, R, N, P0) -> tuple[np.ndarray, np.ndarray]:
         return _np(K), _np(P)
 
 
+@_memoised
 def kalman_gain(A, C, Qw, R, P0) -> tuple[np.ndarray, np.ndarray]:
     """(L, P) of the filter Riccati equation (dual pair A', C'), L = P C' R^-1."""
     with mp.workdps(DPS):
@@ -89,12 +121,14 @@ def _refined(A, B, Q, R, N, P0) -> mp.matrix:
     raise ArithmeticError("Newton-Kleinman iteration did not converge")
 
 
+@_memoised
 def expm(M) -> np.ndarray:
     """expm of a double matrix, correctly rounded."""
     with mp.workdps(DPS):
         return _np(mp.expm(_mat(M)))
 
 
+@_memoised
 def zoh_observer(A, B, C, D, L, T: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(Phi, Gam_F, L_d) of the observer X' = (A - L C) X + (B - L D) F + L Y held over T:
     expm([[A_o T, B_o T], [0, 0]]) with A_o, B_o formed at DPS digits too (a BLAS
