@@ -1,6 +1,6 @@
 """Study engine speed: CPU per case (C and Python) and the 2-worker speed-up.
 
-    python bench/study_speedup.py [--n 40] [--workers 2] [--config FILE]
+    python bench/study_speedup.py [--n 40] [--workers 2] [--config FILE] [--rounds 3] [--json FILE]
 
 Runs the same cases of the packaged rig-robustness study (or FILE) serially and
 on a Dask LocalCluster of `--workers` processes (without Dask: the standard
@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import dataclasses
+import json
 import os
 import time
 
@@ -72,14 +73,15 @@ def _executor(workers: int):
         yield client.get_executor(), f"Dask LocalCluster, {workers} workers"
 
 
-def measure(n: int = 40, workers: int = 2, config: str | None = None) -> dict:
+def measure(n: int = 40, workers: int = 2, config: str | None = None, cpu_rounds: int = 3) -> dict:
     """The same n cases serially and on `workers` processes: wall times, their ratio,
-    whether the rows are identical, and the CPU per case and controller."""
+    whether the rows are identical, and the CPU per case and controller (the least of
+    `cpu_rounds` rounds of 10 cases)."""
     study = spec.load(config)
     # batches of n / (2 workers): one task each, the least Dask overhead
     study = dataclasses.replace(study, batch=max(1, -(-n // (2 * workers))))
     job, digest = engine.prepare(study, cases.probe(study))
-    cpu = cpu_per_case(study, job)
+    cpu = cpu_per_case(study, job, rounds=cpu_rounds)
     t = time.perf_counter()
     serial = engine.run(study, n)
     t_serial = time.perf_counter() - t
@@ -102,11 +104,16 @@ def main() -> None:
     ap.add_argument("--n", type=int, default=40)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--config", default=None)
+    ap.add_argument("--rounds", type=int, default=3, help="rounds of 10 cases for the CPU per case (the least)")
+    ap.add_argument("--json", metavar="FILE", help="also write the figures to FILE (bench --quick reads them)")
     a = ap.parse_args()
-    m = measure(a.n, a.workers, a.config)
+    m = measure(a.n, a.workers, a.config, cpu_rounds=a.rounds)
+    if a.json:
+        with open(a.json, "w", encoding="utf-8") as f:
+            json.dump(m, f)
     print(f"study {m['study']}: {m['cases']} cases x {len(m['controllers'])} controllers, "
           f"{m['duration_s']:g} s simulated each, extension {m['extension']}")
-    print(f"CPU per case and controller (least of 3 rounds of 10 cases): {m['cpu_ms_per_case']:.1f} ms "
+    print(f"CPU per case and controller (least of {a.rounds} rounds of 10 cases): {m['cpu_ms_per_case']:.1f} ms "
           f"(C loop {m['c_ms_per_case']:.1f} ms, Python {m['cpu_ms_per_case'] - m['c_ms_per_case']:.1f} ms)")
     print(f"| run | wall (s) | ratio |\n|---|---|---|\n| serial | {m['serial_s']:.2f} | 1.00 |\n"
           f"| {m['scheduler']} | {m['parallel_s']:.2f} | {m['speedup']:.2f} |")

@@ -45,6 +45,13 @@ def elf(app: str, sources: list[Path], cflags: list[str], build: Path) -> Path:
     return build / f"{app}.elf"
 
 
+def prepare(build: Path) -> None:
+    """The plugin and the runtime objects of a build folder, built once: after this,
+    several harnesses can be built into the folder at the same time (each app has its
+    own objects; only these are shared)."""
+    _make(["plugin", "runtime"], Path(build).resolve())
+
+
 def plugin(build: Path) -> Path:
     return Path(build).resolve() / "libinsncount.so"
 

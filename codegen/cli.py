@@ -177,6 +177,7 @@ def cmd_sample_study(args) -> int:
 
 def cmd_bench(args) -> int:
     from . import bench, readme
+    from .bench.casadi_paths import JIT_QUICK
     if args.readme:
         readme.check(Path(args.readme), "bench")
     res = bench.run(Path(args.out), quick=args.quick, cfg=_load_config(args))
@@ -196,7 +197,7 @@ def cmd_bench(args) -> int:
     skipped: dict[str, list[str]] = {}
     for c, r in res["controllers"].items():
         for k, v in r.items():
-            if isinstance(v, dict) and "skipped" in v:
+            if isinstance(v, dict) and "skipped" in v and v["skipped"] != JIT_QUICK:   # --quick's choice
                 skipped.setdefault(f"{k}: {v['skipped']}", []).append(c)
     for reason, where in skipped.items():
         print(f"{PROG}: bench: skipped {reason} ({len(where)} controllers)", file=sys.stderr)
@@ -403,7 +404,10 @@ def parser() -> argparse.ArgumentParser:
                              [f"{PROG} bench --quick --out /tmp/bench", f"{PROG} bench --readme docs/results.md"]))
     be.add_argument("--out", default="bench/results", metavar="DIR",
                     help="folder for bench.json and bench.md (default: bench/results)")
-    be.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")
+    be.add_argument("--quick", action="store_true", help="small records and fewer samples (the sizes are in bench.json), "
+                         "the Cortex-M4F builds and counts on two threads beside the timed jobs, "
+                         "the CasADi JIT rows not measured (the full bench measures them); "
+                         "about 30 s on an idle 2-core machine")
     be.add_argument("--readme", metavar="FILE", help="also replace the marked benchmark section of FILE")
     be.set_defaults(func=cmd_bench)
 

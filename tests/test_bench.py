@@ -224,3 +224,20 @@ def test_cycle_estimate_is_at_least_the_instructions(runs):
             assert 0 < m["load_worst_cycles"] <= m["load_worst_cycles_flash"] < 1, (name, key)
     if not seen:
         pytest.skip("no Cortex-M4F counts: " + r["cortex_m4f"]["skipped"])
+
+
+def test_jit_paths_measured_outside_quick(runs, ext, tmp_path):
+    """--quick records the JIT rows as its choice (the run still exits 0, asserted by the
+    fixture); the full bench's JIT job, run here on one controller, measures them and
+    matches the generated C."""
+    from codegen.bench import records
+    from codegen.bench.casadi_paths import JIT_QUICK, casadi_paths
+    (res,), _ = runs
+    for r in res["controllers"].values():
+        assert r["casadi_jit_call"] == {"skipped": JIT_QUICK} == r["casadi_jit_mapaccum"]
+    name = ext.model.controllers[0].name
+    _, U = records.controller_record(ext, name, 200)
+    paths = casadi_paths(ext, name, U, 40, tmp_path, jit=True)
+    for key in ("casadi_jit_call", "casadi_jit_mapaccum"):
+        assert _positive(paths[key].ns_per_step) and _positive(paths[key].compile_s), key
+    assert paths["casadi_jit_mapaccum"].max_abs_diff_vs_c <= 1e-6

@@ -7,6 +7,8 @@
 # only read, so it also works from an installed, read-only package.
 #
 #   make plugin                      -> $(BUILD_DIR)/libinsncount.so (host shared object)
+#   make runtime                     -> the runtime's objects (shared by every ELF of BUILD_DIR:
+#                                       built first, apps can then be built side by side)
 #   make example                     -> $(BUILD_DIR)/example.elf (EXAMPLE_N iterations)
 #   make run-example                 -> run example.elf under QEMU + plugin
 #   make APP_SRCS="/abs/a.c /abs/b.c" APP_CFLAGS="-I/abs/inc" app
@@ -77,7 +79,7 @@ QEMU_FLAGS ?= -M $(MACHINE) -nographic \
 PLUGIN_ARGS ?=
 ELF ?= $(BUILD_DIR)/$(APP_NAME).elf
 
-.PHONY: all plugin example app run-example run-app count-example \
+.PHONY: all plugin runtime example app run-example run-app count-example \
         check-single-precision clean
 .DEFAULT_GOAL := all
 
@@ -136,6 +138,7 @@ rt_CFLAGS :=
 $(eval $(call STAMP_RULE,rt))
 $(foreach s,$(RT_SRCS),$(eval $(call OBJ_RULE,rt,$(s))))
 RT_OBJS := $(foreach s,$(RT_SRCS),$(call obj_of,rt,$(s)))
+runtime: $(RT_OBJS)
 
 # example
 example_SRCS    = $(EXAMPLE_SRCS)

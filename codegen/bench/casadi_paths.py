@@ -33,9 +33,13 @@ def _split_step(block) -> ca.Function:
     return ca.Function(f"{block.name}_xpu", [x, p, u], [ca.vertcat(*res[ny:]), ca.vertcat(*res[:ny])])
 
 
-def casadi_paths(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> dict:
+JIT_QUICK = "--quick: measured by the full bench only"
+
+
+def casadi_paths(ext, name: str, U: np.ndarray, py_steps: int, work: Path, jit: bool = True) -> dict:
     """The CasADi paths; the mapaccum outputs are compared with the generated C's
-    (`max_abs_diff_vs_c`) on the same record."""
+    (`max_abs_diff_vs_c`) on the same record.  jit=False: the JIT paths are recorded
+    as skipped (bench --quick)."""
     block = ext.model.block(name)
     ny = len(block.outputs)
     Up = U[:py_steps]
@@ -68,6 +72,9 @@ def casadi_paths(ext, name: str, U: np.ndarray, py_steps: int, work: Path) -> di
         max_abs_diff_vs_c=float(np.max(np.abs(np.array(Ym).T - Yc))))
 
     # CasADi's JIT of the same functions (shell compiler, gcc -O2).
+    if not jit:
+        res["casadi_jit_call"] = res["casadi_jit_mapaccum"] = Skipped(JIT_QUICK)
+        return res
     if shutil.which("gcc") is None:
         res["casadi_jit_call"] = res["casadi_jit_mapaccum"] = Skipped(toolchain.missing_tool("gcc"))
         return res

@@ -10,7 +10,8 @@ from .common import median_time
 from .results import ClosedLoop, ClosedLoopLong
 
 
-def closed_loop(ext, name: str, n: int) -> ClosedLoop:
+def closed_loop(ext, name: str, n: int, repeats: int = 3) -> ClosedLoop:
+    """n steps of the loop, the median of `repeats` runs each (CasADi's: one above 10000 steps)."""
     sim = binding.ClosedLoop(ext, name)
     loop = sim.loop
     T = loop.controller.defaults()["T"]
@@ -19,7 +20,7 @@ def closed_loop(ext, name: str, n: int) -> ClosedLoop:
     def c_run():
         sim.reset()
         return sim.run(E)
-    t_c = median_time(c_run, 3)
+    t_c = median_time(c_run, repeats)
     P, C = loop.plant, loop.controller
     pp, pc = sim.plant.params.as_dict(), sim.controller.params.as_dict()
     x0 = np.concatenate([simulate.initial_state(P, pp), simulate.initial_state(C, pc)])
@@ -28,7 +29,7 @@ def closed_loop(ext, name: str, n: int) -> ClosedLoop:
     t0 = time.perf_counter()
     acc = simulate.loop_step(loop).mapaccum(n)
     t_build = time.perf_counter() - t0
-    t_ca = median_time(lambda: acc(x0, ppv, pcv, E.T), 1 if n > 10000 else 3)
+    t_ca = median_time(lambda: acc(x0, ppv, pcv, E.T), 1 if n > 10000 else repeats)
     return ClosedLoop(steps=n, c_steps_per_s=n / t_c, casadi_steps_per_s=n / t_ca,
                       speedup=t_ca / t_c, casadi_build_s=t_build,
                       what="plant + controller: generated sim_<ctrl>_run via cffi vs "

@@ -26,11 +26,14 @@ BENCH_DIR = Path(str(resources.files("codegen.harness")))
 SIZES = MappingProxyType({
     # rows of the input record, host passes, Python per-call steps,
     # closed-loop steps, callgrind rows, Cortex-M4F rows, long closed-loop steps,
-    # study cases (serial and on 2 workers)
+    # study cases (serial and on 2 workers); jit: whether CasADi's JIT paths are
+    # measured (a gcc run of about a second per function: the full bench only);
+    # cl_repeats: runs of the closed loop (median); study_cpu_rounds: rounds of 10
+    # cases for the CPU per case (the least)
     True: MappingProxyType(dict(rows=1000, passes=5, py_steps=200, cl_steps=2000, cg_rows=200, m4_rows=100,
-               cl_long=20000, study_cases=8)),
+               cl_long=20000, study_cases=8, jit=False, cl_repeats=1, study_cpu_rounds=1)),
     False: MappingProxyType(dict(rows=5000, passes=40, py_steps=3000, cl_steps=25000, cg_rows=2000, m4_rows=1000,
-                cl_long=300000, study_cases=40)),
+                cl_long=300000, study_cases=40, jit=True, cl_repeats=3, study_cpu_rounds=3)),
 })
 STUDY_WORKERS = 2
 
@@ -40,7 +43,13 @@ def write_sources(files: dict[str, str], gen: Path) -> Path:
     gen.mkdir(parents=True, exist_ok=True)
     for f, text in files.items():
         if f.endswith((".c", ".h")):
-            (gen / f).write_text(text, encoding="utf-8")
+            path = gen / f
+            data = text.encode("utf-8")
+            if path.is_file() and path.read_bytes() == data:
+                continue          # a compiler on another thread may be reading it
+            tmp = path.with_name(f".{f}.{threading.get_ident()}.tmp")
+            tmp.write_bytes(data)
+            os.replace(tmp, path)  # whole or not at all, for a reader on another thread
     return gen
 
 
@@ -118,6 +127,11 @@ class Sections:
         if self.pool is None:
             return _Done(self(fn, *args, **kw))
         return self.pool.submit(self, fn, *args, **kw)
+
+    def record(self, name: str, seconds: float) -> None:
+        """The time of a job that ran in another process (its own wall time, not the wait)."""
+        with self._lock:
+            self.seconds[name] = seconds
 
     def __call__(self, fn, *args, **kw):
         t0 = time.perf_counter()

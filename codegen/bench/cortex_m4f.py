@@ -27,6 +27,17 @@ def missing_tools() -> str | None:
     return baremetal.missing()
 
 
+def build_folder(work: Path) -> Path:
+    """The one build folder of every harness of a run: the runtime and the plugin once."""
+    return Path(work) / "m4_build"
+
+
+def m4_runtime(work: Path) -> None:
+    """The shared runtime and plugin built before the harnesses (which --quick builds
+    side by side)."""
+    baremetal.prepare(build_folder(work))
+
+
 def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
              work: Path, theta: np.ndarray | None = None, tag: str = "",
              hand_written: bool = False) -> CortexM4F:
@@ -40,7 +51,7 @@ def m4_count(files_f: dict[str, str], name: str, U: np.ndarray, T: float,
     step = hand.step_symbol(name) if hand_written else f"{name}_step"
     extra = (hand.source(name),) if hand_written else ()
     # one build folder for every harness of the run: the runtime and the plugin once
-    build, app = work / "m4_build", f"{name}{tag}_m4"
+    build, app = build_folder(work), f"{name}{tag}_m4"
     elf = baremetal.controller_elf(files_f, name, m4, rows,
                                    ("-fstack-usage", *(hand.defines("float") if hand_written else ())),
                                    theta_record=theta is not None, step=step, extra_sources=extra,
