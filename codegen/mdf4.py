@@ -57,18 +57,31 @@ def _asammdf():
     return asammdf
 
 
+class _Failure:
+    """Set `failed` when an asammdf error is handled inside the block (not raised)."""
+    failed = False
+
+
 @contextmanager
 def _quiet():
     """asammdf's half-built objects complain from __del__ when a file cannot be opened;
-    the error the user reads is ours, one line."""
+    the error the user reads is ours, one line.  They are collected here, with the
+    complaints muted, after a failure (raised through the block, or marked on the
+    yielded _Failure): a full collection costs about 0.1 s on a large heap, and a
+    log is read a block at a time, each block in this context."""
     hook = sys.unraisablehook
     sys.unraisablehook = lambda *_: None
+    state = _Failure()
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            yield
+            yield state
+    except BaseException:
+        state.failed = True
+        raise
     finally:
-        gc.collect()
+        if state.failed:
+            gc.collect()
         sys.unraisablehook = hook
 
 
@@ -84,11 +97,11 @@ def open_mdf(path: Path, option: str = "--input"):
         raise MdfError(f"{option}: {path} is a folder, not a log file")
     if not path.exists():
         raise MdfError(f"{option}: {path}: no such log file")
-    with _quiet():
+    with _quiet() as q:
         try:
             return asammdf.MDF(str(path))
         except Exception:                 # asammdf raises many types on a bad file
-            pass
+            q.failed = True
     # raised here, outside the handler: the half-built object goes with its traceback
     # (collected by _quiet) instead of complaining at exit
     raise MdfError(f"{path}: not a readable MDF file (truncated, or not MDF)")
