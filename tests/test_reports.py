@@ -93,10 +93,12 @@ def test_bench_md_from_the_saved_json(saved):
     assert counts["Cortex-M4F, `<ctrl>_step` stack [bytes]"] == [
         f"{C[n]['cortex_m4f']['stack'][n + '_step']['bytes']} ({C[n]['cortex_m4f']['stack'][n + '_step']['kind']})"
         for n in names]
+    # the count rows carry 5 significant digits (a step under 100 instructions, pd's
+    # 68.9995, shows them)
     assert counts["host x86-64, callgrind Ir (inclusive, double)"] == [
-        num(C[n]["callgrind"]["instructions_total"] / C[n]["callgrind"]["steps"]) for n in names]
+        num(C[n]["callgrind"]["instructions_total"] / C[n]["callgrind"]["steps"], 5) for n in names]
     assert counts["Cortex-M4F, stress record (tails, faults), worst step"] == [
-        num(C[n]["cortex_m4f_stress"]["insns_per_step_max"]) for n in names]
+        num(C[n]["cortex_m4f_stress"]["insns_per_step_max"], 5) for n in names]
     m4 = {n: C[n]["cortex_m4f"] for n in names}
     assert counts["CPU load at 1/T, 168 MHz, worst step, CPI 1.5 (assumed)"] == [
         num(100 * m4[n]["insns_per_step_max"] * 1.5 / (168e6 * C[n]["sample_period_s"])) + " %" for n in names]
