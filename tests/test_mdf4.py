@@ -245,7 +245,11 @@ def test_study_replay_writes_the_case_log_as_mf4(tmp_path, capsys):
     tb, ys, units, tunit = _read_mf4(out / "replay" / "case-000000001-lqg_marc.mf4")
     assert set(ys) == set(ref) and len(tb) == len(ref["ctrl.x_sp"]) == 500     # 0.2 s at T = 4e-4 s
     assert tb.tobytes() == (np.arange(500, dtype=float) * 4.0e-4).tobytes() and tunit == "s"
-    for k in ys:           # fault words and flags: uint32 channels of the same values
-        assert ys[k].dtype == (np.uint32 if k in ("xc.started", "ctrl.fault", "ctrl.fault_id") else np.float64), k
+    # fault words and flags (the model's integer fields: started, fault, fault_id, excited,
+    # and the rig's valve_lag if logged): uint32 channels of the same values
+    words = {"xc.started", "ctrl.fault", "ctrl.fault_id", "ctrl.excited"}
+    assert {k for k in ys if ys[k].dtype == np.uint32} == words & set(ys) and words <= set(ys)
+    for k in ys:
+        assert ys[k].dtype == (np.uint32 if k in words else np.float64), k
         assert ys[k].astype(float).tobytes() == np.asarray(ref[k], dtype=float).tobytes(), k
     assert units["plant.acc_c"] == "m/s^2" and units["ctrl.F_d"] == "N" and units["x.F_a"] == "N"
