@@ -19,11 +19,16 @@ def build_host_harness(files: dict[str, str], name: str, work: Path,
     """The harness for the generated step, or (hand_written) for the step of
     bench/hand/<name>_hand.c linked next to the generated <name>.c."""
     gen = write_sources(files, work / "gen_double")
-    (gen / "host_fields.h").write_text(output_sum_macro(files, name), encoding="utf-8")
-    exe = work / f"host_step_{name}{'_hand' if hand_written else ''}"
+    tag = f"{name}{'_hand' if hand_written else ''}"
+    # host_fields.h is the controller's own: a folder per harness, since harnesses of
+    # different controllers compile side by side (bench --quick) and share gen_double
+    own = work / f"fields_{tag}"
+    own.mkdir(parents=True, exist_ok=True)
+    (own / "host_fields.h").write_text(output_sum_macro(files, name), encoding="utf-8")
+    exe = work / f"host_step_{tag}"
     extra = ([f"-DCTRL_STEP={hand.step_symbol(name)}", str(hand.source(name))]
              if hand_written else [])
-    run_cmd([*toolchain.compiler(), *HOST_CFLAGS, "-g", f"-DCTRL={name}", f"-I{gen}", "-o", str(exe),
+    run_cmd([*toolchain.compiler(), *HOST_CFLAGS, "-g", f"-DCTRL={name}", f"-I{own}", f"-I{gen}", "-o", str(exe),
              str(BENCH_DIR / "host_step.c"), str(gen / f"{name}.c"), *extra, "-lm"])
     return exe
 
