@@ -323,7 +323,7 @@ def _struct(type_die, path: list[str]) -> tuple[str, list[Member]]:
 def a2ltool() -> str:
     """The a2ltool executable (its PyPI package installs it beside the interpreter)."""
     from .extras import script
-    exe = script("a2ltool", "a2l")
+    exe = script("a2ltool")
     if exe is None:
         raise A2LError("a2l: a2ltool not found: pip install 'marc-codegen[a2l]'")
     return exe

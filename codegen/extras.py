@@ -38,10 +38,9 @@ def for_scheduler(spec: str) -> None:
         require("study", ["distributed"], f"--scheduler {spec[:40]}")
 
 
-def script(name: str, extra: str) -> str | None:
+def script(name: str) -> str | None:
     """The executable an extra's PyPI package installs (a2ltool, gcovr): beside this
-    interpreter first (a venv that is not activated), else on PATH; None if absent.
-    `extra` names the extra that installs it, for the caller's message."""
+    interpreter first (a venv that is not activated), else on PATH; None if absent."""
     for folder in (sysconfig.get_path("scripts"), str(Path(sys.executable).parent)):
         exe = Path(folder) / name
         if exe.is_file():

@@ -37,9 +37,9 @@ def test_weighted_rms_of_a_sine_is_its_rms_times_the_factor_and_chunks_do_not_ma
     t = np.arange(int(40 / T)) * T
     x = a * np.sin(2 * np.pi * f * t)
     skip = int(10 / T)                       # the filter's start-up left out
-    whole = metrics.weighted_rms(x, T, skip)
+    whole = comfort.weighted_rms("Wk", x, T, skip)
     assert whole == pytest.approx(a / math.sqrt(2) * ISO_2631_WK[4.0] / 1000, rel=5e-3)
-    w = metrics.WeightedRMS(T, skip)
+    w = comfort.Weighted("Wk", T, skip)
     for i in range(0, len(x), 4096):
         w.add(x[i:i + 4096])
     assert w.rms() == pytest.approx(whole, rel=1e-12)

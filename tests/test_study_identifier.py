@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("pyarrow")
 
-from codegen import config  # noqa: E402
+from codegen import comfort, config  # noqa: E402
 from codegen.config import ConfigError  # noqa: E402
 from codegen.experiments import metrics  # noqa: E402
 from codegen.study import cases, engine, kernel, robustness, spec  # noqa: E402
@@ -79,7 +79,7 @@ def test_the_kernels_metrics_are_the_experiments_on_the_replayed_log(map_rows):
     assert row["healthy"] == h["healthy"] and row["z1_ratio"] == pytest.approx(h["rms_z1_over_rms_F_m"], rel=1e-12)
     assert row["rms_z1"] == pytest.approx(h["rms_z1_N"], rel=1e-12)
     skip = int(round(s.skip / T))
-    assert row["rms_acc_c_wk"] == pytest.approx(metrics.weighted_rms(log[:, col["plant.acc_c"]], T, skip), rel=1e-12)
+    assert row["rms_acc_c_wk"] == pytest.approx(comfort.weighted_rms("Wk", log[:, col["plant.acc_c"]], T, skip), rel=1e-12)
     truth = plant_p["beta"] / ctrl_p["beta"]
     assert row["theta_ratio"] == log[-1, col["ctrl.theta_hat"]] / truth
     k_at = int(round(s.at / T)) - 1

@@ -54,14 +54,14 @@ def toolchain_section() -> dict:
         host_cc=_tool(["cc", "--version"]), host_flags=toolchain.join(toolchain.HOST),
         strict_flags=toolchain.join(toolchain.STRICT),
         m4f_cc=_tool(["arm-none-eabi-gcc", "--version"]), m4f_flags=toolchain.join(toolchain.M4F),
-        coverage_flags=" ".join(coverage.FLAGS), gcovr=_tool([script("gcovr", "evidence") or "gcovr", "--version"]),
+        coverage_flags=" ".join(coverage.FLAGS), gcovr=_tool([script("gcovr") or "gcovr", "--version"]),
         cppcheck=misra.version() or "not installed", frama_c=eva.version() if shutil.which("frama-c") else "not installed",
         eva_options=" ".join(eva.OPTIONS), python=platform.python_version(), machine=platform.machine(),
         qemu=_tool(["qemu-system-arm", "--version"]))
 
 
 def _gcovr() -> str:
-    exe = script("gcovr", "evidence")
+    exe = script("gcovr")
     if exe is None:
         raise EvidenceError("evidence: gcovr not found: pip install 'marc-codegen[evidence]'")
     return exe

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..mainloop import baselines, kalman, lq
 from . import metrics, plots, signals
-from .. import exogenous, spec
+from .. import comfort, exogenous, spec
 from ..exogenous import disturbance, noise
 from . import pd_search
 from .rig import Rig
@@ -101,7 +101,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
         y = sysl.simulate(r, T)
         idx[lab] = metrics.ride_indices(y["acc_c"][skip:], y["stroke"][skip:], y["tyre"][skip:],
                                         sus["k_us"], sus["m_s"], sus["m_us"])
-        idx[lab]["rms_acc_c_wk"] = metrics.weighted_rms(y["acc_c"], T, skip)
+        idx[lab]["rms_acc_c_wk"] = comfort.weighted_rms("Wk", y["acc_c"], T, skip)
     road_sat = {}
     for name in available:
         nz, _ = noise(rig.sim(name).exo_names, n, 22, cfg=rig.cfg)
@@ -109,7 +109,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
                       columns=ROAD_COLUMNS)
         idx[LABEL[name]] = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
                                                 sus["k_us"], sus["m_s"], sus["m_us"])
-        idx[LABEL[name]]["rms_acc_c_wk"] = metrics.weighted_rms(log["acc_c"], T, skip)
+        idx[LABEL[name]]["rms_acc_c_wk"] = comfort.weighted_rms("Wk", log["acc_c"], T, skip)
         road_sat[LABEL[name]] = float(np.mean(np.abs(log["x_sp"]) >= 0.999 * x_max))
     vs_passive = {k: {m: v[m] / idx["passive"][m] for m in v} for k, v in idx.items()}
     # C4's sensitivity to the assumed spool stroke (not in the paper): LQ-ARC with 2 mm
@@ -121,7 +121,7 @@ def run(rig: Rig, out: Path, quick: bool, pd_gains: dict, progress=print) -> dic
                   columns=ROAD_COLUMNS)
     i2 = metrics.ride_indices(log["acc_c"][skip:], log["stroke"][skip:], log["tyre"][skip:],
                               sus["k_us"], sus["m_s"], sus["m_us"])
-    i2["rms_acc_c_wk"] = metrics.weighted_rms(log["acc_c"], T, skip)
+    i2["rms_acc_c_wk"] = comfort.weighted_rms("Wk", log["acc_c"], T, skip)
     stroke = {"x_sp_max_m": [x_max, x2],
               "rms_acc_c_over_passive": [vs_passive["LQ-ARC"]["rms_acc_c"],
                                          i2["rms_acc_c"] / idx["passive"]["rms_acc_c"]],

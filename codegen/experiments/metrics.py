@@ -6,7 +6,6 @@ from typing import Sequence
 
 import numpy as np
 
-from .. import comfort
 
 G = 9.81
 
@@ -204,17 +203,3 @@ def health(z1, F_m, x_sp, T: float, x_sp_max: float, F_max: float, fault=None) -
     h = HealthMeter(T, x_sp_max, F_max)
     h.add(z1, F_m, x_sp, fault)
     return h.result()
-
-
-# --- ride: ISO 2631-1 frequency weighting Wk (vertical acceleration) -----------------
-# The weighting is written once, in codegen/comfort.py (Wk and We, the car's too);
-# its second-order sections equal bit for bit those the recorded results were made with.
-
-def WeightedRMS(T: float, skip: int = 0) -> comfort.Weighted:
-    """Wk-weighted RMS of a signal fed in chunks (the filter's state carried)."""
-    return comfort.Weighted("Wk", T, skip)
-
-
-def weighted_rms(x, T: float, skip: int = 0) -> float:
-    """Wk-weighted RMS of a whole record (ISO 2631-1's a_w for vertical acceleration)."""
-    return comfort.weighted_rms("Wk", x, T, skip)

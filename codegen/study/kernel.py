@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import binding, extension, spec as systems_spec
+from .. import binding, comfort, extension, spec as systems_spec
 from .. import exogenous as rig_signals   # (kernel.exogenous is this module's function)
 from ..memo import Memo
 from ..models.law import Estimate
@@ -253,7 +253,7 @@ class _Acc:
         # estimator's excitation
         want = set(metrics)
         T = loop.T
-        self.wk = exp_metrics.WeightedRMS(T, skip) if "rms_acc_c_wk" in want else None
+        self.wk = comfort.Weighted("Wk", T, skip) if "rms_acc_c_wk" in want else None
         self.health = None
         if want & set(HEALTH_METRICS):
             self.health = exp_metrics.HealthMeter(T, x_lim / SAT, F_max)
