@@ -10,13 +10,17 @@ For a controller NAME the generator writes a harness (eva_NAME.c) and runs
 * the inputs: each over its whole plausibility box |u_i| <= limit_i;
 * the state: each field over a stated box.  A state whose update is a constant
   (`started`) takes its two values; every other state's box is found by iterating
-  EVA on one step from the initial state: a box EVA does not show invariant (its
-  assertion `box_<state>` after the step) takes the hull EVA computed, and after
-  HULL_ROUNDS such rounds GROWTH times more (Box.grown), until one step from the
-  box lands in it.  Each state's own interval is cut into PIECES pieces (`split`)
-  in its own sub-analysis, since intervals forget that x and x' are the same x (the
-  command filter's x' = x + a (F_d - x) is a convex combination only for one x);
-  `stated` boxes (a previous run's eva_boxes.json) are the start instead;
+  EVA on one step from the initial state, each round one analysis of the whole box:
+  a box EVA does not show invariant (its assertion `box_<state>` after the step)
+  takes the hull EVA computed, and after HULL_ROUNDS such rounds GROWTH times more
+  (Box.grown); a box missed narrowly (by less than NEAR of its width) is pushed out
+  to the secant's fixed point (Box.accelerated: a contracting filter creeps towards
+  its box), and one missed narrowly NEAR_ROUNDS times once nothing grows widely gets
+  its own sub-analysis with its interval cut into PIECES pieces (`split`: intervals
+  forget that x and x' are one x).  The models write their filters with the state
+  once (x (1 - a) + a u), so that the whole box's analysis sees them contract and a
+  cut is rarely needed.  `stated` boxes (a previous run's eva_boxes.json) are the
+  start instead;
 * a state of an affine subsystem whose |A| has spectral radius >= 1 (the LQG
   observer: then no box is invariant under one step) gets the bound of every state
   reachable from the reset instead, sum_j |A^j B| u_max (numpy), stated as such;
@@ -28,7 +32,7 @@ For a controller NAME the generator writes a harness (eva_NAME.c) and runs
   it), so the NaN case is argued from C99 Annex F, not by EVA.
 
 libm: EVA has no builtin for tanh and expm1; the harness gives them an ACSL
-contract (finite in, finite out, tanh in [-1, 1], expm1 >= -1), an assumption on
+contract (finite in, finite out, tanh in [-1, 1], expm1 >= -1 with x's sign), an assumption on
 the C library that the report states.  Every alarm and every assertion not proven
 valid is returned with its line, for the report to name.
 """
@@ -52,14 +56,18 @@ from .block import Block
 
 PIECES = 4                 # pieces of a state's own interval per sub-analysis
 GROWTH = 3.0               # a box that does not hold becomes GROWTH x the hull EVA found
-MAX_ROUNDS = 16
+MAX_ROUNDS = 30
 MAX_BOX = 1e100             # a state whose box would pass this has none (reported)
+NEAR = 0.1                 # a box missed by less than NEAR x its width is missed narrowly
+ACCEL = 10.0               # a narrow miss moves the bound ACCEL x the miss beyond the hull
+MARGIN = 0.05              # beyond an extrapolated fixed point, of the move to it
+NEAR_ROUNDS = 6            # narrow misses before the state's own interval is cut
 HULL_ROUNDS = 2            # rounds a failing box takes the plain hull before it is widened
 OPTIONS = ("-eva", "-eva-no-show-progress", "-eva-subdivide-non-linear", "16")
 LIBM_SPEC = """\
 /* ACSL contracts of the libm functions EVA has no builtin for: an assumption on the
- * C library (C99 7.12: tanh is in [-1, 1], expm1(x) > -1; both finite for finite
- * x, expm1 for x <= 709). */
+ * C library (C99 7.12: tanh is in [-1, 1], expm1(x) > -1 with the sign of x; both
+ * finite for finite x, expm1 for x <= 709). */
 /*@ requires finite_arg: \\is_finite(x);
     assigns \\result \\from x;
     ensures finite_result: \\is_finite(\\result);
@@ -73,12 +81,24 @@ extern float tanhf(float x);
 /*@ requires finite_arg: \\is_finite(x) && x <= 709.0;
     assigns \\result \\from x;
     ensures finite_result: \\is_finite(\\result);
-    ensures range: \\result >= -1.0; */
+    ensures range: \\result >= -1.0;
+    behavior nonpositive:
+      assumes x <= 0.0;
+      ensures sign: \\result <= 0.0;
+    behavior positive:
+      assumes x > 0.0;
+      ensures sign: \\result > 0.0; */
 extern double expm1(double x);
 /*@ requires finite_arg: \\is_finite(x) && x <= 88.0f;
     assigns \\result \\from x;
     ensures finite_result: \\is_finite(\\result);
-    ensures range: \\result >= -1.0f; */
+    ensures range: \\result >= -1.0f;
+    behavior nonpositive:
+      assumes x <= 0.0f;
+      ensures sign: \\result <= 0.0f;
+    behavior positive:
+      assumes x > 0.0f;
+      ensures sign: \\result > 0.0f; */
 extern float expm1f(float x);
 """
 
@@ -143,6 +163,27 @@ class Box:
                    side(hi, self.hi, True) if hi > self.hi else self.hi, self.kind)
 
 
+    def accelerated(self, lo: float, hi: float, last: "tuple[Box, float, float] | None") -> "Box":
+        """The box holding [lo, hi] with each bound that moved out moved further: to the
+        fixed point of the secant through the last round's (bound, hull) and this one's
+        (a contracting filter's hull is about a X + U: X* = U / (1 - a)), with a margin
+        MARGIN, when that is further out; else ACCEL times its move further (not across
+        zero)."""
+        def side(v: float, old: float, prev: tuple[float, float] | None) -> float:
+            w = v + (v - old) * ACCEL
+            if prev is not None and prev[0] != old:
+                a = (v - prev[1]) / (old - prev[0])
+                if 0.0 <= a < 1.0:
+                    star = (v - a * old) / (1.0 - a)
+                    star += (star - old) * MARGIN
+                    if abs(star) > abs(w):
+                        w = star
+            return w if (w > 0) == (v > 0) or v == 0.0 else 0.0
+        return Box(side(lo, self.lo, (last[0].lo, last[1]) if last else None) if lo < self.lo else self.lo,
+                   side(hi, self.hi, (last[0].hi, last[2]) if last else None) if hi > self.hi else self.hi,
+                   self.kind)
+
+
 @dataclass
 class Finding:
     line: int
@@ -165,6 +206,7 @@ class Result:
     command: str = ""
     cases: int = 0
     held_as_stated: bool = False     # the stated boxes held without growing
+    cut: list[str] = field(default_factory=list)    # states analysed with their interval cut
 
 
 # --- what the harness needs from the block -----------------------------------------
@@ -334,8 +376,10 @@ def _representable(boxes: dict[str, Box], precision: str) -> dict[str, Box]:
 
 
 def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, Box],
-            assertions: bool, nonfinite: bool = False) -> tuple[str, int]:
-    """The harness's C text and its number of sub-analyses."""
+            assertions: bool, nonfinite: bool = False, cut: list[str] | None = None) -> tuple[str, int]:
+    """The harness's C text and its number of sub-analyses: the whole box once, then
+    one sub-analysis per state of `cut` (every state but the flags when None) with its
+    own interval in PIECES pieces."""
     boxes = _representable(boxes, precision)
     n = b.name
     real = "double" if precision == "double" else "float"
@@ -395,9 +439,17 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
         return out
 
     if not nonfinite:
+        cases += 1
+        lines += ["    {   /* the whole box */", "        inputs_in_box();", "        state_in_box();"]
+        lines += flags_split("        ")
+        lines += [f"        {n}_step(&p, &x, &u, &y);"]
+        lines += [f"        Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
+        if assertions:
+            lines += box_asserts("        ", f"c{cases}_")
+        lines += ["    }"]
         for s in b.state:
             bx = boxes[s.name]
-            if bx.kind == "flag":
+            if bx.kind == "flag" or (cut is not None and s.name not in cut):
                 continue
             cases += 1
             edges = np.linspace(bx.lo, bx.hi, PIECES + 1)
@@ -500,6 +552,12 @@ def _joined(out: str) -> list[str]:
     return out_lines
 
 
+def _near(bx: Box, lo: float, hi: float) -> bool:
+    """The hull [lo, hi] is within the box widened by NEAR of its width on each side."""
+    w = NEAR * (bx.hi - bx.lo)
+    return w > 0 and bx.lo - w <= lo and hi <= bx.hi + w
+
+
 def _hulls(out: str) -> dict[str, tuple[float, float]]:
     """Each state's next value over the whole box.  Every case covers the whole box (it
     only cuts one state's interval), so each case's hull (its call site's, over its
@@ -591,13 +649,30 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     rounds, grown, out, cmd = 0, True, "", ""
     failed: dict[str, int] = {}
     diverged: set[str] = set()
+    cut: list[str] = []       # states analysed with their own interval cut (from then on)
+    near_rounds: dict[str, int] = {}
+    last: dict[str, tuple[Box, float, float]] = {}     # a narrow miss's box and hull
     for rounds in range(1, MAX_ROUNDS + 1):
         # EVA's own verdict on each box (its assertion), EVA's printed hull for the next one
-        text, cases = harness(b, precision, params, boxes, assertions=True)
+        text, cases = harness(b, precision, params, boxes, assertions=True, cut=cut)
         out, cmd = _run(work, b, text, nonfinite=False)
         hull = _hulls(out)
         _, raw = _findings(out, work)
         open_ = set(_open_boxes(raw, cases))
+        # a box missed narrowly is pushed out by ACCEL times its miss (a contracting
+        # filter's box creeps towards its fixed point); one missed narrowly NEAR_ROUNDS
+        # times, once no box is missed widely (still growing, which moves the others'
+        # inputs), gets its own interval cut (x and x' are one x) from then on
+        near = {k for k in open_ if boxes[k].kind == "invariant" and _near(boxes[k], *hull[k])}
+        settled = all(k in near for k in open_ if boxes[k].kind == "invariant")
+        stuck = {k for k in near if near_rounds.get(k, 0) >= NEAR_ROUNDS} - set(cut)
+        if settled and stuck:
+            cut += sorted(stuck)
+            text, cases = harness(b, precision, params, boxes, assertions=True, cut=cut)
+            out, cmd = _run(work, b, text, nonfinite=False)
+            hull = _hulls(out)
+            _, raw = _findings(out, work)
+            open_ = set(_open_boxes(raw, cases))
         grown = False
         for s in b.state:
             bx = boxes[s.name]
@@ -608,7 +683,12 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
                 # the hull twice (a clamped state lands in it), then, for a state that still
                 # grows, widened (a contracting filter's box, reached in a few rounds)
                 failed[s.name] = failed.get(s.name, 0) + 1
-                new = bx.grown(lo, hi, widen=failed[s.name] > HULL_ROUNDS)
+                if s.name in near and s.name not in cut:
+                    new = bx.accelerated(lo, hi, last.get(s.name))
+                    near_rounds[s.name] = near_rounds.get(s.name, 0) + 1
+                    last[s.name] = (bx, lo, hi)
+                else:
+                    new = bx.grown(lo, hi, widen=failed[s.name] > HULL_ROUNDS)
                 if not (math.isfinite(new.lo) and math.isfinite(new.hi) and abs(new.lo) < MAX_BOX
                         and abs(new.hi) < MAX_BOX):
                     diverged.add(s.name)          # no box: its assertion stays open, reported
@@ -622,7 +702,7 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
             break
     # the last round (its boxes held) is the main run; a search that did not converge
     # leaves its last boxes, and their open assertions are reported
-    text, cases = harness(b, precision, params, boxes, assertions=True)
+    text, cases = harness(b, precision, params, boxes, assertions=True, cut=cut)
     if grown:
         out, cmd = _run(work, b, text, nonfinite=False)
     alarms, raw = _findings(out, work)
@@ -632,6 +712,7 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     galarms, gunproven = _findings(gout, work)
     res = Result(b.name, precision, boxes, rounds, alarms, unproven, gunproven, galarms,
                  time.perf_counter() - t0, cmd, cases + gcases)
+    res.cut = list(cut)
     res.held_as_stated = bool(stated) and all(start[k] == (v.lo, v.hi) for k, v in boxes.items())
     return res
 

@@ -86,8 +86,9 @@ uint32_t arc_prepare(arc_params_t *p)
     const marc_real_t w89 = w88 * p->T;
     const marc_real_t w90 = p->kappa / w89;
     const marc_real_t w112 = -p->x_sp_max;
-    const marc_real_t w121 = ((marc_real_t)p->adapt) * p->T;
-    const marc_real_t w123 = w121 * p->gamma_1;
+    const marc_real_t w119 = 1.0 + w20;
+    const marc_real_t w124 = ((marc_real_t)p->adapt) * p->T;
+    const marc_real_t w126 = w124 * p->gamma_1;
     p->d.d0 = w6;
     p->d.d1 = w11;
     p->d.d2 = w20;
@@ -98,7 +99,8 @@ uint32_t arc_prepare(arc_params_t *p)
     p->d.d7 = w85;
     p->d.d8 = w90;
     p->d.d9 = w112;
-    p->d.d10 = w123;
+    p->d.d10 = w119;
+    p->d.d11 = w126;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -131,7 +133,7 @@ const arc_params_t arc_defaults = {
     0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
-    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
 };
 
 void arc_init(arc_params_t *p, arc_state_t *x)
@@ -248,14 +250,16 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
     y->fault = 0U;
     if (bad == 0U) {
         arc_state_t xn;
-        const marc_real_t w119 = w29 - w31;
-        xn.x_f = w119;
-        const marc_real_t w124 = p->d.d10 * w34;
-        const marc_real_t w125 = w124 * w63;
-        const marc_real_t w126 = x->theta_hat - w125;
-        const marc_real_t w127 = ((w126 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w126 : p->theta_1m;
-        const marc_real_t w128 = ((w127 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w127 : p->theta_1M;
-        xn.theta_hat = w128;
+        const marc_real_t w120 = w29 * p->d.d10;
+        const marc_real_t w121 = p->d.d2 * u->F_d;
+        const marc_real_t w122 = w120 - w121;
+        xn.x_f = w122;
+        const marc_real_t w127 = p->d.d11 * w34;
+        const marc_real_t w128 = w127 * w63;
+        const marc_real_t w129 = x->theta_hat - w128;
+        const marc_real_t w130 = ((w129 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w129 : p->theta_1m;
+        const marc_real_t w131 = ((w130 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w130 : p->theta_1M;
+        xn.theta_hat = w131;
         xn.started = 1U;
         *x = xn;
     }

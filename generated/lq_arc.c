@@ -98,8 +98,9 @@ uint32_t lq_arc_prepare(lq_arc_params_t *p)
     const marc_real_t w104 = w103 * p->T;
     const marc_real_t w105 = p->kappa / w104;
     const marc_real_t w125 = -p->x_sp_max;
-    const marc_real_t w133 = ((marc_real_t)p->adapt) * p->T;
-    const marc_real_t w135 = w133 * p->gamma_1;
+    const marc_real_t w131 = 1.0 + w4;
+    const marc_real_t w136 = ((marc_real_t)p->adapt) * p->T;
+    const marc_real_t w138 = w136 * p->gamma_1;
     p->d.d0 = w4;
     p->d.d1 = w51;
     p->d.d2 = w70;
@@ -110,7 +111,8 @@ uint32_t lq_arc_prepare(lq_arc_params_t *p)
     p->d.d7 = w100;
     p->d.d8 = w105;
     p->d.d9 = w125;
-    p->d.d10 = w135;
+    p->d.d10 = w131;
+    p->d.d11 = w138;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -149,7 +151,7 @@ const lq_arc_params_t lq_arc_defaults = {
     0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
-    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
 };
 
 void lq_arc_init(lq_arc_params_t *p, lq_arc_state_t *x)
@@ -296,14 +298,16 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
     y->fault = 0U;
     if (bad == 0U) {
         lq_arc_state_t xn;
-        const marc_real_t w131 = w28 + w30;
-        xn.x_f = w131;
-        const marc_real_t w136 = p->d.d10 * w34;
-        const marc_real_t w137 = w136 * w63;
-        const marc_real_t w138 = x->theta_hat + w137;
-        const marc_real_t w139 = ((w138 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w138 : p->theta_1m;
-        const marc_real_t w140 = ((w139 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w139 : p->theta_1M;
-        xn.theta_hat = w140;
+        const marc_real_t w132 = w28 * p->d.d10;
+        const marc_real_t w133 = p->d.d0 * w19;
+        const marc_real_t w134 = w132 + w133;
+        xn.x_f = w134;
+        const marc_real_t w139 = p->d.d11 * w34;
+        const marc_real_t w140 = w139 * w63;
+        const marc_real_t w141 = x->theta_hat + w140;
+        const marc_real_t w142 = ((w141 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w141 : p->theta_1m;
+        const marc_real_t w143 = ((w142 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w142 : p->theta_1M;
+        xn.theta_hat = w143;
         xn.started = 1U;
         *x = xn;
     }

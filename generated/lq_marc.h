@@ -53,6 +53,18 @@ typedef struct {
     marc_real_t d28;
     marc_real_t d29;
     marc_real_t d30;
+    marc_real_t d31;
+    marc_real_t d32;
+    marc_real_t d33;
+    marc_real_t d34;
+    marc_real_t d35;
+    marc_real_t d36;
+    marc_real_t d37;
+    marc_real_t d38;
+    marc_real_t d39;
+    marc_real_t d40;
+    marc_real_t d41;
+    marc_real_t d42;
     uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lq_marc_derived_t;

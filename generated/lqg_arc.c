@@ -130,8 +130,9 @@ uint32_t lqg_arc_prepare(lqg_arc_params_t *p)
     const marc_real_t w104 = w103 * p->T;
     const marc_real_t w105 = p->kappa / w104;
     const marc_real_t w125 = -p->x_sp_max;
-    const marc_real_t w228 = ((marc_real_t)p->adapt) * p->T;
-    const marc_real_t w230 = w228 * p->gamma_1;
+    const marc_real_t w226 = 1.0 + w4;
+    const marc_real_t w231 = ((marc_real_t)p->adapt) * p->T;
+    const marc_real_t w233 = w231 * p->gamma_1;
     p->d.d0 = w4;
     p->d.d1 = w51;
     p->d.d2 = w70;
@@ -142,7 +143,8 @@ uint32_t lqg_arc_prepare(lqg_arc_params_t *p)
     p->d.d7 = w100;
     p->d.d8 = w105;
     p->d.d9 = w125;
-    p->d.d10 = w230;
+    p->d.d10 = w226;
+    p->d.d11 = w233;
     p->d.sealed = (bad == 0U) ? 0x4D415243U : 0U;
     return bad;
 }
@@ -213,7 +215,7 @@ const lqg_arc_params_t lqg_arc_defaults = {
     0U, /* adapt */
     0.20000000000000007, /* Pi_1 */
     1.1, /* theta_hat0 */
-    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
+    { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0U } /* d: filled by prepare */
 };
 
 void lqg_arc_init(lqg_arc_params_t *p, lqg_arc_state_t *x)
@@ -416,14 +418,16 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
         const marc_real_t w223 = w220 + w222;
         const marc_real_t w224 = w215 + w223;
         xn.X_hat4 = w224;
-        const marc_real_t w226 = w28 + w30;
-        xn.x_f = w226;
-        const marc_real_t w231 = p->d.d10 * w34;
-        const marc_real_t w232 = w231 * w63;
-        const marc_real_t w233 = x->theta_hat + w232;
-        const marc_real_t w234 = ((w233 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w233 : p->theta_1m;
-        const marc_real_t w235 = ((w234 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w234 : p->theta_1M;
-        xn.theta_hat = w235;
+        const marc_real_t w227 = w28 * p->d.d10;
+        const marc_real_t w228 = p->d.d0 * w19;
+        const marc_real_t w229 = w227 + w228;
+        xn.x_f = w229;
+        const marc_real_t w234 = p->d.d11 * w34;
+        const marc_real_t w235 = w234 * w63;
+        const marc_real_t w236 = x->theta_hat + w235;
+        const marc_real_t w237 = ((w236 >= p->theta_1m) || (isnan(p->theta_1m) != 0)) ? w236 : p->theta_1m;
+        const marc_real_t w238 = ((w237 <= p->theta_1M) || (isnan(p->theta_1M) != 0)) ? w237 : p->theta_1M;
+        xn.theta_hat = w238;
         xn.started = 1U;
         *x = xn;
     }

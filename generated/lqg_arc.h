@@ -33,6 +33,7 @@ typedef struct {
     marc_real_t d8;
     marc_real_t d9;
     marc_real_t d10;
+    marc_real_t d11;
     uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lqg_arc_derived_t;

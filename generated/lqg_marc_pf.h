@@ -48,6 +48,15 @@ typedef struct {
     marc_real_t d23;
     marc_real_t d24;
     marc_real_t d25;
+    marc_real_t d26;
+    marc_real_t d27;
+    marc_real_t d28;
+    marc_real_t d29;
+    marc_real_t d30;
+    marc_real_t d31;
+    marc_real_t d32;
+    marc_real_t d33;
+    marc_real_t d34;
     uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lqg_marc_pf_derived_t;

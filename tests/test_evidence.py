@@ -157,3 +157,25 @@ def test_bad_evidence_input_is_one_line_exit_2_nothing_written(tmp_path, capsys)
     _bad(["--controller", "pid"], capsys, out, "'pid'")
     _bad(["--no-eva", "pid"], capsys, out, "--no-eva: unknown controller 'pid'")
     _bad(["--pil-steps", "0"], capsys, out, "--pil-steps")
+
+
+def test_the_box_search_reaches_a_contracting_filters_box_in_few_rounds():
+    """Box.accelerated on the hull of x' = a x + u, |u| <= U (EVA's hull of a box [-X, X]
+    is [-(a X + U), a X + U]): the bound passes the invariant U / (1 - a) within a few
+    rounds, where the plain hull creeps towards it (a = 0.98: 1 - 0.98^k of the way)."""
+    a, U = 0.98, 10.0
+    star = U / (1 - a)
+    box, last = eva.Box(0.0, 0.0), None
+    for rounds in range(1, 8):
+        h = a * box.hi + U
+        if h <= box.hi:
+            break
+        new = box.accelerated(-h, h, last)
+        last = (box, -h, h)
+        box = new
+    assert box.hi >= star and -box.lo >= star and rounds <= 5, (rounds, box, star)
+    assert box.hi <= 1.2 * star                         # and not far beyond it
+    plain = 0.0
+    for _ in range(5):
+        plain = a * plain + U
+    assert plain < 0.1 * star

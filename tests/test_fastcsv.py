@@ -15,7 +15,9 @@ def test_replay_output_is_byte_identical_to_the_repr_implementation(tmp_path, la
     # replay_<law>.expected.csv was written by the replay of commit 99fce4e (the
     # `"%r" % value` formatter, np.fromstring parser) before fastcsv existed;
     # replay_marc.expected.csv again for issue 23's estimator by tests/data/replay_expected.py
-    # (csv + float() to read, repr() to write: it gives the arc file byte for byte).
+    # (csv + float() to read, repr() to write: it gave the arc file byte for byte), and both
+    # again by it when the filters were written with their state once (docs/embedded.md, EVA:
+    # 1.3e-10 relative at most from before).
     # replay_log.csv has CRLF, a text column and padded cells (the general parser);
     # replay_log_plain.csv is the same data as plain rows (the C parser).
     out = tmp_path / "out.csv"

@@ -20,6 +20,7 @@ differs from the record: the unchanged-check CI runs.
 from __future__ import annotations
 
 import json
+import os
 import platform
 import shutil
 import subprocess
@@ -85,7 +86,7 @@ def _eva_record(r: eva.Result) -> dict:
     def f(x: eva.Finding) -> dict:
         return dict(where=x.where, text=x.text, source=x.source)
     return dict(controller=r.controller, precision=r.precision, rounds=r.rounds, seconds=round(r.seconds, 1),
-                held_as_stated=r.held_as_stated, cases=r.cases, command=r.command,
+                held_as_stated=r.held_as_stated, cases=r.cases, command=r.command, cut=r.cut,
                 boxes={k: dict(lo=v.lo, hi=v.hi, kind=v.kind, why=v.why) for k, v in r.boxes.items()},
                 alarms=[f(a) for a in r.alarms], unproven=[f(a) for a in r.unproven],
                 guard_alarms=[f(a) for a in r.guard_alarms], guard_unproven=[f(a) for a in r.guard_unproven])
@@ -134,14 +135,14 @@ def run(out: Path, cfg: config.Config, controllers: list[str] | None = None, box
                             files=sorted(n for n in files["double"] if n.endswith(".c")))
         res["eva"] = {"nan_probe": eva.nan_probe(work / "eva" / "probe"), "libm": eva.LIBM_SPEC, "runs": [],
                       "not_run": skipped}
-        for c in chosen.controllers:
-            if c.name in skipped:
-                continue
+        def analysed(c):
             say(f"Frama-C EVA: {c.name} (double) ...")
             derived = generate.block_functions(c, "double", False)["step"].derived
-            r = eva.analyse(files["double"], c, derived, "double", work / "eva" / c.name, say=say,
-                            stated=stated.get("double", {}).get(c.name))
-            res["eva"]["runs"].append(_eva_record(r))
+            return _eva_record(eva.analyse(files["double"], c, derived, "double", work / "eva" / c.name,
+                                           say=say, stated=stated.get("double", {}).get(c.name)))
+        # one frama-c per CPU, the controllers' runs independent (each its own folder)
+        with ThreadPoolExecutor(max(1, min(len(os.sched_getaffinity(0)), 4))) as ex:
+            res["eva"]["runs"] = list(ex.map(analysed, [c for c in chosen.controllers if c.name not in skipped]))
         say("trace: equations -> models/ -> C -> tests ...")
         res["trace"] = trace.rows(cfg)
         res["seconds"] = round(time.perf_counter() - t0, 1)

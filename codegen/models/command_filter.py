@@ -22,8 +22,11 @@ def outputs(a_f, T, x, F_d):
 
 
 def zoh_step(a_f, T, x, F_d):
-    """x at the next sample."""
-    return x + zoh_increment(a_f, T, x, F_d)
+    """x at the next sample: x e^(-a_f T) + (1 - e^(-a_f T)) F_d, a convex combination
+    with x once, so that interval reasoning (codegen/eva.py) sees it contract (the
+    form x + increment holds x twice, and intervals forget that they are one x)."""
+    c = -ca.expm1(-a_f * T)
+    return x * (1 - c) + c * F_d
 
 
 def started_state(started, x, F_d):

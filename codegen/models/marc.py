@@ -65,19 +65,23 @@ def A_z(p, theta_hat_pi, b, s1):
 
 
 def filter_step(Az, T, x, inp):
-    """One sample of x' = A_z x + inp, as the sampled loop of z1 evolves."""
-    return x + T * (Az * x + inp)
+    """One sample of x' = A_z x + inp, as the sampled loop of z1 evolves (Euler).
+
+    Written x (1 + T A_z) + T inp, x once: interval reasoning (codegen/eva.py) then
+    sees the contraction 0 < 1 + T A_z < 1, which x + T (A_z x + inp) hides."""
+    return x * (1 + T * Az) + T * inp
 
 
 def valve_step(T, tau, x_m, x_cmd):
     """The identifier's copy of the first-order valve, exact for a held command:
     x_m+ = x_m + (1 - exp(-T / tau)) (x_cmd - x_m)."""
-    return x_m - ca.expm1(-T / tau) * (x_cmd - x_m)
+    return x_m * (1 + ca.expm1(-T / tau)) - ca.expm1(-T / tau) * x_cmd     # x_m once (see filter_step)
 
 
 def valve_mean(T, tau, x_m, x_cmd):
     """Mean spool position over the coming sample: x_cmd + (x_m - x_cmd) (tau / T)(1 - e^(-T/tau))."""
-    return x_cmd + (x_m - x_cmd) * (-ca.expm1(-T / tau)) * tau / T
+    k = -ca.expm1(-T / tau) * tau / T           # in (0, 1): a convex combination, each once
+    return x_cmd * (1 - k) + x_m * k
 
 
 def flow_term(p, F, v_rel, x_sp):
@@ -119,7 +123,7 @@ def prediction_error(z1, Omega, Omega_0, theta_hat, k_f_hat, zeta):
 
 def friction_filter_step(Az, T, psi, v_rel):
     """psi at the next sample (Euler, like Omega): zeta = v_rel + psi."""
-    return psi + T * Az * (v_rel + psi)
+    return psi * (1 + T * Az) + T * Az * v_rel       # psi once (see filter_step)
 
 
 def orifice_friction_step(Az, T, chi, theta_hat_pi, g, v_rel):
@@ -151,8 +155,8 @@ def prior_variances(p, one: bool) -> tuple:
 
 def lowpass_step(alpha, x, u):
     """x at the next sample of the first-order low-pass x' = w (u - x), u held:
-    alpha = 1 - exp(-w T)."""
-    return x + alpha * (u - x)
+    alpha = 1 - exp(-w T).  x once (see filter_step)."""
+    return x * (1 - alpha) + alpha * u
 
 
 def update(p, s, one: bool, e, phi, R, adapt) -> dict:
@@ -161,7 +165,16 @@ def update(p, s, one: bool, e, phi, R, adapt) -> dict:
     tau_forget (adapt = 0: nothing changes).  P is then capped at P(t0) by the
     congruence D P D, D = diag(min(1, sqrt(P(t0)_ii / P_ii))): it stays symmetric
     positive definite and no variance exceeds its prior.  Each estimate is kept in its
-    bounds: theta_hat in pi's range, |lam_hat| <= kappa_d theta_hat, k_f_hat in [k_f_m, k_f_M]."""
+    bounds: theta_hat in pi's range, |lam_hat| <= kappa_d theta_hat, k_f_hat in [k_f_m, k_f_M].
+
+    Three guards change nothing for a positive semi-definite P (exact arithmetic) and
+    make the box 0 <= P_ii <= P(t0)_ii, |P_ij| <= sqrt(P(t0)_ii P(t0)_jj) invariant
+    under one step for interval reasoning (Frama-C EVA, codegen/eva.py), which cannot
+    know that P is positive definite: phi' P phi >= 0 in the denominator (so it is at
+    least R > 0), P_ii >= 0 (Cauchy-Schwarz: (P phi)_i^2 <= P_ii phi' P phi), and
+    |P_ij| <= (P_ii / c + c P_jj) / 2 with c = sqrt(P(t0)_ii / P(t0)_jj), which
+    sqrt(P_ii P_jj) never exceeds (AM-GM) and which is sqrt(P(t0)_ii P(t0)_jj) at the
+    prior: no square root per step."""
     names = estimated(one)
     m = len(names)
     cov = covariance_names(m)
@@ -169,14 +182,22 @@ def update(p, s, one: bool, e, phi, R, adapt) -> dict:
     for n, i, j in cov:
         P[i][j] = P[j][i] = s[n]
     Pphi = [sum(P[i][k] * phi[k] for k in range(m)) for i in range(m)]
-    den = sum(phi[i] * Pphi[i] for i in range(m)) + R
+    den = ca.fmax(sum(phi[i] * Pphi[i] for i in range(m)), 0.0) + R
     gain = [adapt * v / den for v in Pphi]
     P0 = prior_variances(p, one)
     Pn = {n: P[i][j] - gain[i] * Pphi[j] + (adapt * p["T"] * P0[i] / p["tau_forget"] if i == j else 0.0)
           for n, i, j in cov}
     diag = [Pn[f"P{i + 1}{i + 1}"] for i in range(m)]
     D = [ca.fmin(1.0, ca.sqrt(P0[i] / ca.fmax(diag[i], P0[i] * 1e-300))) for i in range(m)]
-    out = {n: (ca.fmin(Pn[n] * D[i] * D[j], P0[i]) if i == j else Pn[n] * D[i] * D[j]) for n, i, j in cov}
+    var = [ca.fmax(ca.fmin(Pn[f"P{i + 1}{i + 1}"] * D[i] * D[i], P0[i]), 0.0) for i in range(m)]
+    out = {}
+    for n, i, j in cov:
+        if i == j:
+            out[n] = var[i]
+        else:
+            c = ca.sqrt(P0[i] / P0[j])
+            lim = 0.5 * (var[i] / c + c * var[j])
+            out[n] = ca.fmin(ca.fmax(Pn[n] * D[i] * D[j], -lim), lim)
     est = {n: s[n] + g * e for n, g in zip(names, gain)}
     # theta_hat never leaves the range of pi(.), where it would no longer change the law
     lo = p["theta_1m"] - projection.lower_tail_width(p["theta_1m"], p["pi_delta"])
