@@ -159,35 +159,37 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     const real zeta = zeta0 + chi;
     y->zeta = zeta;
     /* the valve model and the orifice */
-    const real xm = x_sp - (((x_m - x_sp) * d->d10) * p->tau) / p->T;     /* mean spool position */
+    const real xm = x_sp * d->d12 - x_m * d->d11;     /* mean spool position: x_sp (1 - k) + x_m k */
     const real sgn = sign_(xm);
     const real Fa = F - k_f * v_rel;
     const real drop = p->P_s - (sgn * Fa) / p->A_p;
     const real root = SQRT((drop >= K(0.0)) ? drop : K(0.0));
     const real f_b = (d->d4 * xm) * root;
     const real Az = p->c1 + w106 * w111;                                  /* -A_z */
-    const real Omega_b_n = x->Omega_b + p->T * (f_b - Az * x->Omega_b);
-    const real g = d->d11 + (d->d4 * FABS(xm)) / (d->d12 * SQRT(FABS(max_(drop, p->dp_min))));
-    const real chi_n = chi + p->T * (((th_pi * g) * v_rel) - Az * chi);
-    const real psi_n = psi - (p->T * Az) * zeta0;
-    /* the regression's low-passes (alpha = -d13) */
+    const real TAz = p->T * Az;
+    const real a = K(1.0) - TAz;                      /* the filters' contraction 1 + T A_z */
+    const real Omega_b_n = x->Omega_b * a + p->T * f_b;
+    const real g = d->d13 + (d->d4 * FABS(xm)) / (d->d14 * SQRT(FABS(max_(drop, p->dp_min))));
+    const real chi_n = chi * a + p->T * ((th_pi * g) * v_rel);
+    const real psi_n = psi * a - TAz * v_rel;
+    /* the regression's low-passes (d15 = -alpha, d16 = 1 - alpha) */
     const real zf = (started ? x->zf_f : zeta) + K(0.0);
-    const real zf_n = zf - d->d13 * (zeta - zf);
+    const real zf_n = zf * d->d16 - d->d15 * zeta;
     const real Ot = (started ? x->Ot_f : x->Omega_t) + K(0.0);
-    const real Ot_n = Ot - d->d13 * (x->Omega_t - Ot);
+    const real Ot_n = Ot * d->d16 - d->d15 * x->Omega_t;
     const real Ob = (started ? x->Ob_f : x->Omega_b) + K(0.0);
-    const real Ob_n = Ob - d->d13 * (x->Omega_b - Ob);
+    const real Ob_n = Ob * d->d16 - d->d15 * x->Omega_b;
     const real Om = (started ? x->Om_f : Omega) + K(0.0);
-    const real Om_n = Om - d->d13 * (Omega - Om);
+    const real Om_n = Om * d->d16 - d->d15 * Omega;
     const real yv = ((z1 + Omega_0) + k_f * chi);
     const real yf = (started ? x->y_f : yv) + K(0.0);
-    const real yf_n = yf - d->d13 * (yv - yf);
+    const real yf_n = yf * d->d16 - d->d15 * yv;
     const real e = yf - ((((th * Om) + (lam * Ob)) + (mu * Ot)) + (k_f * zf));
-    const real R_n = x->R_hat - d->d14 * ((e * e) - x->R_hat);
-    const real x_m_n = x_m - d->d10 * (x_sp - x_m);
-    const real Omega_0_n = Omega_0 + p->T * ((dF - Az * z1) - Az * Omega_0);
-    const real Omega_t_n = x->Omega_t - p->T * ((Az * x->Omega_t) + ((d->d4 * root) * (x_sp - xm)) / p->tau);
-    const real Omega_n = Omega + p->T * ((p->beta * (w72 - d->d3 * Fa) + f_b) - Az * Omega);
+    const real R_n = x->R_hat * d->d18 - d->d17 * (e * e);
+    const real x_m_n = x_m * d->d19 - d->d10 * x_sp;
+    const real Omega_0_n = Omega_0 * a + p->T * (dF - Az * z1);
+    const real Omega_t_n = x->Omega_t * a - p->T * (((d->d4 * root) * (x_sp - xm)) / p->tau);
+    const real Omega_n = Omega * a + p->T * (p->beta * (w72 - d->d3 * Fa) + f_b);
     /* the estimates: one update of recursive least squares (theta, lam, mu, k_f) */
     const real phi[4] = {Om, Ob, Ot, zf};
     const real P[4][4] = {{x->P11, x->P12, x->P13, x->P14}, {x->P12, x->P22, x->P23, x->P24},
@@ -196,22 +198,25 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
     for (int i = 0; i < 4; ++i) {
         Pphi[i] = ((P[i][0] * phi[0] + P[i][1] * phi[1]) + P[i][2] * phi[2]) + P[i][3] * phi[3];
     }
-    const real den = ((((phi[0] * Pphi[0]) + (phi[1] * Pphi[1])) + (phi[2] * Pphi[2])) + (phi[3] * Pphi[3]))
-                     + max_(x->R_hat, d->d15);
+    const real q = (((phi[0] * Pphi[0]) + (phi[1] * Pphi[1])) + (phi[2] * Pphi[2])) + (phi[3] * Pphi[3]);
+    const real den = ((q >= K(0.0)) ? q : K(0.0)) + max_(x->R_hat, d->d20);    /* phi' P phi >= 0 */
     real gain[4];
     for (int i = 0; i < 4; ++i) {
         gain[i] = ((real)p->adapt * Pphi[i]) / den;
     }
     const real k_f_n = min_(max_(k_f + gain[3] * e, p->k_f_m), p->k_f_M);
-    const real th_n = min_(max_(th + gain[0] * e, d->d17), d->d18);
-    const real mu_b = d->d16 * th_n;
+    const real th_n = min_(max_(th + gain[0] * e, d->d22), d->d23);
+    const real mu_b = d->d21 * th_n;
     const real mu_n = min_(max_(mu + gain[2] * e, -mu_b), mu_b);
     const real lam_b = p->kappa_d * th_n;
     const real lam_n = min_(max_(lam + gain[1] * e, -lam_b), lam_b);
-    /* P - K (P phi)' + Q T, then capped at P(t0) by D P D: (P(t0), Q T, tiny) per diagonal */
-    const real P0[4] = {d->d28, d->d25, d->d22, d->d19};
-    const real QT[4] = {d->d29, d->d26, d->d23, d->d20};
-    const real tiny[4] = {d->d30, d->d27, d->d24, d->d21};
+    /* P - K (P phi)' + Q T, then capped at P(t0) by D P D: (P(t0), Q T, tiny) per diagonal;
+     * then P_ii >= 0 and |P_ij| <= (P_ii / c + c P_jj) / 2, c = sqrt(P(t0)_ii / P(t0)_jj) */
+    const real P0[4] = {d->d36, d->d31, d->d27, d->d24};
+    const real QT[4] = {d->d37, d->d32, d->d28, d->d25};
+    const real tiny[4] = {d->d38, d->d33, d->d29, d->d26};
+    const real c[4][4] = {{K(0.0), d->d41, d->d40, d->d39}, {K(0.0), K(0.0), d->d35, d->d34},
+                          {K(0.0), K(0.0), K(0.0), d->d30}, {K(0.0), K(0.0), K(0.0), K(0.0)}};
     real Pd[4], D[4], Pn[4][4];
     for (int i = 0; i < 4; ++i) {
         Pd[i] = (P[i][i] - gain[i] * Pphi[i]) + QT[i];
@@ -219,9 +224,13 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
         D[i] = ((K(1.0) <= r) || (isnan(r) != 0)) ? K(1.0) : r;
     }
     for (int i = 0; i < 4; ++i) {
-        Pn[i][i] = min_((Pd[i] * D[i]) * D[i], P0[i]);
+        const real v = min_((Pd[i] * D[i]) * D[i], P0[i]);
+        Pn[i][i] = (v >= K(0.0)) ? v : K(0.0);
+    }
+    for (int i = 0; i < 4; ++i) {
         for (int j = i + 1; j < 4; ++j) {
-            Pn[i][j] = ((P[i][j] - gain[i] * Pphi[j]) * D[i]) * D[j];
+            const real lim = K(0.5) * ((Pn[i][i] / c[i][j]) + (c[i][j] * Pn[j][j]));
+            Pn[i][j] = min_(max_(((P[i][j] - gain[i] * Pphi[j]) * D[i]) * D[j], -lim), lim);
         }
     }
     int ok = FIN(e1) && FIN(Omega_b_n) && FIN(chi_n) && FIN(psi_n) && FIN(zf_n) && FIN(Ot_n) && FIN(Ob_n) &&
@@ -255,7 +264,7 @@ void lqg_marc_hand_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const l
         x->X_hat4 = ((((p->Phi41 * X1 + p->Phi42 * X2) + p->Phi43 * X3) + p->Phi44 * X4) + p->GF4 * F) +
                     ((p->Ld41 * s + p->Ld42 * aw) + p->Ld43 * ac);
         x->started = 1U;
-        x->x_f = F_df + df;
+        x->x_f = F_df * d->d42 + d->d0 * KX;      /* x_f (1 - c) + c F_d, once each */
         if (ok) {
             x->theta_hat = th_n + K(0.0);
             x->k_f_hat = k_f_n + K(0.0);
