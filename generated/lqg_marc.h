@@ -65,6 +65,12 @@ typedef struct {
     marc_real_t d40;
     marc_real_t d41;
     marc_real_t d42;
+    marc_real_t d43;
+    marc_real_t d44;
+    marc_real_t d45;
+    marc_real_t d46;
+    marc_real_t d47;
+    marc_real_t d48;
     uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } lqg_marc_derived_t;

@@ -57,6 +57,9 @@ typedef struct {
     marc_real_t d32;
     marc_real_t d33;
     marc_real_t d34;
+    marc_real_t d35;
+    marc_real_t d36;
+    marc_real_t d37;
     uint32_t sealed; /* 0x4D415243 when prepared and in range; any other value (e.g. a
                            * zeroed struct never prepared) is a parameter fault */
 } marc_pf_derived_t;

@@ -197,12 +197,15 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     const real lam_b = p->kappa_d * th_n;
     const real lam_n = min_(max_(lam + gain[1] * e, -lam_b), lam_b);
     /* P - K (P phi)' + Q T, then capped at P(t0) by D P D: (P(t0), Q T, tiny) per diagonal;
-     * then P_ii >= 0 and |P_ij| <= (P_ii / c + c P_jj) / 2, c = sqrt(P(t0)_ii / P(t0)_jj) */
-    const real P0[4] = {d->d36, d->d31, d->d27, d->d24};
-    const real QT[4] = {d->d37, d->d32, d->d28, d->d25};
-    const real tiny[4] = {d->d38, d->d33, d->d29, d->d26};
-    const real c[4][4] = {{K(0.0), d->d41, d->d40, d->d39}, {K(0.0), K(0.0), d->d35, d->d34},
-                          {K(0.0), K(0.0), K(0.0), d->d30}, {K(0.0), K(0.0), K(0.0), K(0.0)}};
+     * then P_ii >= 0 and |P_ij| <= (P_ii / c + c P_jj) / 2, c = sqrt(P(t0)_ii / P(t0)_jj),
+     * 1 / c (ci) and c (cj) prepared */
+    const real P0[4] = {d->d39, d->d32, d->d27, d->d24};
+    const real QT[4] = {d->d40, d->d33, d->d28, d->d25};
+    const real tiny[4] = {d->d41, d->d34, d->d29, d->d26};
+    const real ci[4][4] = {{K(0.0), d->d46, d->d44, d->d42}, {K(0.0), K(0.0), d->d37, d->d35},
+                           {K(0.0), K(0.0), K(0.0), d->d30}, {K(0.0), K(0.0), K(0.0), K(0.0)}};
+    const real cj[4][4] = {{K(0.0), d->d47, d->d45, d->d43}, {K(0.0), K(0.0), d->d38, d->d36},
+                           {K(0.0), K(0.0), K(0.0), d->d31}, {K(0.0), K(0.0), K(0.0), K(0.0)}};
     real Pd[4], D[4], Pn[4][4];
     for (int i = 0; i < 4; ++i) {
         Pd[i] = (P[i][i] - gain[i] * Pphi[i]) + QT[i];
@@ -215,7 +218,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     }
     for (int i = 0; i < 4; ++i) {
         for (int j = i + 1; j < 4; ++j) {
-            const real lim = K(0.5) * ((Pn[i][i] / c[i][j]) + (c[i][j] * Pn[j][j]));
+            const real lim = K(0.5) * ((Pn[i][i] * ci[i][j]) + (cj[i][j] * Pn[j][j]));
             Pn[i][j] = min_(max_(((P[i][j] - gain[i] * Pphi[j]) * D[i]) * D[j], -lim), lim);
         }
     }
@@ -234,7 +237,7 @@ void marc_hand_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t
     y->fault = bad;
     if (bad == 0U) {
         x->started = 1U;
-        x->x_f = F_df * d->d42 - d->d2 * F_d;      /* x_f (1 - c) + c F_d, once each */
+        x->x_f = F_df * d->d48 - d->d2 * F_d;      /* x_f (1 - c) + c F_d, once each */
         if (ok) {
             x->theta_hat = th_n + K(0.0);
             x->k_f_hat = k_f_n + K(0.0);

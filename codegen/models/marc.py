@@ -174,7 +174,7 @@ def update(p, s, one: bool, e, phi, R, adapt) -> dict:
     least R > 0), P_ii >= 0 (Cauchy-Schwarz: (P phi)_i^2 <= P_ii phi' P phi), and
     |P_ij| <= (P_ii / c + c P_jj) / 2 with c = sqrt(P(t0)_ii / P(t0)_jj), which
     sqrt(P_ii P_jj) never exceeds (AM-GM) and which is sqrt(P(t0)_ii P(t0)_jj) at the
-    prior: no square root per step."""
+    prior: no square root and no division per step (c and 1 / c are prepared)."""
     names = estimated(one)
     m = len(names)
     cov = covariance_names(m)
@@ -195,8 +195,8 @@ def update(p, s, one: bool, e, phi, R, adapt) -> dict:
         if i == j:
             out[n] = var[i]
         else:
-            c = ca.sqrt(P0[i] / P0[j])
-            lim = 0.5 * (var[i] / c + c * var[j])
+            # c and 1 / c each their own prepared square root: no division per step
+            lim = 0.5 * (var[i] * ca.sqrt(P0[j] / P0[i]) + ca.sqrt(P0[i] / P0[j]) * var[j])
             out[n] = ca.fmin(ca.fmax(Pn[n] * D[i] * D[j], -lim), lim)
     est = {n: s[n] + g * e for n, g in zip(names, gain)}
     # theta_hat never leaves the range of pi(.), where it would no longer change the law
