@@ -48,7 +48,8 @@ static void load_params(void)
     p.d.d7 = 0x1.372b3c816729cp+20;
     p.d.d8 = 0x1.a4b37a65b0bd8p-8;
     p.d.d9 = -0x1.0624dd2f1a9fcp-10;
-    p.d.d10 = 0x0.0p+0;
+    p.d.d10 = 0x1.f9b0be140ad42p-1;
+    p.d.d11 = 0x0.0p+0;
     p.d.sealed = 1296126531U;
 }
 
@@ -61,7 +62,7 @@ static void inputs_in_box(void)
 
 static void state_in_box(void)
 {
-    x.x_f = Frama_C_double_interval(-0x1.6c70a8b89fa60p+15, 0x1.6c70a8b89fa60p+15);
+    x.x_f = Frama_C_double_interval(-0x1.d4c000001421fp+13, 0x1.d4c000001421fp+13);
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
@@ -73,49 +74,21 @@ int main(void)
         arc_init(&q, &xq);
     }
     load_params();
-    {   /* x_f: its box in 4 pieces */
+    {   /* the whole box */
         inputs_in_box();
         state_in_box();
         {
             int f_started = Frama_C_interval(0, 1);
             /*@ split f_started; */
             x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.6c70a8b89fa60p+15, -0x1.6c70a8b89fa60p+14, 0x0.0p+0, 0x1.6c70a8b89fa60p+14, 0x1.6c70a8b89fa60p+15};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.x_f = Frama_C_double_interval(e[k], e[k + 1]);
         }
         arc_step(&p, &x, &u, &y);
         Frama_C_show_each_started(x.started);
         Frama_C_show_each_x_f(x.x_f);
         Frama_C_show_each_theta_hat(x.theta_hat);
         /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* theta_hat: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.theta_hat = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c2_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
-        /*@ assert c2_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     return 0;
 }

@@ -60,7 +60,8 @@ static void load_params(void)
     p.d.d7 = 0x1.372b3c816729cp+20;
     p.d.d8 = 0x1.a4b37a65b0bd8p-8;
     p.d.d9 = -0x1.0624dd2f1a9fcp-10;
-    p.d.d10 = 0x0.0p+0;
+    p.d.d10 = 0x1.f9b0be140ad42p-1;
+    p.d.d11 = 0x0.0p+0;
     p.d.sealed = 1296126531U;
 }
 
@@ -73,7 +74,7 @@ static void inputs_in_box(void)
 
 static void state_in_box(void)
 {
-    x.x_f = Frama_C_double_interval(-0x1.6c70a8b89fa60p+15, 0x1.6c70a8b89fa60p+15);
+    x.x_f = Frama_C_double_interval(-0x1.d4c000001421fp+13, 0x1.d4c000001421fp+13);
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
@@ -106,7 +107,7 @@ int main(void)
         /*@ assert g_F_d_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_d_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_d_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_d_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F_d: minus_inf */
@@ -130,7 +131,7 @@ int main(void)
         /*@ assert g_F_d_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_d_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_d_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_d_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F_d: above */
@@ -154,7 +155,7 @@ int main(void)
         /*@ assert g_F_d_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_d_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_d_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_d_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F_d: below */
@@ -178,7 +179,7 @@ int main(void)
         /*@ assert g_F_d_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_d_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_d_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_d_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: plus_inf */
@@ -202,7 +203,7 @@ int main(void)
         /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: minus_inf */
@@ -226,7 +227,7 @@ int main(void)
         /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: above */
@@ -250,7 +251,7 @@ int main(void)
         /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: below */
@@ -274,7 +275,7 @@ int main(void)
         /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: plus_inf */
@@ -298,7 +299,7 @@ int main(void)
         /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: minus_inf */
@@ -322,7 +323,7 @@ int main(void)
         /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: above */
@@ -346,7 +347,7 @@ int main(void)
         /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: below */
@@ -370,7 +371,7 @@ int main(void)
         /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* every input +inf */
@@ -391,7 +392,7 @@ int main(void)
         /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
         /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     return 0;

@@ -1,6 +1,6 @@
 /* ACSL contracts of the libm functions EVA has no builtin for: an assumption on the
- * C library (C99 7.12: tanh is in [-1, 1], expm1(x) > -1; both finite for finite
- * x, expm1 for x <= 709). */
+ * C library (C99 7.12: tanh is in [-1, 1], expm1(x) > -1 with the sign of x; both
+ * finite for finite x, expm1 for x <= 709). */
 /*@ requires finite_arg: \is_finite(x);
     assigns \result \from x;
     ensures finite_result: \is_finite(\result);
@@ -14,10 +14,22 @@ extern float tanhf(float x);
 /*@ requires finite_arg: \is_finite(x) && x <= 709.0;
     assigns \result \from x;
     ensures finite_result: \is_finite(\result);
-    ensures range: \result >= -1.0; */
+    ensures range: \result >= -1.0;
+    behavior nonpositive:
+      assumes x <= 0.0;
+      ensures sign: \result <= 0.0;
+    behavior positive:
+      assumes x > 0.0;
+      ensures sign: \result > 0.0; */
 extern double expm1(double x);
 /*@ requires finite_arg: \is_finite(x) && x <= 88.0f;
     assigns \result \from x;
     ensures finite_result: \is_finite(\result);
-    ensures range: \result >= -1.0f; */
+    ensures range: \result >= -1.0f;
+    behavior nonpositive:
+      assumes x <= 0.0f;
+      ensures sign: \result <= 0.0f;
+    behavior positive:
+      assumes x > 0.0f;
+      ensures sign: \result > 0.0f; */
 extern float expm1f(float x);

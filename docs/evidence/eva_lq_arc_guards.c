@@ -66,7 +66,8 @@ static void load_params(void)
     p.d.d7 = 0x1.372b3c816729cp+20;
     p.d.d8 = 0x1.a4b37a65b0bd8p-8;
     p.d.d9 = -0x1.0624dd2f1a9fcp-10;
-    p.d.d10 = 0x0.0p+0;
+    p.d.d10 = 0x1.f9b0be140ad42p-1;
+    p.d.d11 = 0x0.0p+0;
     p.d.sealed = 1296126531U;
 }
 
@@ -85,7 +86,7 @@ static void inputs_in_box(void)
 
 static void state_in_box(void)
 {
-    x.x_f = Frama_C_double_interval(-0x1.050044b0e8b8bp+19, 0x1.050044b0e8b8bp+19);
+    x.x_f = Frama_C_double_interval(-0x1.4fb4666674d18p+17, 0x1.4fb4666674d18p+17);
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
@@ -119,7 +120,7 @@ int main(void)
         /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: minus_inf */
@@ -144,7 +145,7 @@ int main(void)
         /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: above */
@@ -169,7 +170,7 @@ int main(void)
         /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: below */
@@ -194,7 +195,7 @@ int main(void)
         /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: plus_inf */
@@ -219,7 +220,7 @@ int main(void)
         /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: minus_inf */
@@ -244,7 +245,7 @@ int main(void)
         /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: above */
@@ -269,7 +270,7 @@ int main(void)
         /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: below */
@@ -294,7 +295,7 @@ int main(void)
         /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: plus_inf */
@@ -319,7 +320,7 @@ int main(void)
         /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: minus_inf */
@@ -344,7 +345,7 @@ int main(void)
         /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: above */
@@ -369,7 +370,7 @@ int main(void)
         /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: below */
@@ -394,7 +395,7 @@ int main(void)
         /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: plus_inf */
@@ -419,7 +420,7 @@ int main(void)
         /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: minus_inf */
@@ -444,7 +445,7 @@ int main(void)
         /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: above */
@@ -469,7 +470,7 @@ int main(void)
         /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: below */
@@ -494,7 +495,7 @@ int main(void)
         /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: plus_inf */
@@ -519,7 +520,7 @@ int main(void)
         /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: minus_inf */
@@ -544,7 +545,7 @@ int main(void)
         /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: above */
@@ -569,7 +570,7 @@ int main(void)
         /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: below */
@@ -594,7 +595,7 @@ int main(void)
         /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X1: plus_inf */
@@ -619,7 +620,7 @@ int main(void)
         /*@ assert g_X1_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X1_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X1_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X1_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X1: minus_inf */
@@ -644,7 +645,7 @@ int main(void)
         /*@ assert g_X1_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X1_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X1_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X1_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X1: above */
@@ -669,7 +670,7 @@ int main(void)
         /*@ assert g_X1_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X1_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X1_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X1_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X1: below */
@@ -694,7 +695,7 @@ int main(void)
         /*@ assert g_X1_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X1_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X1_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X1_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X2: plus_inf */
@@ -719,7 +720,7 @@ int main(void)
         /*@ assert g_X2_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X2_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X2_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X2_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X2: minus_inf */
@@ -744,7 +745,7 @@ int main(void)
         /*@ assert g_X2_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X2_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X2_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X2_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X2: above */
@@ -769,7 +770,7 @@ int main(void)
         /*@ assert g_X2_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X2_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X2_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X2_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X2: below */
@@ -794,7 +795,7 @@ int main(void)
         /*@ assert g_X2_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X2_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X2_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X2_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X3: plus_inf */
@@ -819,7 +820,7 @@ int main(void)
         /*@ assert g_X3_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X3_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X3_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X3_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X3: minus_inf */
@@ -844,7 +845,7 @@ int main(void)
         /*@ assert g_X3_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X3_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X3_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X3_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X3: above */
@@ -869,7 +870,7 @@ int main(void)
         /*@ assert g_X3_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X3_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X3_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X3_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X3: below */
@@ -894,7 +895,7 @@ int main(void)
         /*@ assert g_X3_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X3_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X3_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X3_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X4: plus_inf */
@@ -919,7 +920,7 @@ int main(void)
         /*@ assert g_X4_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X4_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X4_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X4_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X4: minus_inf */
@@ -944,7 +945,7 @@ int main(void)
         /*@ assert g_X4_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X4_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X4_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X4_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X4: above */
@@ -969,7 +970,7 @@ int main(void)
         /*@ assert g_X4_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X4_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X4_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_above_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X4_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* X4: below */
@@ -994,7 +995,7 @@ int main(void)
         /*@ assert g_X4_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_X4_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_X4_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_below_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_X4_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* every input +inf */
@@ -1022,7 +1023,7 @@ int main(void)
         /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
         /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
         /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.4fb4666674d18p+17 <= x.x_f <= 0x1.4fb4666674d18p+17; */
         /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     return 0;

@@ -58,19 +58,13 @@ int main(void)
         lq_pd_init(&q, &xq);
     }
     load_params();
-    {   /* e_prev: its box in 4 pieces */
+    {   /* the whole box */
         inputs_in_box();
         state_in_box();
         {
             int f_started = Frama_C_interval(0, 1);
             /*@ split f_started; */
             x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.6d0066667613ap+17, -0x1.6d0066667613ap+16, 0x0.0p+0, 0x1.6d0066667613cp+16, 0x1.6d0066667613ap+17};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.e_prev = Frama_C_double_interval(e[k], e[k + 1]);
         }
         lq_pd_step(&p, &x, &u, &y);
         Frama_C_show_each_started(x.started);
@@ -79,28 +73,6 @@ int main(void)
         /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
         /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
         /*@ assert c1_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* D: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.bd8efd001322fp+30, -0x1.bd8efd001322fp+29, 0x0.0p+0, 0x1.bd8efd001322ep+29, 0x1.bd8efd001322fp+30};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.D = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lq_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c2_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert c2_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
     }
     return 0;
 }

@@ -86,7 +86,8 @@ static void load_params(void)
     p.d.d7 = 0x1.372b3c816729cp+20;
     p.d.d8 = 0x1.a4b37a65b0bd8p-8;
     p.d.d9 = -0x1.0624dd2f1a9fcp-10;
-    p.d.d10 = 0x0.0p+0;
+    p.d.d10 = 0x1.f9b0be140ad42p-1;
+    p.d.d11 = 0x0.0p+0;
     p.d.sealed = 1296126531U;
 }
 
@@ -105,7 +106,7 @@ static void state_in_box(void)
     x.X_hat2 = Frama_C_double_interval(-0x1.0212f24c1f4a8p+9, 0x1.0212f24c1f4a8p+9);
     x.X_hat3 = Frama_C_double_interval(-0x1.5b2c350d8909cp+2, 0x1.5b2c350d8909cp+2);
     x.X_hat4 = Frama_C_double_interval(-0x1.8fbeb9439ee44p+8, 0x1.8fbeb9439ee44p+8);
-    x.x_f = Frama_C_double_interval(-0x1.dd695eafd985bp+25, 0x1.dd695eafd985bp+25);
+    x.x_f = Frama_C_double_interval(-0x1.34ceb05113684p+24, 0x1.34ceb05113684p+24);
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
@@ -117,19 +118,13 @@ int main(void)
         lqg_arc_init(&q, &xq);
     }
     load_params();
-    {   /* X_hat1: its box in 4 pieces */
+    {   /* the whole box */
         inputs_in_box();
         state_in_box();
         {
             int f_started = Frama_C_interval(0, 1);
             /*@ split f_started; */
             x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.5ca41c52702c9p+1, -0x1.5ca41c52702c9p+0, 0x0.0p+0, 0x1.5ca41c52702cap+0, 0x1.5ca41c52702c9p+1};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat1 = Frama_C_double_interval(e[k], e[k + 1]);
         }
         lqg_arc_step(&p, &x, &u, &y);
         Frama_C_show_each_X_hat1(x.X_hat1);
@@ -144,158 +139,8 @@ int main(void)
         /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* X_hat2: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.0212f24c1f4a8p+9, -0x1.0212f24c1f4a8p+8, 0x0.0p+0, 0x1.0212f24c1f4a8p+8, 0x1.0212f24c1f4a8p+9};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat2 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c2_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c2_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c2_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c2_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c2_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
-        /*@ assert c2_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* X_hat3: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.5b2c350d8909cp+2, -0x1.5b2c350d8909cp+1, 0x0.0p+0, 0x1.5b2c350d8909cp+1, 0x1.5b2c350d8909cp+2};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat3 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c3_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c3_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c3_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c3_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c3_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c3_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
-        /*@ assert c3_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* X_hat4: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.8fbeb9439ee44p+8, -0x1.8fbeb9439ee44p+7, 0x0.0p+0, 0x1.8fbeb9439ee44p+7, 0x1.8fbeb9439ee44p+8};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat4 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c4_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c4_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c4_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c4_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c4_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c4_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
-        /*@ assert c4_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* x_f: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.dd695eafd985bp+25, -0x1.dd695eafd985bp+24, 0x0.0p+0, 0x1.dd695eafd985ap+24, 0x1.dd695eafd985bp+25};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.x_f = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c5_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c5_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c5_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c5_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c5_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c5_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
-        /*@ assert c5_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* theta_hat: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.theta_hat = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c6_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c6_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c6_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c6_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c6_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c6_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
-        /*@ assert c6_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     return 0;
 }

@@ -98,7 +98,8 @@ static void load_params(void)
     p.d.d7 = 0x1.372b3c816729cp+20;
     p.d.d8 = 0x1.a4b37a65b0bd8p-8;
     p.d.d9 = -0x1.0624dd2f1a9fcp-10;
-    p.d.d10 = 0x0.0p+0;
+    p.d.d10 = 0x1.f9b0be140ad42p-1;
+    p.d.d11 = 0x0.0p+0;
     p.d.sealed = 1296126531U;
 }
 
@@ -117,7 +118,7 @@ static void state_in_box(void)
     x.X_hat2 = Frama_C_double_interval(-0x1.0212f24c1f4a8p+9, 0x1.0212f24c1f4a8p+9);
     x.X_hat3 = Frama_C_double_interval(-0x1.5b2c350d8909cp+2, 0x1.5b2c350d8909cp+2);
     x.X_hat4 = Frama_C_double_interval(-0x1.8fbeb9439ee44p+8, 0x1.8fbeb9439ee44p+8);
-    x.x_f = Frama_C_double_interval(-0x1.dd695eafd985bp+25, 0x1.dd695eafd985bp+25);
+    x.x_f = Frama_C_double_interval(-0x1.34ceb05113684p+24, 0x1.34ceb05113684p+24);
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
@@ -159,7 +160,7 @@ int main(void)
         /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: minus_inf */
@@ -192,7 +193,7 @@ int main(void)
         /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: above */
@@ -225,7 +226,7 @@ int main(void)
         /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* stroke: below */
@@ -258,7 +259,7 @@ int main(void)
         /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: plus_inf */
@@ -291,7 +292,7 @@ int main(void)
         /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: minus_inf */
@@ -324,7 +325,7 @@ int main(void)
         /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: above */
@@ -357,7 +358,7 @@ int main(void)
         /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_w: below */
@@ -390,7 +391,7 @@ int main(void)
         /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: plus_inf */
@@ -423,7 +424,7 @@ int main(void)
         /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: minus_inf */
@@ -456,7 +457,7 @@ int main(void)
         /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: above */
@@ -489,7 +490,7 @@ int main(void)
         /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* acc_c: below */
@@ -522,7 +523,7 @@ int main(void)
         /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: plus_inf */
@@ -555,7 +556,7 @@ int main(void)
         /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: minus_inf */
@@ -588,7 +589,7 @@ int main(void)
         /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: above */
@@ -621,7 +622,7 @@ int main(void)
         /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* F: below */
@@ -654,7 +655,7 @@ int main(void)
         /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: plus_inf */
@@ -687,7 +688,7 @@ int main(void)
         /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: minus_inf */
@@ -720,7 +721,7 @@ int main(void)
         /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: above */
@@ -753,7 +754,7 @@ int main(void)
         /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* v_rel: below */
@@ -786,7 +787,7 @@ int main(void)
         /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     {   /* every input +inf */
@@ -818,7 +819,7 @@ int main(void)
         /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
         /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
         /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
         /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
     }
     return 0;

@@ -79,7 +79,7 @@ static void state_in_box(void)
     x.X_hat3 = Frama_C_double_interval(-0x1.707a22c095257p+4, 0x1.707a22c095257p+4);
     x.X_hat4 = Frama_C_double_interval(-0x1.a159b3e274423p+8, 0x1.a159b3e274423p+8);
     x.e_prev = Frama_C_double_interval(-0x1.2319e294e75abp+24, 0x1.2319e294e75abp+24);
-    x.D = Frama_C_double_interval(-0x1.82d8dc42989d7p+37, 0x1.82d8dc42989d7p+37);
+    x.D = Frama_C_double_interval(-0x1.a2589f6e59f7cp+37, 0x1.a2589f6e59f7cp+37);
 }
 
 int main(void)
@@ -90,19 +90,13 @@ int main(void)
         lqg_pd_init(&q, &xq);
     }
     load_params();
-    {   /* X_hat1: its box in 4 pieces */
+    {   /* the whole box */
         inputs_in_box();
         state_in_box();
         {
             int f_started = Frama_C_interval(0, 1);
             /*@ split f_started; */
             x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.4543999da7788p+4, -0x1.4543999da7788p+3, 0x0.0p+0, 0x1.4543999da7788p+3, 0x1.4543999da7788p+4};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat1 = Frama_C_double_interval(e[k], e[k + 1]);
         }
         lqg_pd_step(&p, &x, &u, &y);
         Frama_C_show_each_X_hat1(x.X_hat1);
@@ -118,157 +112,7 @@ int main(void)
         /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
         /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c1_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
-    }
-    {   /* X_hat2: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.0ae06fc29c707p+9, -0x1.0ae06fc29c707p+8, 0x0.0p+0, 0x1.0ae06fc29c706p+8, 0x1.0ae06fc29c707p+9};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat2 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c2_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c2_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c2_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c2_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c2_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c2_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
-    }
-    {   /* X_hat3: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.707a22c095257p+4, -0x1.707a22c095257p+3, 0x0.0p+0, 0x1.707a22c095256p+3, 0x1.707a22c095257p+4};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat3 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c3_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c3_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c3_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c3_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c3_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c3_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c3_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
-    }
-    {   /* X_hat4: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.a159b3e274423p+8, -0x1.a159b3e274423p+7, 0x0.0p+0, 0x1.a159b3e274422p+7, 0x1.a159b3e274423p+8};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.X_hat4 = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c4_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c4_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c4_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c4_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c4_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c4_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c4_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
-    }
-    {   /* e_prev: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.2319e294e75abp+24, -0x1.2319e294e75abp+23, 0x0.0p+0, 0x1.2319e294e75aap+23, 0x1.2319e294e75abp+24};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.e_prev = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c5_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c5_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c5_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c5_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c5_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c5_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c5_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
-    }
-    {   /* D: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.82d8dc42989d7p+37, -0x1.82d8dc42989d7p+36, 0x0.0p+0, 0x1.82d8dc42989d6p+36, 0x1.82d8dc42989d7p+37};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.D = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c6_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c6_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c6_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c6_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c6_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c6_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c6_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert c1_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     return 0;
 }

@@ -91,7 +91,7 @@ static void state_in_box(void)
     x.X_hat3 = Frama_C_double_interval(-0x1.707a22c095257p+4, 0x1.707a22c095257p+4);
     x.X_hat4 = Frama_C_double_interval(-0x1.a159b3e274423p+8, 0x1.a159b3e274423p+8);
     x.e_prev = Frama_C_double_interval(-0x1.2319e294e75abp+24, 0x1.2319e294e75abp+24);
-    x.D = Frama_C_double_interval(-0x1.82d8dc42989d7p+37, 0x1.82d8dc42989d7p+37);
+    x.D = Frama_C_double_interval(-0x1.a2589f6e59f7cp+37, 0x1.a2589f6e59f7cp+37);
 }
 
 int main(void)
@@ -131,7 +131,7 @@ int main(void)
         /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* stroke: minus_inf */
         inputs_in_box();
@@ -162,7 +162,7 @@ int main(void)
         /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* stroke: above */
         inputs_in_box();
@@ -193,7 +193,7 @@ int main(void)
         /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* stroke: below */
         inputs_in_box();
@@ -224,7 +224,7 @@ int main(void)
         /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_w: plus_inf */
         inputs_in_box();
@@ -255,7 +255,7 @@ int main(void)
         /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_w: minus_inf */
         inputs_in_box();
@@ -286,7 +286,7 @@ int main(void)
         /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_w: above */
         inputs_in_box();
@@ -317,7 +317,7 @@ int main(void)
         /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_w: below */
         inputs_in_box();
@@ -348,7 +348,7 @@ int main(void)
         /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_c: plus_inf */
         inputs_in_box();
@@ -379,7 +379,7 @@ int main(void)
         /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_c: minus_inf */
         inputs_in_box();
@@ -410,7 +410,7 @@ int main(void)
         /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_c: above */
         inputs_in_box();
@@ -441,7 +441,7 @@ int main(void)
         /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* acc_c: below */
         inputs_in_box();
@@ -472,7 +472,7 @@ int main(void)
         /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* F: plus_inf */
         inputs_in_box();
@@ -503,7 +503,7 @@ int main(void)
         /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* F: minus_inf */
         inputs_in_box();
@@ -534,7 +534,7 @@ int main(void)
         /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* F: above */
         inputs_in_box();
@@ -565,7 +565,7 @@ int main(void)
         /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* F: below */
         inputs_in_box();
@@ -596,7 +596,7 @@ int main(void)
         /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* v_rel: plus_inf */
         inputs_in_box();
@@ -627,7 +627,7 @@ int main(void)
         /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* v_rel: minus_inf */
         inputs_in_box();
@@ -658,7 +658,7 @@ int main(void)
         /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* v_rel: above */
         inputs_in_box();
@@ -689,7 +689,7 @@ int main(void)
         /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* v_rel: below */
         inputs_in_box();
@@ -720,7 +720,7 @@ int main(void)
         /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     {   /* every input +inf */
         state_in_box();
@@ -750,7 +750,7 @@ int main(void)
         /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
         /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
         /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.82d8dc42989d7p+37 <= x.D <= 0x1.82d8dc42989d7p+37; */
+        /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
     }
     return 0;
 }

@@ -46,19 +46,13 @@ int main(void)
         pd_init(&q, &xq);
     }
     load_params();
-    {   /* e_prev: its box in 4 pieces */
+    {   /* the whole box */
         inputs_in_box();
         state_in_box();
         {
             int f_started = Frama_C_interval(0, 1);
             /*@ split f_started; */
             x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.d4c000001421fp+14, -0x1.d4c000001421fp+13, 0x0.0p+0, 0x1.d4c000001421ep+13, 0x1.d4c000001421fp+14};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.e_prev = Frama_C_double_interval(e[k], e[k + 1]);
         }
         pd_step(&p, &x, &u, &y);
         Frama_C_show_each_started(x.started);
@@ -67,28 +61,6 @@ int main(void)
         /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
         /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.d4c000001421fp+14 <= x.e_prev <= 0x1.d4c000001421fp+14; */
         /*@ assert c1_box_D: \is_finite(x.D) && -0x1.1e1a30000c49cp+28 <= x.D <= 0x1.1e1a30000c49cp+28; */
-    }
-    {   /* D: its box in 4 pieces */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        {
-            static const double e[5] = {-0x1.1e1a30000c49cp+28, -0x1.1e1a30000c49cp+27, 0x0.0p+0, 0x1.1e1a30000c49cp+27, 0x1.1e1a30000c49cp+28};
-            int k = Frama_C_interval(0, 3);
-            /*@ split k; */
-            x.D = Frama_C_double_interval(e[k], e[k + 1]);
-        }
-        pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c2_box_e_prev: \is_finite(x.e_prev) && -0x1.d4c000001421fp+14 <= x.e_prev <= 0x1.d4c000001421fp+14; */
-        /*@ assert c2_box_D: \is_finite(x.D) && -0x1.1e1a30000c49cp+28 <= x.D <= 0x1.1e1a30000c49cp+28; */
     }
     return 0;
 }

@@ -1,0 +1,121 @@
+/* EVA harness of arc_step (double), written by `marc-codegen evidence`. */
+#include <stdint.h>
+#include <string.h>
+#include "eva_libm.h"
+#include "arc.h"
+#include "__fc_builtin.h"
+
+static arc_params_t p;
+static arc_state_t x;
+static arc_inputs_t u;
+static arc_outputs_t y;
+
+static void load_params(void)
+{
+    p.F_max = 0x1.d4c0000000000p+13;
+    p.v_max = 0x1.8000000000000p+1;
+    p.A_p = 0x1.205bc01a36e2fp-10;
+    p.V = 0x1.e68a0d349be90p-14;
+    p.beta = 0x1.4fb1800000000p+25;
+    p.k_as = 0x1.6666666666666p-1;
+    p.k_p = 0x0.0p+0;
+    p.K_xd = 0x1.3a92a30553261p-10;
+    p.P_s = 0x1.a4d2940000000p+22;
+    p.K_sv = 0x1.013a92a305532p-6;
+    p.x_sp_max = 0x1.0624dd2f1a9fcp-10;
+    p.dp_min = 0x1.0d5391eb851ecp+16;
+    p.c1 = 0x1.1800000000000p+7;
+    p.eps11 = 0x1.d4c0000000000p+13;
+    p.eps12 = 0x1.d4c0000000000p+13;
+    p.d_M = 0x1.9000000000000p+5;
+    p.theta_1m = 0x1.ccccccccccccdp-1;
+    p.theta_1M = 0x1.199999999999ap+0;
+    p.a_f = 0x1.f000000000000p+5;
+    p.gamma_1 = 0x1.999999999999ap-5;
+    p.pi_delta = 0x1.999999999999ap-5;
+    p.kappa = 0x1.0000000000000p-1;
+    p.T = 0x1.a36e2eb1c432dp-13;
+    p.adapt = 0U;
+    p.Pi_1 = 0x1.999999999999cp-3;
+    p.theta_hat0 = 0x1.199999999999ap+0;
+    p.d.d0 = 0x1.de869a6077c5dp-8;
+    p.d.d1 = 0x0.0p+0;
+    p.d.d2 = -0x1.93d07afd4af6bp-7;
+    p.d.d3 = 0x1.999999999999ap-5;
+    p.d.d4 = 0x1.59be433a72a03p+18;
+    p.d.d5 = 0x1.47ae147ae147fp-5;
+    p.d.d6 = 0x1.5555555555555p-3;
+    p.d.d7 = 0x1.372b3c816729cp+20;
+    p.d.d8 = 0x1.a4b37a65b0bd8p-8;
+    p.d.d9 = -0x1.0624dd2f1a9fcp-10;
+    p.d.d10 = 0x0.0p+0;
+    p.d.sealed = 1296126531U;
+}
+
+static void inputs_in_box(void)
+{
+    u.F_d = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.F = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.v_rel = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+}
+
+static void state_in_box(void)
+{
+    x.x_f = Frama_C_double_interval(-0x1.6c70a8b89fa60p+15, 0x1.6c70a8b89fa60p+15);
+    x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
+}
+
+int main(void)
+{
+    {
+        arc_params_t q;
+        arc_state_t xq;
+        arc_init(&q, &xq);
+    }
+    load_params();
+    {   /* x_f: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.6c70a8b89fa60p+15, -0x1.6c70a8b89fa60p+14, 0x0.0p+0, 0x1.6c70a8b89fa60p+14, 0x1.6c70a8b89fa60p+15};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.x_f = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* theta_hat: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.theta_hat = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c2_box_x_f: \is_finite(x.x_f) && -0x1.6c70a8b89fa60p+15 <= x.x_f <= 0x1.6c70a8b89fa60p+15; */
+        /*@ assert c2_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    return 0;
+}

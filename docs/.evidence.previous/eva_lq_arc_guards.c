@@ -1,0 +1,1029 @@
+/* EVA harness of lq_arc_step (double), written by `marc-codegen evidence`. */
+#include <stdint.h>
+#include <string.h>
+#include "eva_libm.h"
+#include "lq_arc.h"
+#include "__fc_builtin.h"
+
+static lq_arc_params_t p;
+static lq_arc_state_t x;
+static lq_arc_inputs_t u;
+static lq_arc_outputs_t y;
+
+static double special(int kind, double beyond)
+{
+    static const unsigned long long bits[3] = {0x7ff8000000000000ULL, 0x7ff0000000000000ULL, 0xfff0000000000000ULL};
+    double v;
+    if (kind < 3) {
+        memcpy(&v, &bits[kind], sizeof v);
+        return v;
+    }
+    v = Frama_C_double_interval(beyond, 1.7976931348623157e308);
+    return (kind == 3) ? v : -v;
+}
+
+static void load_params(void)
+{
+    p.F_max = 0x1.d4c0000000000p+13;
+    p.v_max = 0x1.8000000000000p+1;
+    p.x_max = 0x1.3333333333333p-2;
+    p.a_max = 0x1.2c00000000000p+8;
+    p.K1 = 0x1.1454000000000p+16;
+    p.K2 = -0x1.2a00000000000p+10;
+    p.K3 = 0x1.30c0000000000p+12;
+    p.K4 = 0x1.7b38000000000p+15;
+    p.A_p = 0x1.205bc01a36e2fp-10;
+    p.V = 0x1.e68a0d349be90p-14;
+    p.beta = 0x1.4fb1800000000p+25;
+    p.k_as = 0x1.6666666666666p-1;
+    p.k_p = 0x0.0p+0;
+    p.K_xd = 0x1.3a92a30553261p-10;
+    p.P_s = 0x1.a4d2940000000p+22;
+    p.K_sv = 0x1.013a92a305532p-6;
+    p.x_sp_max = 0x1.0624dd2f1a9fcp-10;
+    p.dp_min = 0x1.0d5391eb851ecp+16;
+    p.c1 = 0x1.1800000000000p+7;
+    p.eps11 = 0x1.d4c0000000000p+13;
+    p.eps12 = 0x1.d4c0000000000p+13;
+    p.d_M = 0x1.9000000000000p+5;
+    p.theta_1m = 0x1.ccccccccccccdp-1;
+    p.theta_1M = 0x1.199999999999ap+0;
+    p.a_f = 0x1.f000000000000p+5;
+    p.gamma_1 = 0x1.999999999999ap-5;
+    p.pi_delta = 0x1.999999999999ap-5;
+    p.kappa = 0x1.0000000000000p-1;
+    p.T = 0x1.a36e2eb1c432dp-13;
+    p.adapt = 0U;
+    p.Pi_1 = 0x1.999999999999cp-3;
+    p.theta_hat0 = 0x1.199999999999ap+0;
+    p.d.d0 = -0x1.93d07afd4af6bp-7;
+    p.d.d1 = 0x1.999999999999ap-5;
+    p.d.d2 = 0x1.de869a6077c5dp-8;
+    p.d.d3 = 0x0.0p+0;
+    p.d.d4 = 0x1.59be433a72a03p+18;
+    p.d.d5 = 0x1.47ae147ae147fp-5;
+    p.d.d6 = 0x1.5555555555555p-3;
+    p.d.d7 = 0x1.372b3c816729cp+20;
+    p.d.d8 = 0x1.a4b37a65b0bd8p-8;
+    p.d.d9 = -0x1.0624dd2f1a9fcp-10;
+    p.d.d10 = 0x0.0p+0;
+    p.d.sealed = 1296126531U;
+}
+
+static void inputs_in_box(void)
+{
+    u.stroke = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.acc_w = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.acc_c = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.F = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.v_rel = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+    u.X1 = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.X2 = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+    u.X3 = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.X4 = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+}
+
+static void state_in_box(void)
+{
+    x.x_f = Frama_C_double_interval(-0x1.050044b0e8b8bp+19, 0x1.050044b0e8b8bp+19);
+    x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
+}
+
+int main(void)
+{
+    {
+        lq_arc_params_t q;
+        lq_arc_state_t xq;
+        lq_arc_init(&q, &xq);
+    }
+    load_params();
+    {   /* stroke: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* stroke: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(2, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* stroke: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(3, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_above_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* stroke: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(4, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_below_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_w: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(1, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_w: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(2, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_w: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(3, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_above_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_w: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(4, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_below_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_c: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(1, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_c: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(2, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_c: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(3, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_above_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* acc_c: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(4, 0x1.2c00000000001p+8);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_below_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* F: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(1, 0x1.d4c0000000001p+13);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* F: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(2, 0x1.d4c0000000001p+13);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* F: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(3, 0x1.d4c0000000001p+13);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_above_out_u: \is_finite(y.u); */
+        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* F: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(4, 0x1.d4c0000000001p+13);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_below_out_u: \is_finite(y.u); */
+        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* v_rel: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(1, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* v_rel: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(2, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* v_rel: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(3, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* v_rel: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(4, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X1: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(1, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_plus_inf: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X1_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X1_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X1_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X1_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X1: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(2, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_minus_inf: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X1_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X1_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X1_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X1_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X1: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(3, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_above: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_above_out_u: \is_finite(y.u); */
+        /*@ assert g_X1_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X1_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X1_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X1_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X1: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(4, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_below: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_below_out_u: \is_finite(y.u); */
+        /*@ assert g_X1_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X1_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X1_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X1_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X1_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X2: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(1, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_plus_inf: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X2_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X2_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X2_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X2_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X2: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(2, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_minus_inf: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X2_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X2_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X2_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X2_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X2: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(3, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_above: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_above_out_u: \is_finite(y.u); */
+        /*@ assert g_X2_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X2_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X2_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X2_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X2: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(4, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_below: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_below_out_u: \is_finite(y.u); */
+        /*@ assert g_X2_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X2_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X2_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X2_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X2_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X3: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(1, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_plus_inf: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X3_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X3_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X3_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X3_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X3: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(2, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_minus_inf: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X3_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X3_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X3_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X3_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X3: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(3, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_above: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_above_out_u: \is_finite(y.u); */
+        /*@ assert g_X3_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X3_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X3_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X3_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X3: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(4, 0x1.3333333333334p-2);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_below: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_below_out_u: \is_finite(y.u); */
+        /*@ assert g_X3_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X3_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X3_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X3_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X3_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X4: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(1, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_plus_inf: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X4_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X4_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X4_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X4_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X4: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(2, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_minus_inf: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_X4_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X4_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X4_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X4_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X4: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(3, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_above: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_above_out_u: \is_finite(y.u); */
+        /*@ assert g_X4_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X4_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X4_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X4_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_above_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X4: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(4, 0x1.8000000000001p+1);
+        lq_arc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_below: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_below_out_u: \is_finite(y.u); */
+        /*@ assert g_X4_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_X4_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_X4_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_X4_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_below_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_X4_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* every input +inf */
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0.0);
+        u.acc_w = special(1, 0.0);
+        u.acc_c = special(1, 0.0);
+        u.F = special(1, 0.0);
+        u.v_rel = special(1, 0.0);
+        u.X1 = special(1, 0.0);
+        u.X2 = special(1, 0.0);
+        u.X3 = special(1, 0.0);
+        u.X4 = special(1, 0.0);
+        lq_arc_step(&p, &x, &u, &y);
+        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_all_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.050044b0e8b8bp+19 <= x.x_f <= 0x1.050044b0e8b8bp+19; */
+        /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    return 0;
+}

@@ -1,0 +1,928 @@
+/* EVA harness of lq_pd_step (double), written by `marc-codegen evidence`. */
+#include <stdint.h>
+#include <string.h>
+#include "eva_libm.h"
+#include "lq_pd.h"
+#include "__fc_builtin.h"
+
+static lq_pd_params_t p;
+static lq_pd_state_t x;
+static lq_pd_inputs_t u;
+static lq_pd_outputs_t y;
+
+static double special(int kind, double beyond)
+{
+    static const unsigned long long bits[3] = {0x7ff8000000000000ULL, 0x7ff0000000000000ULL, 0xfff0000000000000ULL};
+    double v;
+    if (kind < 3) {
+        memcpy(&v, &bits[kind], sizeof v);
+        return v;
+    }
+    v = Frama_C_double_interval(beyond, 1.7976931348623157e308);
+    return (kind == 3) ? v : -v;
+}
+
+static void load_params(void)
+{
+    p.F_max = 0x1.d4c0000000000p+13;
+    p.v_max = 0x1.8000000000000p+1;
+    p.x_max = 0x1.3333333333333p-2;
+    p.a_max = 0x1.2c00000000000p+8;
+    p.K1 = 0x1.1454000000000p+16;
+    p.K2 = -0x1.2a00000000000p+10;
+    p.K3 = 0x1.30c0000000000p+12;
+    p.K4 = 0x1.7b38000000000p+15;
+    p.kp = 0x1.260b5097d2571p-21;
+    p.kd = 0x1.b294fc0b223a3p-29;
+    p.tau_d = 0x0.0p+0;
+    p.x_sp_max = 0x1.0624dd2f1a9fcp-10;
+    p.K_sv = 0x1.013a92a305532p-6;
+    p.T = 0x1.a36e2eb1c432dp-13;
+    p.d.d0 = 0x1.a36e2eb1c432dp-13;
+    p.d.d1 = -0x1.0624dd2f1a9fcp-10;
+    p.d.sealed = 1296126531U;
+}
+
+static void inputs_in_box(void)
+{
+    u.stroke = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.acc_w = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.acc_c = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.F = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.v_rel = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+    u.X1 = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.X2 = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+    u.X3 = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.X4 = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+}
+
+static void state_in_box(void)
+{
+    x.e_prev = Frama_C_double_interval(-0x1.6d0066667613ap+17, 0x1.6d0066667613ap+17);
+    x.D = Frama_C_double_interval(-0x1.bd8efd001322fp+30, 0x1.bd8efd001322fp+30);
+}
+
+int main(void)
+{
+    {
+        lq_pd_params_t q;
+        lq_pd_state_t xq;
+        lq_pd_init(&q, &xq);
+    }
+    load_params();
+    {   /* stroke: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_stroke_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* stroke: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(2, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_stroke_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* stroke: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(3, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_above_out_e: \is_finite(y.e); */
+        /*@ assert g_stroke_above_out_de: \is_finite(y.de); */
+        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* stroke: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(4, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_below_out_e: \is_finite(y.e); */
+        /*@ assert g_stroke_below_out_de: \is_finite(y.de); */
+        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_w: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(1, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_w_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_w: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(2, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_w_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_w: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(3, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_above_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_w_above_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_w: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(4, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_below_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_w_below_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_c: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(1, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_c_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_c: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(2, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_c_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_c: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(3, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_above_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_c_above_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* acc_c: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(4, 0x1.2c00000000001p+8);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_below_out_e: \is_finite(y.e); */
+        /*@ assert g_acc_c_below_out_de: \is_finite(y.de); */
+        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* F: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(1, 0x1.d4c0000000001p+13);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_F_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* F: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(2, 0x1.d4c0000000001p+13);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_F_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* F: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(3, 0x1.d4c0000000001p+13);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_above_out_e: \is_finite(y.e); */
+        /*@ assert g_F_above_out_de: \is_finite(y.de); */
+        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* F: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(4, 0x1.d4c0000000001p+13);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_below_out_e: \is_finite(y.e); */
+        /*@ assert g_F_below_out_de: \is_finite(y.de); */
+        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* v_rel: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(1, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_v_rel_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* v_rel: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(2, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_v_rel_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* v_rel: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(3, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_above_out_e: \is_finite(y.e); */
+        /*@ assert g_v_rel_above_out_de: \is_finite(y.de); */
+        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* v_rel: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(4, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_below_out_e: \is_finite(y.e); */
+        /*@ assert g_v_rel_below_out_de: \is_finite(y.de); */
+        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X1: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(1, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_plus_inf: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X1_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X1_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X1_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X1: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(2, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_minus_inf: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X1_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X1_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X1_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X1: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(3, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_above: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_above_out_e: \is_finite(y.e); */
+        /*@ assert g_X1_above_out_de: \is_finite(y.de); */
+        /*@ assert g_X1_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X1_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X1: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X1 = special(4, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X1_below: (fb & 32U) != 0; */
+        }
+        /*@ assert g_X1_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X1_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X1_below_out_e: \is_finite(y.e); */
+        /*@ assert g_X1_below_out_de: \is_finite(y.de); */
+        /*@ assert g_X1_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X1_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X1_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X1_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X1_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X1_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X1_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X1_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X2: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(1, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_plus_inf: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X2_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X2_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X2_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X2: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(2, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_minus_inf: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X2_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X2_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X2_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X2: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(3, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_above: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_above_out_e: \is_finite(y.e); */
+        /*@ assert g_X2_above_out_de: \is_finite(y.de); */
+        /*@ assert g_X2_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X2_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X2: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X2 = special(4, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X2_below: (fb & 64U) != 0; */
+        }
+        /*@ assert g_X2_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X2_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X2_below_out_e: \is_finite(y.e); */
+        /*@ assert g_X2_below_out_de: \is_finite(y.de); */
+        /*@ assert g_X2_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X2_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X2_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X2_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X2_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X2_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X2_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X2_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X3: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(1, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_plus_inf: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X3_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X3_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X3_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X3: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(2, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_minus_inf: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X3_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X3_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X3_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X3: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(3, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_above: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_above_out_e: \is_finite(y.e); */
+        /*@ assert g_X3_above_out_de: \is_finite(y.de); */
+        /*@ assert g_X3_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X3_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X3: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X3 = special(4, 0x1.3333333333334p-2);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X3_below: (fb & 128U) != 0; */
+        }
+        /*@ assert g_X3_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X3_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X3_below_out_e: \is_finite(y.e); */
+        /*@ assert g_X3_below_out_de: \is_finite(y.de); */
+        /*@ assert g_X3_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X3_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X3_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X3_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X3_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X3_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X3_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X3_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X4: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(1, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_plus_inf: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_plus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X4_plus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X4_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X4_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X4: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(2, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_minus_inf: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_minus_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_X4_minus_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_X4_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X4_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X4: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(3, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_above: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_above_out_e: \is_finite(y.e); */
+        /*@ assert g_X4_above_out_de: \is_finite(y.de); */
+        /*@ assert g_X4_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X4_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* X4: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.X4 = special(4, 0x1.8000000000001p+1);
+        lq_pd_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_X4_below: (fb & 256U) != 0; */
+        }
+        /*@ assert g_X4_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_X4_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_X4_below_out_e: \is_finite(y.e); */
+        /*@ assert g_X4_below_out_de: \is_finite(y.de); */
+        /*@ assert g_X4_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_X4_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_X4_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_X4_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_X4_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_X4_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_X4_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_X4_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    {   /* every input +inf */
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0.0);
+        u.acc_w = special(1, 0.0);
+        u.acc_c = special(1, 0.0);
+        u.F = special(1, 0.0);
+        u.v_rel = special(1, 0.0);
+        u.X1 = special(1, 0.0);
+        u.X2 = special(1, 0.0);
+        u.X3 = special(1, 0.0);
+        u.X4 = special(1, 0.0);
+        lq_pd_step(&p, &x, &u, &y);
+        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_all_inf_out_e: \is_finite(y.e); */
+        /*@ assert g_all_inf_out_de: \is_finite(y.de); */
+        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+        /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+    }
+    return 0;
+}

@@ -1,0 +1,301 @@
+/* EVA harness of lqg_arc_step (double), written by `marc-codegen evidence`. */
+#include <stdint.h>
+#include <string.h>
+#include "eva_libm.h"
+#include "lqg_arc.h"
+#include "__fc_builtin.h"
+
+static lqg_arc_params_t p;
+static lqg_arc_state_t x;
+static lqg_arc_inputs_t u;
+static lqg_arc_outputs_t y;
+
+static void load_params(void)
+{
+    p.F_max = 0x1.d4c0000000000p+13;
+    p.v_max = 0x1.8000000000000p+1;
+    p.x_max = 0x1.3333333333333p-2;
+    p.a_max = 0x1.2c00000000000p+8;
+    p.K1 = 0x1.1454000000000p+16;
+    p.K2 = -0x1.2a00000000000p+10;
+    p.K3 = 0x1.30c0000000000p+12;
+    p.K4 = 0x1.7b38000000000p+15;
+    p.Phi11 = 0x1.f1aee3eb5e001p-4;
+    p.Phi12 = 0x1.79217ff60dd15p-8;
+    p.Phi13 = 0x1.42f5a2c61240cp-4;
+    p.Phi14 = -0x1.38dbd053650dep-9;
+    p.Phi21 = -0x1.649313b5fc711p-1;
+    p.Phi22 = 0x1.fccb8e9693580p-1;
+    p.Phi23 = -0x1.322628f54d395p-2;
+    p.Phi24 = 0x1.29ce24636864ep-7;
+    p.Phi31 = -0x1.4ee436ab8bc11p-13;
+    p.Phi32 = -0x1.5ecdf28670919p-16;
+    p.Phi33 = 0x1.fc0dcf32e81f5p-1;
+    p.Phi34 = 0x1.69b41bcc373f5p-16;
+    p.Phi41 = 0x1.407822b2ea8c6p-1;
+    p.Phi42 = -0x1.3216cfde9d2afp-8;
+    p.Phi43 = -0x1.22079e9b4b440p-4;
+    p.Phi44 = 0x1.008b8149a3c3bp+0;
+    p.GF1 = 0x1.2a17049468e57p-18;
+    p.GF2 = -0x1.1c20d6f1f54a3p-16;
+    p.GF3 = -0x1.bb1ebf7e32b1cp-22;
+    p.GF4 = -0x1.09e44a7427568p-18;
+    p.Ld11 = 0x1.7af40842d5cbcp-16;
+    p.Ld12 = 0x1.8cf4e850ff556p-13;
+    p.Ld13 = 0x1.a8a4dacf538f7p-15;
+    p.Ld21 = -0x1.c5adfc8b0b40bp-10;
+    p.Ld22 = 0x1.6ded6fda4a706p-12;
+    p.Ld23 = 0x1.80c9983cc38efp-8;
+    p.Ld31 = 0x1.8de43e49c48a3p-12;
+    p.Ld32 = 0x1.14b3ac64d2b14p-25;
+    p.Ld33 = 0x1.ee548fe74e449p-14;
+    p.Ld41 = 0x1.df462b09e2367p-12;
+    p.Ld42 = -0x1.1af22e1f0be1dp-13;
+    p.Ld43 = 0x1.9a365a2b630a0p-12;
+    p.A_p = 0x1.205bc01a36e2fp-10;
+    p.V = 0x1.e68a0d349be90p-14;
+    p.beta = 0x1.4fb1800000000p+25;
+    p.k_as = 0x1.6666666666666p-1;
+    p.k_p = 0x0.0p+0;
+    p.K_xd = 0x1.3a92a30553261p-10;
+    p.P_s = 0x1.a4d2940000000p+22;
+    p.K_sv = 0x1.013a92a305532p-6;
+    p.x_sp_max = 0x1.0624dd2f1a9fcp-10;
+    p.dp_min = 0x1.0d5391eb851ecp+16;
+    p.c1 = 0x1.1800000000000p+7;
+    p.eps11 = 0x1.d4c0000000000p+13;
+    p.eps12 = 0x1.d4c0000000000p+13;
+    p.d_M = 0x1.9000000000000p+5;
+    p.theta_1m = 0x1.ccccccccccccdp-1;
+    p.theta_1M = 0x1.199999999999ap+0;
+    p.a_f = 0x1.f000000000000p+5;
+    p.gamma_1 = 0x1.999999999999ap-5;
+    p.pi_delta = 0x1.999999999999ap-5;
+    p.kappa = 0x1.0000000000000p-1;
+    p.T = 0x1.a36e2eb1c432dp-13;
+    p.adapt = 0U;
+    p.Pi_1 = 0x1.999999999999cp-3;
+    p.theta_hat0 = 0x1.199999999999ap+0;
+    p.d.d0 = -0x1.93d07afd4af6bp-7;
+    p.d.d1 = 0x1.999999999999ap-5;
+    p.d.d2 = 0x1.de869a6077c5dp-8;
+    p.d.d3 = 0x0.0p+0;
+    p.d.d4 = 0x1.59be433a72a03p+18;
+    p.d.d5 = 0x1.47ae147ae147fp-5;
+    p.d.d6 = 0x1.5555555555555p-3;
+    p.d.d7 = 0x1.372b3c816729cp+20;
+    p.d.d8 = 0x1.a4b37a65b0bd8p-8;
+    p.d.d9 = -0x1.0624dd2f1a9fcp-10;
+    p.d.d10 = 0x0.0p+0;
+    p.d.sealed = 1296126531U;
+}
+
+static void inputs_in_box(void)
+{
+    u.stroke = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.acc_w = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.acc_c = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.F = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.v_rel = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+}
+
+static void state_in_box(void)
+{
+    x.X_hat1 = Frama_C_double_interval(-0x1.5ca41c52702c9p+1, 0x1.5ca41c52702c9p+1);
+    x.X_hat2 = Frama_C_double_interval(-0x1.0212f24c1f4a8p+9, 0x1.0212f24c1f4a8p+9);
+    x.X_hat3 = Frama_C_double_interval(-0x1.5b2c350d8909cp+2, 0x1.5b2c350d8909cp+2);
+    x.X_hat4 = Frama_C_double_interval(-0x1.8fbeb9439ee44p+8, 0x1.8fbeb9439ee44p+8);
+    x.x_f = Frama_C_double_interval(-0x1.dd695eafd985bp+25, 0x1.dd695eafd985bp+25);
+    x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
+}
+
+int main(void)
+{
+    {
+        lqg_arc_params_t q;
+        lqg_arc_state_t xq;
+        lqg_arc_init(&q, &xq);
+    }
+    load_params();
+    {   /* X_hat1: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.5ca41c52702c9p+1, -0x1.5ca41c52702c9p+0, 0x0.0p+0, 0x1.5ca41c52702cap+0, 0x1.5ca41c52702c9p+1};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.X_hat1 = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c1_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c1_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X_hat2: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.0212f24c1f4a8p+9, -0x1.0212f24c1f4a8p+8, 0x0.0p+0, 0x1.0212f24c1f4a8p+8, 0x1.0212f24c1f4a8p+9};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.X_hat2 = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c2_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c2_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c2_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c2_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c2_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c2_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c2_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X_hat3: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.5b2c350d8909cp+2, -0x1.5b2c350d8909cp+1, 0x0.0p+0, 0x1.5b2c350d8909cp+1, 0x1.5b2c350d8909cp+2};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.X_hat3 = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c3_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c3_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c3_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c3_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c3_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c3_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c3_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* X_hat4: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.8fbeb9439ee44p+8, -0x1.8fbeb9439ee44p+7, 0x0.0p+0, 0x1.8fbeb9439ee44p+7, 0x1.8fbeb9439ee44p+8};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.X_hat4 = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c4_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c4_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c4_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c4_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c4_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c4_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c4_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* x_f: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {-0x1.dd695eafd985bp+25, -0x1.dd695eafd985bp+24, 0x0.0p+0, 0x1.dd695eafd985ap+24, 0x1.dd695eafd985bp+25};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.x_f = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c5_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c5_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c5_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c5_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c5_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c5_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c5_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    {   /* theta_hat: its box in 4 pieces */
+        inputs_in_box();
+        state_in_box();
+        {
+            int f_started = Frama_C_interval(0, 1);
+            /*@ split f_started; */
+            x.started = f_started ? 1U : 0U;
+        }
+        {
+            static const double e[5] = {0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0, 0x1.199999999999ap+0};
+            int k = Frama_C_interval(0, 3);
+            /*@ split k; */
+            x.theta_hat = Frama_C_double_interval(e[k], e[k + 1]);
+        }
+        lqg_arc_step(&p, &x, &u, &y);
+        Frama_C_show_each_X_hat1(x.X_hat1);
+        Frama_C_show_each_X_hat2(x.X_hat2);
+        Frama_C_show_each_X_hat3(x.X_hat3);
+        Frama_C_show_each_X_hat4(x.X_hat4);
+        Frama_C_show_each_started(x.started);
+        Frama_C_show_each_x_f(x.x_f);
+        Frama_C_show_each_theta_hat(x.theta_hat);
+        /*@ assert c6_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert c6_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert c6_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert c6_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert c6_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert c6_box_x_f: \is_finite(x.x_f) && -0x1.dd695eafd985bp+25 <= x.x_f <= 0x1.dd695eafd985bp+25; */
+        /*@ assert c6_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+    }
+    return 0;
+}

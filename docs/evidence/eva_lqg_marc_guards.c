@@ -1,0 +1,1572 @@
+/* EVA harness of lqg_marc_step (double), written by `marc-codegen evidence`. */
+#include <stdint.h>
+#include <string.h>
+#include "eva_libm.h"
+#include "lqg_marc.h"
+#include "__fc_builtin.h"
+
+static lqg_marc_params_t p;
+static lqg_marc_state_t x;
+static lqg_marc_inputs_t u;
+static lqg_marc_outputs_t y;
+
+static double special(int kind, double beyond)
+{
+    static const unsigned long long bits[3] = {0x7ff8000000000000ULL, 0x7ff0000000000000ULL, 0xfff0000000000000ULL};
+    double v;
+    if (kind < 3) {
+        memcpy(&v, &bits[kind], sizeof v);
+        return v;
+    }
+    v = Frama_C_double_interval(beyond, 1.7976931348623157e308);
+    return (kind == 3) ? v : -v;
+}
+
+static void load_params(void)
+{
+    p.F_max = 0x1.d4c0000000000p+13;
+    p.v_max = 0x1.8000000000000p+1;
+    p.x_max = 0x1.3333333333333p-2;
+    p.a_max = 0x1.2c00000000000p+8;
+    p.K1 = 0x1.1454000000000p+16;
+    p.K2 = -0x1.2a00000000000p+10;
+    p.K3 = 0x1.30c0000000000p+12;
+    p.K4 = 0x1.7b38000000000p+15;
+    p.Phi11 = 0x1.f1aee3eb5e001p-4;
+    p.Phi12 = 0x1.79217ff60dd15p-8;
+    p.Phi13 = 0x1.42f5a2c61240cp-4;
+    p.Phi14 = -0x1.38dbd053650dep-9;
+    p.Phi21 = -0x1.649313b5fc711p-1;
+    p.Phi22 = 0x1.fccb8e9693580p-1;
+    p.Phi23 = -0x1.322628f54d395p-2;
+    p.Phi24 = 0x1.29ce24636864ep-7;
+    p.Phi31 = -0x1.4ee436ab8bc11p-13;
+    p.Phi32 = -0x1.5ecdf28670919p-16;
+    p.Phi33 = 0x1.fc0dcf32e81f5p-1;
+    p.Phi34 = 0x1.69b41bcc373f5p-16;
+    p.Phi41 = 0x1.407822b2ea8c6p-1;
+    p.Phi42 = -0x1.3216cfde9d2afp-8;
+    p.Phi43 = -0x1.22079e9b4b440p-4;
+    p.Phi44 = 0x1.008b8149a3c3bp+0;
+    p.GF1 = 0x1.2a17049468e57p-18;
+    p.GF2 = -0x1.1c20d6f1f54a3p-16;
+    p.GF3 = -0x1.bb1ebf7e32b1cp-22;
+    p.GF4 = -0x1.09e44a7427568p-18;
+    p.Ld11 = 0x1.7af40842d5cbcp-16;
+    p.Ld12 = 0x1.8cf4e850ff556p-13;
+    p.Ld13 = 0x1.a8a4dacf538f7p-15;
+    p.Ld21 = -0x1.c5adfc8b0b40bp-10;
+    p.Ld22 = 0x1.6ded6fda4a706p-12;
+    p.Ld23 = 0x1.80c9983cc38efp-8;
+    p.Ld31 = 0x1.8de43e49c48a3p-12;
+    p.Ld32 = 0x1.14b3ac64d2b14p-25;
+    p.Ld33 = 0x1.ee548fe74e449p-14;
+    p.Ld41 = 0x1.df462b09e2367p-12;
+    p.Ld42 = -0x1.1af22e1f0be1dp-13;
+    p.Ld43 = 0x1.9a365a2b630a0p-12;
+    p.A_p = 0x1.205bc01a36e2fp-10;
+    p.V = 0x1.e68a0d349be90p-14;
+    p.beta = 0x1.4fb1800000000p+25;
+    p.k_as = 0x1.6666666666666p-1;
+    p.k_p = 0x0.0p+0;
+    p.K_xd = 0x1.3a92a30553261p-10;
+    p.P_s = 0x1.a4d2940000000p+22;
+    p.K_sv = 0x1.013a92a305532p-6;
+    p.x_sp_max = 0x1.0624dd2f1a9fcp-10;
+    p.dp_min = 0x1.0d5391eb851ecp+16;
+    p.c1 = 0x1.9000000000000p+6;
+    p.eps11 = 0x1.3880000000000p+16;
+    p.eps12 = 0x1.3880000000000p+16;
+    p.d_M = 0x0.0p+0;
+    p.theta_1m = 0x1.999999999999ap-4;
+    p.theta_1M = 0x1.0000000000000p+1;
+    p.a_f = 0x1.f000000000000p+5;
+    p.gamma_1 = 0x1.999999999999ap-5;
+    p.pi_delta = 0x1.999999999999ap-5;
+    p.kappa = 0x1.0000000000000p-1;
+    p.T = 0x1.a36e2eb1c432dp-13;
+    p.adapt = 1U;
+    p.Pi_1 = 0x1.e666666666666p+0;
+    p.k_f_m = 0x0.0p+0;
+    p.k_f_M = 0x1.d4c0000000000p+14;
+    p.kappa_d = 0x1.3333333333333p-2;
+    p.tau_d = 0x1.3333333333333p-2;
+    p.sigma_e = 0x1.4000000000000p+2;
+    p.tau_R = 0x1.0000000000000p+0;
+    p.tau_forget = 0x1.2c00000000000p+9;
+    p.f_e = 0x1.4000000000000p+3;
+    p.sd_excited = 0x1.999999999999ap-6;
+    p.theta_hat0 = 0x1.0000000000000p-1;
+    p.k_f_hat0 = 0x1.7700000000000p+11;
+    p.tau = 0x1.2d77318fc5048p-8;
+    p.d.d0 = -0x1.93d07afd4af6bp-7;
+    p.d.d1 = 0x1.999999999999ap-5;
+    p.d.d2 = 0x1.de869a6077c5dp-8;
+    p.d.d3 = 0x0.0p+0;
+    p.d.d4 = 0x1.59be433a72a03p+18;
+    p.d.d5 = 0x1.ce147ae147ae1p+1;
+    p.d.d6 = 0x0.0p+0;
+    p.d.d7 = 0x1.149835c85bb36p+17;
+    p.d.d8 = 0x1.cec56d09759d5p-9;
+    p.d.d9 = -0x1.0624dd2f1a9fcp-10;
+    p.d.d10 = -0x1.5c8ac11670ab2p-5;
+    p.d.d11 = -0x1.f507759041f5fp-1;
+    p.d.d12 = 0x1.5f114df7c1420p-6;
+    p.d.d13 = 0x0.0p+0;
+    p.d.d14 = 0x1.205bc01a36e2fp-9;
+    p.d.d15 = -0x1.9932c8ea7648fp-7;
+    p.d.d16 = 0x1.f99b34dc5626ep-1;
+    p.d.d17 = -0x1.a36372193c1a3p-13;
+    p.d.d18 = 0x1.ffe5c9c8de6c4p-1;
+    p.d.d19 = 0x1.ea3753ee98f55p-1;
+    p.d.d20 = 0x1.9000000000000p+4;
+    p.d.d21 = 0x1.69c23b7952d23p-10;
+    p.d.d22 = 0x1.999999999999ap-5;
+    p.d.d23 = 0x1.0666666666666p+1;
+    p.d.d24 = 0x1.1e1a300000000p+26;
+    p.d.d25 = 0x1.9000000000000p+4;
+    p.d.d26 = 0x1.7f338afb1e1b5p-971;
+    p.d.d27 = 0x1.54ce3f66e8da5p-21;
+    p.d.d28 = 0x1.dc7b185e33a4fp-43;
+    p.d.d29 = 0x1.c87861b38b73cp-1018;
+    p.d.d30 = 0x1.4bb67a6f4de9cp+23;
+    p.d.d31 = 0x1.8b2311db7d475p-24;
+    p.d.d32 = 0x1.eb851eb851eb8p-6;
+    p.d.d33 = 0x1.5798ee2308c3ap-27;
+    p.d.d34 = 0x1.492add9e4c0a7p-1002;
+    p.d.d35 = 0x1.86a0000000000p+15;
+    p.d.d36 = 0x1.4f8b588e368f0p-16;
+    p.d.d37 = 0x1.2d77318fc5048p-8;
+    p.d.d38 = 0x1.b2c8590b21643p+7;
+    p.d.d39 = 0x1.340da740da741p-2;
+    p.d.d40 = 0x1.aeb0952a22fc6p-24;
+    p.d.d41 = 0x1.9c9a2ce74f50bp-999;
+    p.d.d42 = 0x1.ed6bca1af286cp+13;
+    p.d.d43 = 0x1.09a3a61b40869p-14;
+    p.d.d44 = 0x1.7ccc747fb57efp-10;
+    p.d.d45 = 0x1.5833f128cfc4bp+9;
+    p.d.d46 = 0x1.435e50d79435ep-2;
+    p.d.d47 = 0x1.9555555555556p+1;
+    p.d.d48 = 0x1.f9b0be140ad42p-1;
+    p.d.sealed = 1296126531U;
+}
+
+static void inputs_in_box(void)
+{
+    u.stroke = Frama_C_double_interval(-0x1.3333333333333p-2, 0x1.3333333333333p-2);
+    u.acc_w = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.acc_c = Frama_C_double_interval(-0x1.2c00000000000p+8, 0x1.2c00000000000p+8);
+    u.F = Frama_C_double_interval(-0x1.d4c0000000000p+13, 0x1.d4c0000000000p+13);
+    u.v_rel = Frama_C_double_interval(-0x1.8000000000000p+1, 0x1.8000000000000p+1);
+}
+
+static void state_in_box(void)
+{
+    x.X_hat1 = Frama_C_double_interval(-0x1.5ca41c52702c9p+1, 0x1.5ca41c52702c9p+1);
+    x.X_hat2 = Frama_C_double_interval(-0x1.0212f24c1f4a8p+9, 0x1.0212f24c1f4a8p+9);
+    x.X_hat3 = Frama_C_double_interval(-0x1.5b2c350d8909cp+2, 0x1.5b2c350d8909cp+2);
+    x.X_hat4 = Frama_C_double_interval(-0x1.8fbeb9439ee44p+8, 0x1.8fbeb9439ee44p+8);
+    x.x_f = Frama_C_double_interval(-0x1.34ceb05113684p+24, 0x1.34ceb05113684p+24);
+    x.theta_hat = Frama_C_double_interval(0x1.9999999988020p-5, 0x1.0666666671ab8p+1);
+    x.k_f_hat = Frama_C_double_interval(0x0.0p+0, 0x1.d4c000001421fp+14);
+    x.lam_hat = Frama_C_double_interval(-0x1.3ae147ae22010p-1, 0x1.3ae147ae22010p-1);
+    x.mu_hat = Frama_C_double_interval(-0x1.72cd7cf604d14p-9, 0x1.72cd7cf604d14p-9);
+    x.P11 = Frama_C_double_interval(0x0.0p+0, 0x1.340da740e637dp-2);
+    x.P12 = Frama_C_double_interval(-0x1.851eb851fc3b9p-4, 0x1.851eb851fc3b9p-4);
+    x.P13 = Frama_C_double_interval(-0x1.ca3a4b557c966p-12, 0x1.ca3a4b557c966p-12);
+    x.P14 = Frama_C_double_interval(-0x1.28e000000cc03p+12, 0x1.28e000000cc03p+12);
+    x.P22 = Frama_C_double_interval(0x0.0p+0, 0x1.eb851eb87c242p-6);
+    x.P23 = Frama_C_double_interval(-0x1.21682f944eafdp-13, 0x1.21682f944eafdp-13);
+    x.P24 = Frama_C_double_interval(-0x1.77000000101b3p+10, 0x1.77000000101b3p+10);
+    x.P33 = Frama_C_double_interval(0x0.0p+0, 0x1.54ce3f66f77d9p-21);
+    x.P34 = Frama_C_double_interval(-0x1.b9999999ac911p+2, 0x1.b9999999ac911p+2);
+    x.P44 = Frama_C_double_interval(0x0.0p+0, 0x1.1e1a30000c49cp+26);
+    x.Omega = Frama_C_double_interval(-0x1.71b9d27eb9f11p+15, 0x1.71b9d27eb9f11p+15);
+    x.Omega_t = Frama_C_double_interval(-0x1.eb58d7b5628b1p+23, 0x1.eb58d7b5628b1p+23);
+    x.Omega_0 = Frama_C_double_interval(-0x1.0c86b6629f755p+29, 0x1.0c86b6629f755p+29);
+    x.x_m = Frama_C_double_interval(-0x1.0a8f0ddf45fc0p-10, 0x1.0a8f0ddf45fc0p-10);
+    x.R_hat = Frama_C_double_interval(0x0.0p+0, 0x1.60d9b00ce53b4p+58);
+    x.y_f = Frama_C_double_interval(-0x1.216c22be9e899p+29, 0x1.216c22be9e899p+29);
+    x.Om_f = Frama_C_double_interval(-0x1.154b5ddf177c9p+17, 0x1.154b5ddf177c9p+17);
+    x.Ot_f = Frama_C_double_interval(-0x1.f42ac4e0e8820p+23, 0x1.f42ac4e0e8820p+23);
+    x.zf_f = Frama_C_double_interval(-0x1.04ec92a1978edp+8, 0x1.04ec92a1978edp+8);
+    x.psi = Frama_C_double_interval(-0x1.3bb1f5a935a27p+6, 0x1.3bb1f5a935a27p+6);
+    x.chi = Frama_C_double_interval(-0x1.3c71da17bad3cp+5, 0x1.3c71da17bad3cp+5);
+    x.Omega_b = Frama_C_double_interval(-0x1.255d303c8e1ebp+15, 0x1.255d303c8e1ebp+15);
+    x.Ob_f = Frama_C_double_interval(-0x1.b80bc85ae81f1p+16, 0x1.b80bc85ae81f1p+16);
+}
+
+int main(void)
+{
+    {
+        lqg_marc_params_t q;
+        lqg_marc_state_t xq;
+        lqg_marc_init(&q, &xq);
+    }
+    load_params();
+    {   /* stroke: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0x1.3333333333334p-2);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_plus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_stroke_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_stroke_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_stroke_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_stroke_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_stroke_plus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_stroke_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_stroke_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_stroke_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_stroke_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_stroke_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_stroke_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_stroke_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_stroke_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_stroke_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_stroke_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_stroke_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_stroke_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_stroke_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_stroke_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_stroke_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_stroke_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_stroke_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_stroke_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_stroke_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_stroke_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_stroke_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_stroke_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_stroke_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_stroke_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_stroke_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_stroke_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_stroke_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_stroke_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_stroke_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_stroke_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* stroke: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(2, 0x1.3333333333334p-2);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_minus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_stroke_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_stroke_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_stroke_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_stroke_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_stroke_minus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_stroke_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_stroke_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_stroke_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_stroke_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_stroke_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_stroke_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_stroke_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_stroke_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_stroke_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_stroke_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_stroke_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_stroke_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_stroke_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_stroke_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_stroke_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_stroke_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_stroke_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_stroke_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_stroke_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_stroke_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_stroke_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_stroke_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_stroke_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_stroke_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_stroke_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_stroke_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_stroke_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_stroke_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_stroke_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_stroke_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* stroke: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(3, 0x1.3333333333334p-2);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_above_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_above_out_e1: \is_finite(y.e1); */
+        /*@ assert g_stroke_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_stroke_above_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_stroke_above_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_stroke_above_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_stroke_above_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_above_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_stroke_above_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_stroke_above_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_stroke_above_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_stroke_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_stroke_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_stroke_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_stroke_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_stroke_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_stroke_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_stroke_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_stroke_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_stroke_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_stroke_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_stroke_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_stroke_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_stroke_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_stroke_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_stroke_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_stroke_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_stroke_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_stroke_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_stroke_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_stroke_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_stroke_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_stroke_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_stroke_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_stroke_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_stroke_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_stroke_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_stroke_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* stroke: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(4, 0x1.3333333333334p-2);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+        }
+        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_stroke_below_out_u: \is_finite(y.u); */
+        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_stroke_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_stroke_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_stroke_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_stroke_below_out_e1: \is_finite(y.e1); */
+        /*@ assert g_stroke_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_stroke_below_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_stroke_below_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_stroke_below_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_stroke_below_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_stroke_below_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_stroke_below_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_stroke_below_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_stroke_below_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_stroke_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_stroke_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_stroke_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_stroke_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_stroke_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_stroke_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_stroke_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_stroke_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_stroke_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_stroke_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_stroke_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_stroke_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_stroke_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_stroke_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_stroke_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_stroke_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_stroke_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_stroke_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_stroke_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_stroke_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_stroke_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_stroke_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_stroke_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_stroke_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_stroke_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_stroke_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_stroke_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_stroke_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_w: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(1, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_plus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_w_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_w_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_w_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_w_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_w_plus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_w_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_w_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_w_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_w_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_w_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_w_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_w_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_w_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_w_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_w_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_w_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_w_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_w_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_w_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_w_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_w_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_w_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_w_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_w_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_w_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_w_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_w_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_w_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_w_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_w_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_w_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_w_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_w_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_w_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_w_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_w: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(2, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_minus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_w_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_w_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_w_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_w_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_w_minus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_w_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_w_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_w_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_w_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_w_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_w_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_w_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_w_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_w_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_w_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_w_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_w_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_w_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_w_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_w_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_w_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_w_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_w_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_w_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_w_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_w_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_w_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_w_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_w_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_w_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_w_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_w_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_w_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_w_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_w_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_w: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(3, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_above_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_above_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_w_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_w_above_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_w_above_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_w_above_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_w_above_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_above_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_w_above_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_w_above_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_w_above_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_w_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_w_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_w_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_w_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_w_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_w_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_w_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_w_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_w_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_w_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_w_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_w_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_w_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_w_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_w_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_w_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_w_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_w_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_w_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_w_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_w_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_w_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_w_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_w_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_w_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_w_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_w_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_w: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_w = special(4, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+        }
+        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_w_below_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_w_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_w_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_w_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_w_below_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_w_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_w_below_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_w_below_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_w_below_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_w_below_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_w_below_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_w_below_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_w_below_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_w_below_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_w_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_w_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_w_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_w_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_w_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_w_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_w_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_w_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_w_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_w_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_w_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_w_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_w_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_w_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_w_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_w_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_w_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_w_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_w_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_w_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_w_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_w_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_w_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_w_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_w_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_w_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_w_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_w_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_c: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(1, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_plus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_c_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_c_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_c_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_c_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_c_plus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_c_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_c_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_c_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_c_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_c_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_c_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_c_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_c_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_c_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_c_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_c_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_c_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_c_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_c_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_c_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_c_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_c_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_c_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_c_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_c_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_c_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_c_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_c_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_c_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_c_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_c_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_c_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_c_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_c_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_c_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_c: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(2, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_minus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_c_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_c_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_c_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_c_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_c_minus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_c_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_c_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_c_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_c_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_c_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_c_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_c_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_c_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_c_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_c_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_c_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_c_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_c_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_c_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_c_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_c_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_c_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_c_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_c_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_c_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_c_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_c_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_c_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_c_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_c_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_c_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_c_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_c_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_c_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_c_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_c: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(3, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_above_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_above_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_c_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_c_above_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_c_above_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_c_above_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_c_above_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_above_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_c_above_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_c_above_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_c_above_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_c_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_c_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_c_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_c_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_c_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_c_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_c_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_c_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_c_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_c_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_c_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_c_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_c_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_c_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_c_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_c_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_c_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_c_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_c_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_c_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_c_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_c_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_c_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_c_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_c_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_c_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_c_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* acc_c: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.acc_c = special(4, 0x1.2c00000000001p+8);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+        }
+        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_acc_c_below_out_u: \is_finite(y.u); */
+        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_acc_c_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_acc_c_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_acc_c_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_acc_c_below_out_e1: \is_finite(y.e1); */
+        /*@ assert g_acc_c_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_acc_c_below_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_acc_c_below_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_acc_c_below_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_acc_c_below_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_acc_c_below_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_acc_c_below_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_acc_c_below_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_acc_c_below_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_acc_c_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_acc_c_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_acc_c_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_acc_c_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_acc_c_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_acc_c_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_acc_c_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_acc_c_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_acc_c_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_acc_c_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_acc_c_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_acc_c_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_acc_c_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_acc_c_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_acc_c_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_acc_c_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_acc_c_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_acc_c_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_acc_c_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_acc_c_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_acc_c_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_acc_c_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_acc_c_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_acc_c_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_acc_c_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_acc_c_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_acc_c_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_acc_c_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* F: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(1, 0x1.d4c0000000001p+13);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_plus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_F_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_F_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_F_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_F_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_F_plus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_F_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_F_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_F_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_F_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_F_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_F_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_F_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_F_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_F_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_F_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_F_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_F_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_F_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_F_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_F_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_F_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_F_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_F_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_F_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_F_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_F_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_F_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_F_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_F_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_F_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_F_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_F_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_F_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_F_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_F_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* F: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(2, 0x1.d4c0000000001p+13);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_minus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_F_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_F_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_F_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_F_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_F_minus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_F_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_F_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_F_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_F_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_F_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_F_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_F_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_F_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_F_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_F_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_F_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_F_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_F_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_F_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_F_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_F_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_F_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_F_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_F_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_F_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_F_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_F_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_F_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_F_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_F_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_F_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_F_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_F_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_F_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_F_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* F: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(3, 0x1.d4c0000000001p+13);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_above_out_u: \is_finite(y.u); */
+        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_above_out_e1: \is_finite(y.e1); */
+        /*@ assert g_F_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_F_above_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_F_above_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_F_above_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_F_above_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_above_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_F_above_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_F_above_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_F_above_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_F_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_F_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_F_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_F_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_F_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_F_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_F_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_F_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_F_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_F_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_F_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_F_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_F_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_F_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_F_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_F_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_F_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_F_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_F_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_F_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_F_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_F_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_F_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_F_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_F_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_F_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_F_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* F: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.F = special(4, 0x1.d4c0000000001p+13);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+        }
+        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_F_below_out_u: \is_finite(y.u); */
+        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_F_below_out_e1: \is_finite(y.e1); */
+        /*@ assert g_F_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_F_below_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_F_below_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_F_below_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_F_below_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_F_below_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_F_below_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_F_below_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_F_below_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_F_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_F_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_F_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_F_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_F_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_F_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_F_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_F_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_F_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_F_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_F_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_F_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_F_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_F_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_F_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_F_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_F_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_F_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_F_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_F_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_F_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_F_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_F_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_F_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_F_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_F_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_F_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_F_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* v_rel: plus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(1, 0x1.8000000000001p+1);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_plus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_v_rel_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_v_rel_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_v_rel_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_v_rel_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_v_rel_plus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_v_rel_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_v_rel_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_v_rel_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_v_rel_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_v_rel_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_v_rel_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_v_rel_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_v_rel_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_v_rel_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_v_rel_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_v_rel_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_v_rel_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_v_rel_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_v_rel_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_v_rel_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_v_rel_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_v_rel_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_v_rel_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_v_rel_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_v_rel_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_v_rel_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_v_rel_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_v_rel_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_v_rel_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_v_rel_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_v_rel_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_v_rel_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_v_rel_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_v_rel_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_v_rel_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* v_rel: minus_inf */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(2, 0x1.8000000000001p+1);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_minus_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_v_rel_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_v_rel_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_v_rel_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_v_rel_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_v_rel_minus_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_v_rel_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_v_rel_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_v_rel_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_v_rel_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_v_rel_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_v_rel_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_v_rel_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_v_rel_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_v_rel_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_v_rel_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_v_rel_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_v_rel_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_v_rel_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_v_rel_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_v_rel_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_v_rel_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_v_rel_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_v_rel_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_v_rel_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_v_rel_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_v_rel_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_v_rel_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_v_rel_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_v_rel_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_v_rel_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_v_rel_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_v_rel_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_v_rel_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_v_rel_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_v_rel_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* v_rel: above */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(3, 0x1.8000000000001p+1);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_above_out_e1: \is_finite(y.e1); */
+        /*@ assert g_v_rel_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_v_rel_above_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_v_rel_above_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_v_rel_above_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_v_rel_above_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_above_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_v_rel_above_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_v_rel_above_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_v_rel_above_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_v_rel_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_v_rel_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_v_rel_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_v_rel_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_v_rel_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_v_rel_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_v_rel_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_v_rel_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_v_rel_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_v_rel_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_v_rel_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_v_rel_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_v_rel_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_v_rel_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_v_rel_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_v_rel_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_v_rel_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_v_rel_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_v_rel_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_v_rel_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_v_rel_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_v_rel_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_v_rel_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_v_rel_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_v_rel_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_v_rel_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_v_rel_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* v_rel: below */
+        inputs_in_box();
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.v_rel = special(4, 0x1.8000000000001p+1);
+        lqg_marc_step(&p, &x, &u, &y);
+        {
+            uint32_t fb = y.fault;
+            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+        }
+        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
+        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+        /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_v_rel_below_out_e1: \is_finite(y.e1); */
+        /*@ assert g_v_rel_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_v_rel_below_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_v_rel_below_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_v_rel_below_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_v_rel_below_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_v_rel_below_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_v_rel_below_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_v_rel_below_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_v_rel_below_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_v_rel_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_v_rel_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_v_rel_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_v_rel_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_v_rel_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_v_rel_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_v_rel_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_v_rel_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_v_rel_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_v_rel_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_v_rel_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_v_rel_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_v_rel_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_v_rel_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_v_rel_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_v_rel_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_v_rel_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_v_rel_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_v_rel_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_v_rel_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_v_rel_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_v_rel_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_v_rel_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_v_rel_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_v_rel_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_v_rel_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_v_rel_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_v_rel_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    {   /* every input +inf */
+        state_in_box();
+        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+        u.stroke = special(1, 0.0);
+        u.acc_w = special(1, 0.0);
+        u.acc_c = special(1, 0.0);
+        u.F = special(1, 0.0);
+        u.v_rel = special(1, 0.0);
+        lqg_marc_step(&p, &x, &u, &y);
+        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+        /*@ assert g_all_inf_out_u: \is_finite(y.u); */
+        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+        /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
+        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+        /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
+        /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+        /*@ assert g_all_inf_out_e1: \is_finite(y.e1); */
+        /*@ assert g_all_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+        /*@ assert g_all_inf_out_lam_hat: \is_finite(y.lam_hat); */
+        /*@ assert g_all_inf_out_tau_hat: \is_finite(y.tau_hat); */
+        /*@ assert g_all_inf_out_theta_sd: \is_finite(y.theta_sd); */
+        /*@ assert g_all_inf_out_zeta: \is_finite(y.zeta); */
+        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+        /*@ assert g_all_inf_out_X_hat1: \is_finite(y.X_hat1); */
+        /*@ assert g_all_inf_out_X_hat2: \is_finite(y.X_hat2); */
+        /*@ assert g_all_inf_out_X_hat3: \is_finite(y.X_hat3); */
+        /*@ assert g_all_inf_out_X_hat4: \is_finite(y.X_hat4); */
+        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+        /*@ assert g_all_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+        /*@ assert g_all_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+        /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+        /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+        /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+        /*@ assert g_all_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+        /*@ assert g_all_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+        /*@ assert g_all_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+        /*@ assert g_all_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+        /*@ assert g_all_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+        /*@ assert g_all_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+        /*@ assert g_all_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+        /*@ assert g_all_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+        /*@ assert g_all_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+        /*@ assert g_all_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+        /*@ assert g_all_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+        /*@ assert g_all_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+        /*@ assert g_all_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+        /*@ assert g_all_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+        /*@ assert g_all_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+        /*@ assert g_all_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+        /*@ assert g_all_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+        /*@ assert g_all_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+        /*@ assert g_all_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+        /*@ assert g_all_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+        /*@ assert g_all_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+        /*@ assert g_all_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+        /*@ assert g_all_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+        /*@ assert g_all_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+        /*@ assert g_all_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+        /*@ assert g_all_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+    }
+    return 0;
+}
