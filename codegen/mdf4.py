@@ -322,7 +322,6 @@ class Writer:
 def replay(ext, controller: str, log: Path, out: Path, resample: bool = False) -> int:
     """replay.replay for a .mf4 input or output (or both): the same controller steps,
     read from and written to MDF4 or CSV as each path's suffix says."""
-    from . import fastcsv
     from .binding import Controller
     from . import replay as csv_replay
     c = Controller(ext, controller)
@@ -361,12 +360,9 @@ def replay(ext, controller: str, log: Path, out: Path, resample: bool = False) -
             fh, tmp = csv_replay._open_output(out)
             try:
                 with fh:
-                    fh.write((",".join(["t"] + c.output_names) + "\n").encode("utf-8"))
+                    fh.write(csv_replay.header(c.output_names))
                     for _, U, _ in blocks:
-                        Y = c.run(U)
-                        for i in range(0, len(Y), csv_replay.OUT_ROWS):
-                            fh.write(fastcsv.rows(Y[i:i + csv_replay.OUT_ROWS], n + i, T))
-                        n += len(Y)
+                        n = csv_replay.write_rows(fh, c.run(U), n, T)
                     if n == 0:
                         raise MdfError(f"{log}: no samples")
                     fh.flush()

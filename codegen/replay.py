@@ -185,6 +185,19 @@ class _Reader:
         return rows_a, (np.array(ts) if self.t_idx is not None else None), n_lines
 
 
+def header(names) -> bytes:
+    """The output CSV's header line: t, then the outputs."""
+    return (",".join(["t"] + list(names)) + "\n").encode("utf-8")
+
+
+def write_rows(fh, Y, n: int, T: float) -> int:
+    """Y's rows as CSV from sample n (t = k T and each output as repr() writes it), in
+    blocks of OUT_ROWS; the next sample's index."""
+    for i in range(0, len(Y), OUT_ROWS):
+        fh.write(fastcsv.rows(Y[i:i + OUT_ROWS], n + i, T))
+    return n + len(Y)
+
+
 def _check_t(path: Path, t: np.ndarray, k0: int, t0: float, T: float, first_line: int) -> None:
     """Row k is sample k: round((t_k - t_0) / T) == k (tolerates printed-digit rounding)."""
     k = np.arange(k0, k0 + t.size)
@@ -248,15 +261,12 @@ def replay(ext: Extension, controller: str, log: Path, out: Path, resample: bool
     t0 = None
     try:
         with fh:
-            fh.write((",".join(["t"] + c.output_names) + "\n").encode("utf-8"))
+            fh.write(header(c.output_names))
             for first, U, t in reader.blocks():
                 if t is not None:
                     t0 = float(t[0]) if t0 is None else t0
                     _check_t(Path(log), t, n, t0, T, first)
-                Y = c.run(U)
-                for i in range(0, len(Y), OUT_ROWS):   # t = k T and each output as repr() writes it
-                    fh.write(fastcsv.rows(Y[i:i + OUT_ROWS], n + i, T))
-                n += len(Y)
+                n = write_rows(fh, c.run(U), n, T)
             if n == 0:
                 raise LogError(f"{log}: line 2: no data rows after the header")
             fh.flush()

@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("pyarrow")
 
-from codegen import comfort, config  # noqa: E402
+from codegen import comfort  # noqa: E402
 from codegen.config import ConfigError  # noqa: E402
 from codegen.experiments import metrics  # noqa: E402
 from codegen.study import cases, engine, kernel, robustness, spec  # noqa: E402
