@@ -652,13 +652,17 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
     cut: list[str] = []       # states analysed with their own interval cut (from then on)
     near_rounds: dict[str, int] = {}
     last: dict[str, tuple[Box, float, float]] = {}     # a narrow miss's box and hull
-    for rounds in range(1, MAX_ROUNDS + 1):
-        # EVA's own verdict on each box (its assertion), EVA's printed hull for the next one
+
+    def one_round():
+        """EVA on one step from the current boxes: its log, the command, each state's
+        hull and the states whose box no sub-analysis shows invariant."""
         text, cases = harness(b, precision, params, boxes, assertions=True, cut=cut)
         out, cmd = _run(work, b, text, nonfinite=False)
-        hull = _hulls(out)
         _, raw = _findings(out, work)
-        open_ = set(_open_boxes(raw, cases))
+        return out, cmd, _hulls(out), set(_open_boxes(raw, cases))
+    for rounds in range(1, MAX_ROUNDS + 1):
+        # EVA's own verdict on each box (its assertion), EVA's printed hull for the next one
+        out, cmd, hull, open_ = one_round()
         # a box missed narrowly is pushed out by ACCEL times its miss (a contracting
         # filter's box creeps towards its fixed point); one missed narrowly NEAR_ROUNDS
         # times, once no box is missed widely (still growing, which moves the others'
@@ -668,11 +672,7 @@ def analyse(files: dict[str, str], b: Block, derived: list[str], precision: str,
         stuck = {k for k in near if near_rounds.get(k, 0) >= NEAR_ROUNDS} - set(cut)
         if settled and stuck:
             cut += sorted(stuck)
-            text, cases = harness(b, precision, params, boxes, assertions=True, cut=cut)
-            out, cmd = _run(work, b, text, nonfinite=False)
-            hull = _hulls(out)
-            _, raw = _findings(out, work)
-            open_ = set(_open_boxes(raw, cases))
+            out, cmd, hull, open_ = one_round()
         grown = False
         for s in b.state:
             bx = boxes[s.name]
