@@ -244,15 +244,17 @@ def cmd_experiments(args) -> int:
 
 
 def cmd_cache(args) -> int:
-    from . import extension
+    from . import extension, refcache
     if args.action == "clear":
         gone = extension.prune(keep=0)
-        print(f"removed {len(gone)} cache entries from {extension.cache_dir()}")
+        refs = refcache.prune(keep=0)
+        print(f"removed {len(gone)} cache entries and {refs} reference-run digests from {extension.cache_dir()}")
         return 0
     info = extension.cache_info()
     print(f"cache: {info['path']} (set MARC_CODEGEN_CACHE to move it)")
     print(f"entries: {info['entries']}, {info['bytes'] / 1e6:.1f} MB, corrupt: {len(info['corrupt'])}"
           + (f" ({', '.join(info['corrupt'])}; rebuilt at next use)" if info["corrupt"] else ""))
+    print(f"reference-run digests: {len(refcache.entries())} (a verification whose C log has one skips CasADi)")
     return 0
 
 
@@ -349,11 +351,11 @@ def parser() -> argparse.ArgumentParser:
                    help="the output folder of a build (default: generated)")
     v.set_defaults(func=cmd_verify)
 
-    c = command("cache", "the compiled-extension cache (MARC_CODEGEN_CACHE moves it)",
+    c = command("cache", "the compiled-extension cache and the reference-run digests (MARC_CODEGEN_CACHE moves it)",
                 [f"{PROG} cache info", f"{PROG} cache clear"])
     c.add_argument("action", choices=("info", "clear"), metavar="info|clear",
-                   help="info: where the cache is, its entries, size and corrupt entries; clear: remove "
-                        "every entry (rebuilt at next use)")
+                   help="info: where the cache is, its entries, size, corrupt entries and reference-run "
+                        "digests; clear: remove every entry and digest (rebuilt at next use)")
     c.set_defaults(func=cmd_cache)
 
     d = with_config(command("design", "LQ / LQG main-loop design report (gains K and L with units, poles)",

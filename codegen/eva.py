@@ -402,11 +402,11 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
         if bx.kind == "flag":
             continue
         lines.append(f"    x.{s.name} = {interval}({_fmt(bx.lo)}{suffix}, {_fmt(bx.hi)}{suffix});")
-    lines += ["}", "", "int main(void)", "{"]
-    cases = 0
-    # the configured parameters through init/prepare/reset
-    lines += ["    {", f"        {n}_params_t q;", f"        {n}_state_t xq;", f"        {n}_init(&q, &xq);",
-              "    }", "    load_params();"]
+    lines += ["}", ""]
+    # each case is its own function: EVA's time on one function's cases grows with their
+    # square (lq_marc's 37 guard cases: 316 s in main, 18 s as functions), its results do not change
+    titles: list[str] = []
+    blocks: list[list[str]] = []
 
     ints = set(b.int_fields("state"))
 
@@ -439,37 +439,36 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
         return out
 
     if not nonfinite:
-        cases += 1
-        lines += ["    {   /* the whole box */", "        inputs_in_box();", "        state_in_box();"]
-        lines += flags_split("        ")
-        lines += [f"        {n}_step(&p, &x, &u, &y);"]
-        lines += [f"        Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
+        titles.append("the whole box")
+        blk = ["    inputs_in_box();", "    state_in_box();"]
+        blk += flags_split("    ")
+        blk += [f"    {n}_step(&p, &x, &u, &y);"]
+        blk += [f"    Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
         if assertions:
-            lines += box_asserts("        ", f"c{cases}_")
-        lines += ["    }"]
+            blk += box_asserts("    ", f"c{len(titles)}_")
+        blocks.append(blk)
         for s in b.state:
             bx = boxes[s.name]
             if bx.kind == "flag" or (cut is not None and s.name not in cut):
                 continue
-            cases += 1
             edges = np.linspace(bx.lo, bx.hi, PIECES + 1)
             if precision == "float":
                 edges = edges.astype(np.float32).astype(float)
             edges[0], edges[-1] = bx.lo, bx.hi
-            lines += [f"    {{   /* {s.name}: its box in {PIECES} pieces */",
-                      "        inputs_in_box();", "        state_in_box();"]
-            lines += flags_split("        ")
-            lines += [f"        {{", f"            static const {real} e[{PIECES + 1}] = {{"
-                      + ", ".join(_fmt(v) + suffix for v in edges) + "};",
-                      f"            int k = Frama_C_interval(0, {PIECES - 1});", "            /*@ split k; */",
-                      f"            x.{s.name} = {interval}(e[k], e[k + 1]);", "        }",
-                      f"        {n}_step(&p, &x, &u, &y);"]
-            lines += [f"        Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
+            titles.append(f"{s.name}: its box in {PIECES} pieces")
+            blk = ["    inputs_in_box();", "    state_in_box();"]
+            blk += flags_split("    ")
+            blk += [f"    {{", f"        static const {real} e[{PIECES + 1}] = {{"
+                    + ", ".join(_fmt(v) + suffix for v in edges) + "};",
+                    f"        int k = Frama_C_interval(0, {PIECES - 1});", "        /*@ split k; */",
+                    f"        x.{s.name} = {interval}(e[k], e[k + 1]);", "    }",
+                    f"    {n}_step(&p, &x, &u, &y);"]
+            blk += [f"    Frama_C_show_each_{t.name}(x.{t.name});" for t in b.state]
             if assertions:
                 # every case covers the whole box: a state's box holds if its assertion is
                 # valid in one case (usually its own); the flags are cut in every case
-                lines += box_asserts("        ", f"c{cases}_")
-            lines += ["    }"]
+                blk += box_asserts("    ", f"c{len(titles)}_")
+            blocks.append(blk)
     else:
         # one input at a time infinite or beyond its limit, the others in their box; then
         # every input +inf.  (NaN: EVA does not decide a comparison with NaN, see NAN_PROBE.)
@@ -486,7 +485,7 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
             f"    v = {interval}(beyond, {top});", "    return (kind == 3) ? v : -v;", "}", ""]
         held = []
         for name, bx in flags.items():      # the state is held: a flag need not be cut
-            held.append(f"        x.{name} = Frama_C_interval(0, 1) ? {flag_value(name, bx.hi)} : "
+            held.append(f"    x.{name} = Frama_C_interval(0, 1) ? {flag_value(name, bx.hi)} : "
                         f"{flag_value(name, bx.lo)};")
         for s in b.inputs:
             L = float.fromhex(lim[s.name].rstrip("F"))
@@ -494,25 +493,29 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
                    else float(np.nextafter(np.float32(L), np.float32(np.inf))))   # the first value beyond
             bit = 2 ** b.guarded.index(s.name)
             for kind, code in kinds:
-                cases += 1
-                lines += [f"    {{   /* {s.name}: {kind} */", "        inputs_in_box();", "        state_in_box();"]
-                lines += held
-                lines += [f"        u.{s.name} = special({code}, {_fmt(nxt)}{suffix});", f"        {n}_step(&p, &x, &u, &y);",
-                          "        {", "            uint32_t fb = y.fault;",
-                          f"            /*@ assert g_fault_{s.name}_{kind}: (fb & {bit}U) != 0; */", "        }"]
-                lines += _output_asserts(b, f"g_{s.name}_{kind}_", "        ", suffix)
-                lines += box_asserts("        ", f"g_{s.name}_{kind}_", flags_exact=False)
-                lines += ["    }"]
-        cases += 1
-        lines += ["    {   /* every input +inf */", "        state_in_box();"]
-        lines += held
-        lines += [f"        u.{s.name} = special(1, 0{'.0' if precision == 'double' else '.0F'});" for s in b.inputs]
-        lines += [f"        {n}_step(&p, &x, &u, &y);"]
-        lines += _output_asserts(b, "g_all_inf_", "        ", suffix)
-        lines += box_asserts("        ", "g_all_inf_", flags_exact=False)
-        lines += ["    }"]
+                titles.append(f"{s.name}: {kind}")
+                blk = ["    inputs_in_box();", "    state_in_box();"] + held
+                blk += [f"    u.{s.name} = special({code}, {_fmt(nxt)}{suffix});", f"    {n}_step(&p, &x, &u, &y);",
+                        "    {", "        uint32_t fb = y.fault;",
+                        f"        /*@ assert g_fault_{s.name}_{kind}: (fb & {bit}U) != 0; */", "    }"]
+                blk += _output_asserts(b, f"g_{s.name}_{kind}_", "    ", suffix)
+                blk += box_asserts("    ", f"g_{s.name}_{kind}_", flags_exact=False)
+                blocks.append(blk)
+        titles.append("every input +inf")
+        blk = ["    state_in_box();"] + held
+        blk += [f"    u.{s.name} = special(1, 0{'.0' if precision == 'double' else '.0F'});" for s in b.inputs]
+        blk += [f"    {n}_step(&p, &x, &u, &y);"]
+        blk += _output_asserts(b, "g_all_inf_", "    ", suffix)
+        blk += box_asserts("    ", "g_all_inf_", flags_exact=False)
+        blocks.append(blk)
+    for k, (title, blk) in enumerate(zip(titles, blocks), 1):
+        lines += [f"/* case {k}: {title} */", f"static void case_{k}(void)", "{", *blk, "}", ""]
+    # the configured parameters through init/prepare/reset, then the cases in turn
+    lines += ["int main(void)", "{", "    {", f"        {n}_params_t q;", f"        {n}_state_t xq;",
+              f"        {n}_init(&q, &xq);", "    }", "    load_params();"]
+    lines += [f"    case_{k}();" for k in range(1, len(blocks) + 1)]
     lines += ["    return 0;", "}", ""]
-    return "\n".join(lines), cases
+    return "\n".join(lines), len(blocks)
 
 
 def _output_asserts(b: Block, tag: str, indent: str, suffix: str) -> list[str]:

@@ -114,6 +114,15 @@ def read_manifest(folder: Path) -> dict | None:
         raise PublishError(f"{p}: not a marc-codegen manifest (unreadable or malformed)") from None
 
 
+def check_out(out: Path, option: str) -> None:
+    """`out` can become the output folder: it is a folder or absent, in a folder that
+    exists.  Checked before a command's minutes of work, and again when publishing."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise PublishError(f"{option}: {out}: exists and is not a folder")
+    check_parent(out, option)
+
+
 def check_parent(out: Path, option: str) -> None:
     """The folder that will hold `out` must exist and be a folder: an output is never
     put into folders a typo made (build, fmu and study --out alike)."""
@@ -150,9 +159,7 @@ class Staging:
     # -- lifecycle -------------------------------------------------------------
     def __enter__(self) -> "Staging":
         out = self.out
-        if out.exists() and not out.is_dir():
-            raise PublishError(f"{out}: exists and is not a folder")
-        check_parent(out, "--out")
+        check_out(out, "--out")
         try:
             self._lock_fd = os.open(self.parent / f".{out.name}.lock", os.O_RDWR | os.O_CREAT, 0o666)
         except OSError as exc:

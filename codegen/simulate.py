@@ -75,18 +75,29 @@ def initial_state(block: Block, params: dict[str, float]) -> np.ndarray:
 CHUNK = 250
 
 
-def reference_run(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
-                  ctrl_params: dict[str, float] | None = None, chunk: int = CHUNK) -> np.ndarray:
-    """The closed loop over the record E (rows: samples, columns: loop.exo), evaluated
-    by CasADi; returns rows of loop.log_names()."""
+def _reference_inputs(loop: Loop, E, plant_params, ctrl_params):
+    """(step, plant parameters, controller parameters, initial state, record) of a run."""
     P, C = loop.plant, loop.controller
     pp = P.defaults() | (plant_params or {})
     pc = C.defaults() | (ctrl_params or {})
     ppv = np.array([pp[n] for n in P.names("params")])
     pcv = np.array([pc[n] for n in C.names("params")])
     x0 = np.concatenate([initial_state(P, pp), initial_state(C, pc)])
-    E = np.asarray(E, dtype=float)
-    step = loop_step(loop)
+    return loop_step(loop), ppv, pcv, x0, np.asarray(E, dtype=float)
+
+
+def reference_key(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
+                  ctrl_params: dict[str, float] | None = None) -> str:
+    """What determines reference_run's log, hashed (refcache.key)."""
+    from . import refcache
+    return refcache.key(*_reference_inputs(loop, E, plant_params, ctrl_params))
+
+
+def reference_run(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
+                  ctrl_params: dict[str, float] | None = None, chunk: int = CHUNK) -> np.ndarray:
+    """The closed loop over the record E (rows: samples, columns: loop.exo), evaluated
+    by CasADi; returns rows of loop.log_names()."""
+    step, ppv, pcv, x0, E = _reference_inputs(loop, E, plant_params, ctrl_params)
     n = E.shape[0]
     log = np.empty((n, len(loop.log_names())))
     x = x0

@@ -105,6 +105,19 @@ def units(loop: Loop) -> dict[str, str]:
     return out
 
 
+def reference(loop: Loop, E: np.ndarray, pp: dict, pc: dict, c: np.ndarray) -> np.ndarray:
+    """CasADi's log of the loop; or c itself when c hashes to the digest kept from
+    CasADi's run of this very function and input (refcache): then c is that log, bit for
+    bit.  Any other c gets CasADi's run, whose digest is then kept."""
+    from . import refcache
+    k = simulate.reference_key(loop, E, pp, pc)
+    if c.dtype == np.float64 and refcache.known(k) == refcache.digest(c):
+        return c
+    ref = simulate.reference_run(loop, E, pp, pc)
+    refcache.remember(k, refcache.digest(ref))
+    return ref
+
+
 def verify_loop(ext: Extension, controller: str, duration: float = 2.0) -> Report:
     sim = ClosedLoop(ext, controller)
     loop = sim.loop
@@ -112,7 +125,7 @@ def verify_loop(ext: Extension, controller: str, duration: float = 2.0) -> Repor
     E = scenario(loop, T, duration)
     sim.reset()
     c = sim.run(E)
-    ref = simulate.reference_run(loop, E, sim.plant.params.as_dict(), sim.controller.params.as_dict())
+    ref = reference(loop, E, sim.plant.params.as_dict(), sim.controller.params.as_dict(), c)
     prec = ext.backend.precision
     unit = units(loop)
     rows = tuple(Row(r.signal, r.max_ref, r.max_abs, r.max_rel, unit.get(r.signal, "-"))

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from codegen import cli, extension
+from codegen import cli, extension, refcache
 from conftest import ROOT
 
 _PROG = """
@@ -79,16 +79,18 @@ def test_cache_info_and_clear(tmp_path, capsys, monkeypatch):
     _run(tmp_path)
     _run(tmp_path, k=1)
     monkeypatch.setenv("MARC_CODEGEN_CACHE", str(tmp_path))
+    refcache.remember("a" * 64, "b" * 64)
     assert cli.main(["cache", "info"]) == 0
     out = capsys.readouterr().out
     assert str(tmp_path) in out and "entries: 2" in out and "corrupt: 0" in out
+    assert "reference-run digests: 1" in out
     so = _module(tmp_path, extension.entries()[0].name)
     so.write_bytes(b"junk")
     assert cli.main(["cache", "info"]) == 0
     assert "corrupt: 1" in capsys.readouterr().out
     assert cli.main(["cache", "clear"]) == 0
-    assert "removed 2" in capsys.readouterr().out
-    assert extension.entries() == []
+    assert "removed 2 cache entries and 1 reference-run digests" in capsys.readouterr().out
+    assert extension.entries() == [] and refcache.entries() == []
 
 
 def test_old_entries_are_pruned(tmp_path, monkeypatch):

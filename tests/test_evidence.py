@@ -120,6 +120,11 @@ def test_misra_counts_and_the_unchanged_check(files, tmp_path):
     changed = json.loads(json.dumps(res))
     changed["misra"]["counts"]["double"]["misra-c2012-8.7"] += 1
     assert differences(res, changed) and "misra-c2012-8.7" in differences(res, changed)[0]
+    # a finding the accepted list does not hold fails even when the record has it too
+    res["misra"]["counts"]["double"]["nullPointer"] = 1
+    assert differences(res, json.loads(json.dumps(res))) == [
+        "MISRA nullPointer (double): 1 findings not accepted by .ci/misra_suppressions.txt"]
+    del res["misra"]["counts"]["double"]["nullPointer"]
     # a step the record analysed and this run did not (--no-eva) is a difference too
     ran = {"controller": "pd", **{k: [] for k in ("alarms", "unproven", "guard_alarms", "guard_unproven")}}
     res.update(controllers=["pd"])
@@ -157,6 +162,19 @@ def test_bad_evidence_input_is_one_line_exit_2_nothing_written(tmp_path, capsys)
     _bad(["--controller", "pid"], capsys, out, "'pid'")
     _bad(["--no-eva", "pid"], capsys, out, "--no-eva: unknown controller 'pid'")
     _bad(["--pil-steps", "0"], capsys, out, "--pil-steps")
+
+
+def test_an_output_folder_that_cannot_be_made_is_refused_before_measuring(tmp_path, capsys, monkeypatch):
+    import codegen.evidence as evidence
+
+    def measured(*a, **k):
+        raise AssertionError("evidence measured before its --out was checked")
+    monkeypatch.setattr(evidence, "run", measured)
+    _bad([], capsys, tmp_path / "missing" / "ev", "does not exist")
+    (tmp_path / "file").write_text("x")
+    assert cli.main(["evidence", "--out", str(tmp_path / "file")]) == cli.EXIT_BAD_INPUT
+    assert "exists and is not a folder" in capsys.readouterr().err
+    assert (tmp_path / "file").read_text() == "x"
 
 
 def test_the_box_search_reaches_a_contracting_filters_box_in_few_rounds():

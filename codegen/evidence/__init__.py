@@ -15,7 +15,8 @@ of the paper to its function, its C steps and its tests (trace.py).
 
 --against FILE (a recorded evidence.json, e.g. docs/evidence/evidence.json) makes the
 command exit 1 when a MISRA count per rule, an EVA alarm or an unproven EVA assertion
-differs from the record: the unchanged-check CI runs.
+differs from the record, or a finding is not in .ci/misra_suppressions.txt: the
+unchanged-check CI runs.
 """
 from __future__ import annotations
 
@@ -184,9 +185,16 @@ def _publish(out: Path, outputs: dict[str, str]) -> None:
 
 def differences(res: dict, recorded: dict) -> list[str]:
     """What differs from a recorded evidence.json: MISRA counts per rule and precision,
-    EVA alarms and unproven assertions per controller (by text and C statement)."""
+    EVA alarms and unproven assertions per controller (by text and C statement); and
+    any finding .ci/misra_suppressions.txt does not accept (.ci/static_analysis.sh's
+    rule, so that CI runs cppcheck once)."""
     out = []
     rc, now = recorded.get("misra", {}).get("counts", {}), res["misra"]["counts"]
+    why = misra.justifications()
+    for p in sorted(now):
+        for rule, n in sorted(now[p].items()):
+            if n and rule not in why:
+                out.append(f"MISRA {rule} ({p}): {n} findings not accepted by .ci/misra_suppressions.txt")
     for p in sorted(set(rc) | set(now)):
         for rule in sorted(set(rc.get(p, {})) | set(now.get(p, {}))):
             a, b = rc.get(p, {}).get(rule, 0), now.get(p, {}).get(rule, 0)
@@ -232,6 +240,7 @@ def command(args) -> int:
             if isinstance(exc, EvidenceError):
                 raise
             raise EvidenceError(f"--against: {args.against}: not JSON (an evidence.json)") from None
+    publish.check_out(Path(args.out), "--out")          # before the minutes of measuring
     if not 1 <= args.pil_steps <= 20000:
         raise EvidenceError(f"--pil-steps: must lie in [1, 20000], got {args.pil_steps}")
     for tool in ("frama-c", "cppcheck", "cc"):
