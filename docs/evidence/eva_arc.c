@@ -66,6 +66,25 @@ static void state_in_box(void)
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
+/* case 1: the whole box */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    {
+        int f_started = Frama_C_interval(0, 1);
+        /*@ split f_started; */
+        x.started = f_started ? 1U : 0U;
+    }
+    arc_step(&p, &x, &u, &y);
+    Frama_C_show_each_started(x.started);
+    Frama_C_show_each_x_f(x.x_f);
+    Frama_C_show_each_theta_hat(x.theta_hat);
+    /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
 int main(void)
 {
     {
@@ -74,21 +93,6 @@ int main(void)
         arc_init(&q, &xq);
     }
     load_params();
-    {   /* the whole box */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
+    case_1();
     return 0;
 }

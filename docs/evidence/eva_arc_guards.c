@@ -78,6 +78,354 @@ static void state_in_box(void)
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
+/* case 1: F_d: plus_inf */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(1, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_plus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 2: F_d: minus_inf */
+static void case_2(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(2, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_minus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 3: F_d: above */
+static void case_3(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(3, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_above: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 4: F_d: below */
+static void case_4(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(4, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_below: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 5: F: plus_inf */
+static void case_5(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(1, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_plus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 6: F: minus_inf */
+static void case_6(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(2, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_minus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 7: F: above */
+static void case_7(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(3, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_above: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 8: F: below */
+static void case_8(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(4, 0x1.d4c0000000001p+13);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_below: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 9: v_rel: plus_inf */
+static void case_9(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(1, 0x1.8000000000001p+1);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_plus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 10: v_rel: minus_inf */
+static void case_10(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(2, 0x1.8000000000001p+1);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_minus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 11: v_rel: above */
+static void case_11(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(3, 0x1.8000000000001p+1);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_above: (fb & 4U) != 0; */
+    }
+    /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 12: v_rel: below */
+static void case_12(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(4, 0x1.8000000000001p+1);
+    arc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_below: (fb & 4U) != 0; */
+    }
+    /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
+/* case 13: every input +inf */
+static void case_13(void)
+{
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(1, 0.0);
+    u.F = special(1, 0.0);
+    u.v_rel = special(1, 0.0);
+    arc_step(&p, &x, &u, &y);
+    /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_all_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
 int main(void)
 {
     {
@@ -86,314 +434,18 @@ int main(void)
         arc_init(&q, &xq);
     }
     load_params();
-    {   /* F_d: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(1, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_plus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F_d: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(2, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_minus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F_d: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(3, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_above: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F_d: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(4, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_below: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(1, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_plus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(2, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_minus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(3, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_above: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* F: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(4, 0x1.d4c0000000001p+13);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_below: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* v_rel: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(1, 0x1.8000000000001p+1);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_plus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* v_rel: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(2, 0x1.8000000000001p+1);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_minus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* v_rel: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(3, 0x1.8000000000001p+1);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_above: (fb & 4U) != 0; */
-        }
-        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* v_rel: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(4, 0x1.8000000000001p+1);
-        arc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_below: (fb & 4U) != 0; */
-        }
-        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
-    {   /* every input +inf */
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(1, 0.0);
-        u.F = special(1, 0.0);
-        u.v_rel = special(1, 0.0);
-        arc_step(&p, &x, &u, &y);
-        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_all_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
+    case_1();
+    case_2();
+    case_3();
+    case_4();
+    case_5();
+    case_6();
+    case_7();
+    case_8();
+    case_9();
+    case_10();
+    case_11();
+    case_12();
+    case_13();
     return 0;
 }

@@ -50,6 +50,25 @@ static void state_in_box(void)
     x.D = Frama_C_double_interval(-0x1.bd8efd001322fp+30, 0x1.bd8efd001322fp+30);
 }
 
+/* case 1: the whole box */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    {
+        int f_started = Frama_C_interval(0, 1);
+        /*@ split f_started; */
+        x.started = f_started ? 1U : 0U;
+    }
+    lq_pd_step(&p, &x, &u, &y);
+    Frama_C_show_each_started(x.started);
+    Frama_C_show_each_e_prev(x.e_prev);
+    Frama_C_show_each_D(x.D);
+    /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert c1_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
 int main(void)
 {
     {
@@ -58,21 +77,6 @@ int main(void)
         lq_pd_init(&q, &xq);
     }
     load_params();
-    {   /* the whole box */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        lq_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert c1_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
+    case_1();
     return 0;
 }

@@ -62,6 +62,971 @@ static void state_in_box(void)
     x.D = Frama_C_double_interval(-0x1.bd8efd001322fp+30, 0x1.bd8efd001322fp+30);
 }
 
+/* case 1: stroke: plus_inf */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 2: stroke: minus_inf */
+static void case_2(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(2, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 3: stroke: above */
+static void case_3(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(3, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_above_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_above_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 4: stroke: below */
+static void case_4(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(4, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_below_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_below_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 5: acc_w: plus_inf */
+static void case_5(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(1, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 6: acc_w: minus_inf */
+static void case_6(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(2, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 7: acc_w: above */
+static void case_7(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(3, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_above_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_above_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 8: acc_w: below */
+static void case_8(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(4, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_below_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_below_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 9: acc_c: plus_inf */
+static void case_9(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(1, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 10: acc_c: minus_inf */
+static void case_10(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(2, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 11: acc_c: above */
+static void case_11(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(3, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_above_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_above_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 12: acc_c: below */
+static void case_12(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(4, 0x1.2c00000000001p+8);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_below_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_below_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 13: F: plus_inf */
+static void case_13(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(1, 0x1.d4c0000000001p+13);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_F_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 14: F: minus_inf */
+static void case_14(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(2, 0x1.d4c0000000001p+13);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_F_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 15: F: above */
+static void case_15(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(3, 0x1.d4c0000000001p+13);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_above_out_e: \is_finite(y.e); */
+    /*@ assert g_F_above_out_de: \is_finite(y.de); */
+    /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 16: F: below */
+static void case_16(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(4, 0x1.d4c0000000001p+13);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_below_out_e: \is_finite(y.e); */
+    /*@ assert g_F_below_out_de: \is_finite(y.de); */
+    /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 17: v_rel: plus_inf */
+static void case_17(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(1, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 18: v_rel: minus_inf */
+static void case_18(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(2, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 19: v_rel: above */
+static void case_19(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(3, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_above_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_above_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 20: v_rel: below */
+static void case_20(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(4, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_below_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_below_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 21: X1: plus_inf */
+static void case_21(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X1 = special(1, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X1_plus_inf: (fb & 32U) != 0; */
+    }
+    /*@ assert g_X1_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X1_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X1_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X1_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X1_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X1_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X1_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X1_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X1_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X1_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X1_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X1_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 22: X1: minus_inf */
+static void case_22(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X1 = special(2, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X1_minus_inf: (fb & 32U) != 0; */
+    }
+    /*@ assert g_X1_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X1_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X1_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X1_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X1_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X1_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X1_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X1_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X1_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X1_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X1_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X1_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 23: X1: above */
+static void case_23(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X1 = special(3, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X1_above: (fb & 32U) != 0; */
+    }
+    /*@ assert g_X1_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X1_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X1_above_out_e: \is_finite(y.e); */
+    /*@ assert g_X1_above_out_de: \is_finite(y.de); */
+    /*@ assert g_X1_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X1_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X1_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X1_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X1_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X1_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X1_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X1_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 24: X1: below */
+static void case_24(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X1 = special(4, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X1_below: (fb & 32U) != 0; */
+    }
+    /*@ assert g_X1_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X1_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X1_below_out_e: \is_finite(y.e); */
+    /*@ assert g_X1_below_out_de: \is_finite(y.de); */
+    /*@ assert g_X1_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X1_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X1_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X1_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X1_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X1_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X1_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X1_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 25: X2: plus_inf */
+static void case_25(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X2 = special(1, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X2_plus_inf: (fb & 64U) != 0; */
+    }
+    /*@ assert g_X2_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X2_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X2_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X2_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X2_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X2_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X2_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X2_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X2_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X2_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X2_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X2_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 26: X2: minus_inf */
+static void case_26(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X2 = special(2, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X2_minus_inf: (fb & 64U) != 0; */
+    }
+    /*@ assert g_X2_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X2_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X2_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X2_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X2_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X2_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X2_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X2_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X2_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X2_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X2_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X2_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 27: X2: above */
+static void case_27(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X2 = special(3, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X2_above: (fb & 64U) != 0; */
+    }
+    /*@ assert g_X2_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X2_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X2_above_out_e: \is_finite(y.e); */
+    /*@ assert g_X2_above_out_de: \is_finite(y.de); */
+    /*@ assert g_X2_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X2_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X2_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X2_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X2_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X2_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X2_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X2_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 28: X2: below */
+static void case_28(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X2 = special(4, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X2_below: (fb & 64U) != 0; */
+    }
+    /*@ assert g_X2_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X2_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X2_below_out_e: \is_finite(y.e); */
+    /*@ assert g_X2_below_out_de: \is_finite(y.de); */
+    /*@ assert g_X2_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X2_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X2_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X2_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X2_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X2_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X2_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X2_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 29: X3: plus_inf */
+static void case_29(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X3 = special(1, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X3_plus_inf: (fb & 128U) != 0; */
+    }
+    /*@ assert g_X3_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X3_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X3_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X3_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X3_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X3_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X3_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X3_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X3_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X3_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X3_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X3_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 30: X3: minus_inf */
+static void case_30(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X3 = special(2, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X3_minus_inf: (fb & 128U) != 0; */
+    }
+    /*@ assert g_X3_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X3_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X3_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X3_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X3_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X3_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X3_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X3_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X3_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X3_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X3_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X3_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 31: X3: above */
+static void case_31(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X3 = special(3, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X3_above: (fb & 128U) != 0; */
+    }
+    /*@ assert g_X3_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X3_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X3_above_out_e: \is_finite(y.e); */
+    /*@ assert g_X3_above_out_de: \is_finite(y.de); */
+    /*@ assert g_X3_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X3_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X3_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X3_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X3_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X3_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X3_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X3_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 32: X3: below */
+static void case_32(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X3 = special(4, 0x1.3333333333334p-2);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X3_below: (fb & 128U) != 0; */
+    }
+    /*@ assert g_X3_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X3_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X3_below_out_e: \is_finite(y.e); */
+    /*@ assert g_X3_below_out_de: \is_finite(y.de); */
+    /*@ assert g_X3_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X3_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X3_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X3_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X3_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X3_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X3_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X3_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 33: X4: plus_inf */
+static void case_33(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X4 = special(1, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X4_plus_inf: (fb & 256U) != 0; */
+    }
+    /*@ assert g_X4_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X4_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X4_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X4_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X4_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X4_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X4_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X4_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X4_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X4_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X4_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X4_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 34: X4: minus_inf */
+static void case_34(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X4 = special(2, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X4_minus_inf: (fb & 256U) != 0; */
+    }
+    /*@ assert g_X4_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X4_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X4_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_X4_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_X4_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X4_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X4_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X4_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X4_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X4_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X4_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X4_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 35: X4: above */
+static void case_35(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X4 = special(3, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X4_above: (fb & 256U) != 0; */
+    }
+    /*@ assert g_X4_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X4_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X4_above_out_e: \is_finite(y.e); */
+    /*@ assert g_X4_above_out_de: \is_finite(y.de); */
+    /*@ assert g_X4_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X4_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X4_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X4_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X4_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X4_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X4_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X4_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 36: X4: below */
+static void case_36(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.X4 = special(4, 0x1.8000000000001p+1);
+    lq_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_X4_below: (fb & 256U) != 0; */
+    }
+    /*@ assert g_X4_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_X4_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_X4_below_out_e: \is_finite(y.e); */
+    /*@ assert g_X4_below_out_de: \is_finite(y.de); */
+    /*@ assert g_X4_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_X4_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_X4_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_X4_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_X4_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_X4_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_X4_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_X4_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
+/* case 37: every input +inf */
+static void case_37(void)
+{
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0.0);
+    u.acc_w = special(1, 0.0);
+    u.acc_c = special(1, 0.0);
+    u.F = special(1, 0.0);
+    u.v_rel = special(1, 0.0);
+    u.X1 = special(1, 0.0);
+    u.X2 = special(1, 0.0);
+    u.X3 = special(1, 0.0);
+    u.X4 = special(1, 0.0);
+    lq_pd_step(&p, &x, &u, &y);
+    /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_all_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_all_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
+    /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
+}
+
 int main(void)
 {
     {
@@ -70,859 +1035,42 @@ int main(void)
         lq_pd_init(&q, &xq);
     }
     load_params();
-    {   /* stroke: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* stroke: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(2, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* stroke: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(3, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_above_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_above_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* stroke: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(4, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_below_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_below_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_w: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(1, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_w: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(2, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_w: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(3, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_above_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_above_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_w: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(4, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_below_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_below_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_c: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(1, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_c: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(2, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_c: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(3, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_above_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_above_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* acc_c: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(4, 0x1.2c00000000001p+8);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_below_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_below_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* F: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(1, 0x1.d4c0000000001p+13);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_F_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* F: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(2, 0x1.d4c0000000001p+13);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_F_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* F: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(3, 0x1.d4c0000000001p+13);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_above_out_e: \is_finite(y.e); */
-        /*@ assert g_F_above_out_de: \is_finite(y.de); */
-        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* F: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(4, 0x1.d4c0000000001p+13);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_below_out_e: \is_finite(y.e); */
-        /*@ assert g_F_below_out_de: \is_finite(y.de); */
-        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* v_rel: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(1, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* v_rel: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(2, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* v_rel: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(3, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_above_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_above_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* v_rel: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(4, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_below_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_below_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X1: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X1 = special(1, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X1_plus_inf: (fb & 32U) != 0; */
-        }
-        /*@ assert g_X1_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X1_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X1_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X1_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X1_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X1_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X1_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X1_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X1_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X1_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X1_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X1: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X1 = special(2, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X1_minus_inf: (fb & 32U) != 0; */
-        }
-        /*@ assert g_X1_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X1_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X1_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X1_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X1_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X1_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X1_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X1_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X1_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X1_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X1_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X1: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X1 = special(3, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X1_above: (fb & 32U) != 0; */
-        }
-        /*@ assert g_X1_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X1_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X1_above_out_e: \is_finite(y.e); */
-        /*@ assert g_X1_above_out_de: \is_finite(y.de); */
-        /*@ assert g_X1_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X1_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X1_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X1_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X1_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X1_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X1_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X1: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X1 = special(4, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X1_below: (fb & 32U) != 0; */
-        }
-        /*@ assert g_X1_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X1_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X1_below_out_e: \is_finite(y.e); */
-        /*@ assert g_X1_below_out_de: \is_finite(y.de); */
-        /*@ assert g_X1_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X1_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X1_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X1_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X1_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X1_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X1_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X1_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X2: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X2 = special(1, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X2_plus_inf: (fb & 64U) != 0; */
-        }
-        /*@ assert g_X2_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X2_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X2_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X2_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X2_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X2_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X2_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X2_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X2_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X2_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X2_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X2: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X2 = special(2, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X2_minus_inf: (fb & 64U) != 0; */
-        }
-        /*@ assert g_X2_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X2_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X2_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X2_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X2_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X2_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X2_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X2_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X2_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X2_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X2_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X2: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X2 = special(3, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X2_above: (fb & 64U) != 0; */
-        }
-        /*@ assert g_X2_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X2_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X2_above_out_e: \is_finite(y.e); */
-        /*@ assert g_X2_above_out_de: \is_finite(y.de); */
-        /*@ assert g_X2_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X2_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X2_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X2_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X2_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X2_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X2_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X2: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X2 = special(4, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X2_below: (fb & 64U) != 0; */
-        }
-        /*@ assert g_X2_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X2_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X2_below_out_e: \is_finite(y.e); */
-        /*@ assert g_X2_below_out_de: \is_finite(y.de); */
-        /*@ assert g_X2_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X2_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X2_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X2_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X2_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X2_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X2_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X2_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X3: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X3 = special(1, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X3_plus_inf: (fb & 128U) != 0; */
-        }
-        /*@ assert g_X3_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X3_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X3_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X3_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X3_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X3_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X3_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X3_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X3_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X3_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X3_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X3: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X3 = special(2, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X3_minus_inf: (fb & 128U) != 0; */
-        }
-        /*@ assert g_X3_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X3_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X3_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X3_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X3_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X3_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X3_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X3_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X3_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X3_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X3_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X3: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X3 = special(3, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X3_above: (fb & 128U) != 0; */
-        }
-        /*@ assert g_X3_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X3_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X3_above_out_e: \is_finite(y.e); */
-        /*@ assert g_X3_above_out_de: \is_finite(y.de); */
-        /*@ assert g_X3_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X3_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X3_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X3_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X3_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X3_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X3_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X3: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X3 = special(4, 0x1.3333333333334p-2);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X3_below: (fb & 128U) != 0; */
-        }
-        /*@ assert g_X3_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X3_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X3_below_out_e: \is_finite(y.e); */
-        /*@ assert g_X3_below_out_de: \is_finite(y.de); */
-        /*@ assert g_X3_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X3_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X3_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X3_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X3_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X3_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X3_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X3_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X4: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X4 = special(1, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X4_plus_inf: (fb & 256U) != 0; */
-        }
-        /*@ assert g_X4_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X4_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X4_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X4_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X4_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X4_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X4_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X4_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X4_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X4_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X4_plus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X4: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X4 = special(2, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X4_minus_inf: (fb & 256U) != 0; */
-        }
-        /*@ assert g_X4_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X4_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X4_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_X4_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_X4_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X4_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X4_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X4_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X4_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X4_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X4_minus_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X4: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X4 = special(3, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X4_above: (fb & 256U) != 0; */
-        }
-        /*@ assert g_X4_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X4_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X4_above_out_e: \is_finite(y.e); */
-        /*@ assert g_X4_above_out_de: \is_finite(y.de); */
-        /*@ assert g_X4_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X4_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X4_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X4_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X4_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X4_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_above_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X4_above_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* X4: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.X4 = special(4, 0x1.8000000000001p+1);
-        lq_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_X4_below: (fb & 256U) != 0; */
-        }
-        /*@ assert g_X4_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_X4_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_X4_below_out_e: \is_finite(y.e); */
-        /*@ assert g_X4_below_out_de: \is_finite(y.de); */
-        /*@ assert g_X4_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_X4_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_X4_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_X4_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_X4_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_X4_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_X4_below_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_X4_below_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
-    {   /* every input +inf */
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0.0);
-        u.acc_w = special(1, 0.0);
-        u.acc_c = special(1, 0.0);
-        u.F = special(1, 0.0);
-        u.v_rel = special(1, 0.0);
-        u.X1 = special(1, 0.0);
-        u.X2 = special(1, 0.0);
-        u.X3 = special(1, 0.0);
-        u.X4 = special(1, 0.0);
-        lq_pd_step(&p, &x, &u, &y);
-        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_all_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_all_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.6d0066667613ap+17 <= x.e_prev <= 0x1.6d0066667613ap+17; */
-        /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.bd8efd001322fp+30 <= x.D <= 0x1.bd8efd001322fp+30; */
-    }
+    case_1();
+    case_2();
+    case_3();
+    case_4();
+    case_5();
+    case_6();
+    case_7();
+    case_8();
+    case_9();
+    case_10();
+    case_11();
+    case_12();
+    case_13();
+    case_14();
+    case_15();
+    case_16();
+    case_17();
+    case_18();
+    case_19();
+    case_20();
+    case_21();
+    case_22();
+    case_23();
+    case_24();
+    case_25();
+    case_26();
+    case_27();
+    case_28();
+    case_29();
+    case_30();
+    case_31();
+    case_32();
+    case_33();
+    case_34();
+    case_35();
+    case_36();
+    case_37();
     return 0;
 }

@@ -110,6 +110,33 @@ static void state_in_box(void)
     x.theta_hat = Frama_C_double_interval(0x1.199999999999ap+0, 0x1.199999999999ap+0);
 }
 
+/* case 1: the whole box */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    {
+        int f_started = Frama_C_interval(0, 1);
+        /*@ split f_started; */
+        x.started = f_started ? 1U : 0U;
+    }
+    lqg_arc_step(&p, &x, &u, &y);
+    Frama_C_show_each_X_hat1(x.X_hat1);
+    Frama_C_show_each_X_hat2(x.X_hat2);
+    Frama_C_show_each_X_hat3(x.X_hat3);
+    Frama_C_show_each_X_hat4(x.X_hat4);
+    Frama_C_show_each_started(x.started);
+    Frama_C_show_each_x_f(x.x_f);
+    Frama_C_show_each_theta_hat(x.theta_hat);
+    /*@ assert c1_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert c1_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
+}
+
 int main(void)
 {
     {
@@ -118,29 +145,6 @@ int main(void)
         lqg_arc_init(&q, &xq);
     }
     load_params();
-    {   /* the whole box */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        lqg_arc_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        /*@ assert c1_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert c1_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.199999999999ap+0 <= x.theta_hat <= 0x1.199999999999ap+0; */
-    }
+    case_1();
     return 0;
 }

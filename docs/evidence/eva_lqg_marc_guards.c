@@ -196,6 +196,1433 @@ static void state_in_box(void)
     x.Ob_f = Frama_C_double_interval(-0x1.b80bc85ae81f1p+16, 0x1.b80bc85ae81f1p+16);
 }
 
+/* case 1: stroke: plus_inf */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0x1.3333333333334p-2);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_stroke_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_stroke_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_stroke_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_stroke_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_stroke_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_stroke_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_stroke_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_stroke_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_stroke_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_stroke_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_stroke_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_stroke_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_stroke_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_stroke_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_stroke_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_stroke_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_stroke_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_stroke_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_stroke_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_stroke_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_stroke_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_stroke_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_stroke_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_stroke_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_stroke_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_stroke_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_stroke_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_stroke_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_stroke_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_stroke_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_stroke_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_stroke_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_stroke_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_stroke_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 2: stroke: minus_inf */
+static void case_2(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(2, 0x1.3333333333334p-2);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_stroke_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_stroke_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_stroke_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_stroke_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_stroke_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_stroke_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_stroke_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_stroke_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_stroke_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_stroke_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_stroke_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_stroke_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_stroke_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_stroke_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_stroke_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_stroke_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_stroke_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_stroke_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_stroke_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_stroke_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_stroke_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_stroke_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_stroke_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_stroke_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_stroke_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_stroke_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_stroke_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_stroke_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_stroke_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_stroke_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_stroke_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_stroke_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_stroke_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_stroke_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 3: stroke: above */
+static void case_3(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(3, 0x1.3333333333334p-2);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_above_out_u: \is_finite(y.u); */
+    /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_stroke_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_stroke_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_stroke_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_stroke_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_stroke_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_stroke_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_stroke_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_stroke_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_stroke_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_stroke_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_stroke_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_stroke_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_stroke_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_stroke_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_stroke_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_stroke_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_stroke_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_stroke_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_stroke_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_stroke_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_stroke_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_stroke_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_stroke_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_stroke_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_stroke_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_stroke_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_stroke_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_stroke_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_stroke_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_stroke_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_stroke_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_stroke_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_stroke_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_stroke_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 4: stroke: below */
+static void case_4(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(4, 0x1.3333333333334p-2);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_below_out_u: \is_finite(y.u); */
+    /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_stroke_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_stroke_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_stroke_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_stroke_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_stroke_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_stroke_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_stroke_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_stroke_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_stroke_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_stroke_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_stroke_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_stroke_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_stroke_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_stroke_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_stroke_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_stroke_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_stroke_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_stroke_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_stroke_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_stroke_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_stroke_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_stroke_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_stroke_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_stroke_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_stroke_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_stroke_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_stroke_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_stroke_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_stroke_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_stroke_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_stroke_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_stroke_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_stroke_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_stroke_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 5: acc_w: plus_inf */
+static void case_5(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(1, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_w_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_w_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_w_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_w_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_w_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_w_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_w_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_w_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_w_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_w_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_w_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_w_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_w_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_w_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_w_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_w_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_w_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_w_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_w_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_w_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_w_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_w_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_w_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_w_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_w_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_w_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_w_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_w_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_w_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_w_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_w_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_w_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_w_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 6: acc_w: minus_inf */
+static void case_6(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(2, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_w_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_w_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_w_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_w_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_w_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_w_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_w_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_w_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_w_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_w_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_w_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_w_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_w_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_w_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_w_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_w_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_w_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_w_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_w_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_w_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_w_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_w_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_w_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_w_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_w_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_w_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_w_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_w_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_w_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_w_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_w_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_w_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_w_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 7: acc_w: above */
+static void case_7(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(3, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_above_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_w_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_w_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_w_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_w_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_w_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_w_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_w_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_w_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_w_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_w_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_w_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_w_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_w_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_w_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_w_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_w_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_w_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_w_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_w_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_w_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_w_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_w_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_w_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_w_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_w_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_w_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_w_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_w_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_w_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_w_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_w_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_w_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_w_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_w_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 8: acc_w: below */
+static void case_8(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(4, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_below_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_w_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_w_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_w_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_w_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_w_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_w_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_w_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_w_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_w_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_w_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_w_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_w_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_w_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_w_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_w_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_w_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_w_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_w_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_w_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_w_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_w_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_w_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_w_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_w_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_w_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_w_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_w_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_w_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_w_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_w_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_w_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_w_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_w_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_w_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 9: acc_c: plus_inf */
+static void case_9(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(1, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_c_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_c_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_c_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_c_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_c_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_c_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_c_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_c_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_c_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_c_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_c_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_c_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_c_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_c_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_c_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_c_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_c_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_c_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_c_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_c_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_c_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_c_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_c_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_c_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_c_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_c_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_c_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_c_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_c_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_c_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_c_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_c_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_c_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 10: acc_c: minus_inf */
+static void case_10(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(2, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_c_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_c_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_c_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_c_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_c_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_c_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_c_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_c_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_c_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_c_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_c_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_c_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_c_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_c_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_c_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_c_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_c_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_c_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_c_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_c_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_c_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_c_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_c_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_c_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_c_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_c_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_c_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_c_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_c_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_c_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_c_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_c_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_c_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 11: acc_c: above */
+static void case_11(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(3, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_above_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_c_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_c_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_c_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_c_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_c_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_c_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_c_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_c_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_c_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_c_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_c_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_c_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_c_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_c_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_c_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_c_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_c_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_c_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_c_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_c_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_c_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_c_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_c_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_c_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_c_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_c_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_c_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_c_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_c_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_c_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_c_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_c_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_c_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_c_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 12: acc_c: below */
+static void case_12(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(4, 0x1.2c00000000001p+8);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_below_out_u: \is_finite(y.u); */
+    /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_acc_c_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_acc_c_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_acc_c_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_acc_c_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_acc_c_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_acc_c_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_acc_c_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_acc_c_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_acc_c_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_acc_c_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_acc_c_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_acc_c_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_acc_c_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_acc_c_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_acc_c_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_acc_c_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_acc_c_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_acc_c_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_acc_c_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_acc_c_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_acc_c_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_acc_c_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_acc_c_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_acc_c_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_acc_c_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_acc_c_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_acc_c_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_acc_c_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_acc_c_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_acc_c_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_acc_c_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_acc_c_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_acc_c_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_acc_c_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 13: F: plus_inf */
+static void case_13(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(1, 0x1.d4c0000000001p+13);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_F_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_F_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_F_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_F_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_F_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_F_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_F_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_F_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_F_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_F_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_F_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_F_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_F_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_F_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_F_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_F_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_F_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 14: F: minus_inf */
+static void case_14(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(2, 0x1.d4c0000000001p+13);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_F_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_F_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_F_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_F_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_F_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_F_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_F_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_F_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_F_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_F_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_F_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_F_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_F_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_F_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_F_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_F_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_F_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 15: F: above */
+static void case_15(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(3, 0x1.d4c0000000001p+13);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_F_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_F_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_F_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_F_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_F_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_F_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_F_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_F_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_F_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_F_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_F_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_F_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_F_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_F_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_F_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_F_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_F_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 16: F: below */
+static void case_16(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(4, 0x1.d4c0000000001p+13);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_F_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_F_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_F_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_F_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_F_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_F_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_F_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_F_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_F_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_F_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_F_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_F_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_F_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_F_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_F_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_F_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_F_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 17: v_rel: plus_inf */
+static void case_17(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(1, 0x1.8000000000001p+1);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_v_rel_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_v_rel_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_v_rel_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_v_rel_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_v_rel_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_v_rel_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_v_rel_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_v_rel_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_v_rel_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_v_rel_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_v_rel_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_v_rel_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_v_rel_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_v_rel_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_v_rel_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_v_rel_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 18: v_rel: minus_inf */
+static void case_18(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(2, 0x1.8000000000001p+1);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_v_rel_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_v_rel_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_v_rel_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_v_rel_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_v_rel_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_v_rel_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_v_rel_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_v_rel_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_v_rel_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_v_rel_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_v_rel_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_v_rel_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_v_rel_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_v_rel_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_v_rel_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_v_rel_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 19: v_rel: above */
+static void case_19(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(3, 0x1.8000000000001p+1);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_v_rel_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_v_rel_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_v_rel_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_v_rel_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_v_rel_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_v_rel_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_v_rel_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_v_rel_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_v_rel_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_v_rel_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_v_rel_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_v_rel_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_v_rel_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_v_rel_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_v_rel_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_v_rel_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_v_rel_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 20: v_rel: below */
+static void case_20(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(4, 0x1.8000000000001p+1);
+    lqg_marc_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_v_rel_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_v_rel_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_v_rel_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_v_rel_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_v_rel_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_v_rel_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_v_rel_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_v_rel_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_v_rel_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_v_rel_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_v_rel_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_v_rel_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_v_rel_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_v_rel_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_v_rel_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_v_rel_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_v_rel_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
+/* case 21: every input +inf */
+static void case_21(void)
+{
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0.0);
+    u.acc_w = special(1, 0.0);
+    u.acc_c = special(1, 0.0);
+    u.F = special(1, 0.0);
+    u.v_rel = special(1, 0.0);
+    lqg_marc_step(&p, &x, &u, &y);
+    /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_all_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_all_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_all_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_all_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_all_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_all_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_all_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_all_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_all_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_all_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_all_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_all_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
+    /*@ assert g_all_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
+    /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
+    /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
+    /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
+    /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_all_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_all_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert g_all_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_all_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_all_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert g_all_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_all_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_all_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert g_all_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert g_all_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert g_all_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_all_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_all_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_all_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert g_all_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert g_all_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
+    /*@ assert g_all_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_all_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
+    /*@ assert g_all_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
+    /*@ assert g_all_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert g_all_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert g_all_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert g_all_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert g_all_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert g_all_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert g_all_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
 int main(void)
 {
     {
@@ -204,1369 +1631,26 @@ int main(void)
         lqg_marc_init(&q, &xq);
     }
     load_params();
-    {   /* stroke: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0x1.3333333333334p-2);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_stroke_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_stroke_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_stroke_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_stroke_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_stroke_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_stroke_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_stroke_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_stroke_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_stroke_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_stroke_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_stroke_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_stroke_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_stroke_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_stroke_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_stroke_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_stroke_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_stroke_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_stroke_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_stroke_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_stroke_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_stroke_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_stroke_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_stroke_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_stroke_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_stroke_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_stroke_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_stroke_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_stroke_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_stroke_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_stroke_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_stroke_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_stroke_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_stroke_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_stroke_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_stroke_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* stroke: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(2, 0x1.3333333333334p-2);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_stroke_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_stroke_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_stroke_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_stroke_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_stroke_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_stroke_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_stroke_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_stroke_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_stroke_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_stroke_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_stroke_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_stroke_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_stroke_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_stroke_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_stroke_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_stroke_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_stroke_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_stroke_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_stroke_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_stroke_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_stroke_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_stroke_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_stroke_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_stroke_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_stroke_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_stroke_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_stroke_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_stroke_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_stroke_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_stroke_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_stroke_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_stroke_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_stroke_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_stroke_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_stroke_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* stroke: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(3, 0x1.3333333333334p-2);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_above_out_u: \is_finite(y.u); */
-        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_stroke_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_stroke_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_stroke_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_stroke_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_stroke_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_stroke_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_stroke_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_stroke_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_stroke_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_stroke_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_stroke_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_stroke_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_stroke_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_stroke_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_stroke_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_stroke_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_stroke_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_stroke_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_stroke_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_stroke_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_stroke_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_stroke_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_stroke_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_stroke_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_stroke_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_stroke_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_stroke_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_stroke_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_stroke_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_stroke_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_stroke_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_stroke_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_stroke_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_stroke_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_stroke_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* stroke: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(4, 0x1.3333333333334p-2);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_below_out_u: \is_finite(y.u); */
-        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_stroke_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_stroke_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_stroke_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_stroke_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_stroke_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_stroke_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_stroke_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_stroke_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_stroke_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_stroke_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_stroke_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_stroke_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_stroke_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_stroke_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_stroke_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_stroke_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_stroke_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_stroke_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_stroke_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_stroke_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_stroke_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_stroke_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_stroke_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_stroke_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_stroke_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_stroke_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_stroke_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_stroke_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_stroke_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_stroke_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_stroke_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_stroke_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_stroke_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_stroke_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_stroke_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_w: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(1, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_w_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_w_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_w_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_w_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_w_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_w_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_w_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_w_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_w_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_w_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_w_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_w_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_w_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_w_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_w_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_w_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_w_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_w_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_w_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_w_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_w_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_w_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_w_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_w_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_w_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_w_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_w_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_w_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_w_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_w_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_w_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_w_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_w_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_w_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_w: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(2, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_w_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_w_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_w_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_w_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_w_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_w_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_w_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_w_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_w_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_w_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_w_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_w_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_w_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_w_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_w_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_w_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_w_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_w_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_w_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_w_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_w_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_w_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_w_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_w_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_w_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_w_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_w_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_w_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_w_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_w_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_w_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_w_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_w_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_w_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_w: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(3, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_above_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_w_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_w_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_w_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_w_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_w_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_w_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_w_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_w_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_w_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_w_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_w_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_w_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_w_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_w_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_w_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_w_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_w_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_w_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_w_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_w_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_w_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_w_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_w_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_w_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_w_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_w_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_w_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_w_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_w_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_w_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_w_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_w_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_w_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_w_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_w_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_w: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(4, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_below_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_w_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_w_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_w_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_w_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_w_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_w_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_w_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_w_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_w_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_w_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_w_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_w_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_w_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_w_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_w_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_w_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_w_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_w_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_w_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_w_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_w_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_w_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_w_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_w_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_w_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_w_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_w_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_w_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_w_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_w_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_w_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_w_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_w_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_w_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_w_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_c: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(1, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_c_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_c_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_c_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_c_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_c_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_c_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_c_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_c_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_c_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_c_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_c_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_c_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_c_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_c_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_c_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_c_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_c_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_c_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_c_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_c_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_c_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_c_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_c_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_c_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_c_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_c_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_c_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_c_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_c_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_c_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_c_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_c_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_c_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_c_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_c: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(2, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_c_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_c_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_c_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_c_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_c_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_c_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_c_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_c_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_c_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_c_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_c_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_c_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_c_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_c_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_c_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_c_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_c_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_c_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_c_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_c_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_c_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_c_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_c_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_c_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_c_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_c_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_c_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_c_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_c_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_c_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_c_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_c_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_c_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_c_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_c: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(3, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_above_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_c_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_c_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_c_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_c_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_c_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_c_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_c_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_c_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_c_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_c_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_c_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_c_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_c_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_c_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_c_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_c_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_c_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_c_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_c_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_c_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_c_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_c_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_c_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_c_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_c_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_c_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_c_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_c_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_c_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_c_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_c_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_c_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_c_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_c_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_c_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* acc_c: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(4, 0x1.2c00000000001p+8);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_below_out_u: \is_finite(y.u); */
-        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_acc_c_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_acc_c_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_acc_c_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_acc_c_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_acc_c_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_acc_c_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_acc_c_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_acc_c_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_acc_c_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_acc_c_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_acc_c_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_acc_c_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_acc_c_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_acc_c_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_acc_c_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_acc_c_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_acc_c_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_acc_c_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_acc_c_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_acc_c_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_acc_c_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_acc_c_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_acc_c_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_acc_c_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_acc_c_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_acc_c_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_acc_c_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_acc_c_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_acc_c_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_acc_c_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_acc_c_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_acc_c_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_acc_c_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_acc_c_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_acc_c_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* F: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(1, 0x1.d4c0000000001p+13);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_F_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_F_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_F_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_F_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_F_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_F_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_F_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_F_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_F_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_F_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_F_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_F_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_F_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_F_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_F_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_F_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_F_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* F: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(2, 0x1.d4c0000000001p+13);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_F_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_F_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_F_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_F_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_F_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_F_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_F_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_F_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_F_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_F_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_F_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_F_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_F_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_F_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_F_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_F_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_F_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* F: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(3, 0x1.d4c0000000001p+13);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_F_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_F_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_F_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_F_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_F_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_F_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_F_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_F_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_F_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_F_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_F_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_F_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_F_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_F_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_F_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_F_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_F_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* F: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(4, 0x1.d4c0000000001p+13);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_F_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_F_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_F_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_F_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_F_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_F_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_F_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_F_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_F_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_F_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_F_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_F_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_F_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_F_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_F_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_F_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_F_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* v_rel: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(1, 0x1.8000000000001p+1);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_plus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_v_rel_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_plus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_v_rel_plus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_plus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_v_rel_plus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_v_rel_plus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_v_rel_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_plus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_plus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_v_rel_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_v_rel_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_v_rel_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_v_rel_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_v_rel_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_v_rel_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_v_rel_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_v_rel_plus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_v_rel_plus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_v_rel_plus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_v_rel_plus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* v_rel: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(2, 0x1.8000000000001p+1);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_minus_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_v_rel_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_minus_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_v_rel_minus_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_minus_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_v_rel_minus_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_v_rel_minus_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_v_rel_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_minus_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_minus_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_v_rel_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_v_rel_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_v_rel_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_v_rel_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_v_rel_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_v_rel_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_v_rel_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_v_rel_minus_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_v_rel_minus_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_v_rel_minus_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_v_rel_minus_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* v_rel: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(3, 0x1.8000000000001p+1);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_v_rel_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_above_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_v_rel_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_above_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_v_rel_above_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_above_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_v_rel_above_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_v_rel_above_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_v_rel_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_above_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_above_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_above_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_v_rel_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_v_rel_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_v_rel_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_v_rel_above_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_v_rel_above_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_v_rel_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_v_rel_above_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_v_rel_above_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_v_rel_above_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_v_rel_above_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_v_rel_above_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* v_rel: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(4, 0x1.8000000000001p+1);
-        lqg_marc_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_v_rel_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_below_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_v_rel_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_below_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_v_rel_below_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_below_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_v_rel_below_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_v_rel_below_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_v_rel_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_below_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_below_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_below_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_v_rel_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_v_rel_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_v_rel_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_v_rel_below_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_v_rel_below_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_v_rel_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_v_rel_below_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_v_rel_below_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_v_rel_below_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_v_rel_below_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_v_rel_below_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
-    {   /* every input +inf */
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0.0);
-        u.acc_w = special(1, 0.0);
-        u.acc_c = special(1, 0.0);
-        u.F = special(1, 0.0);
-        u.v_rel = special(1, 0.0);
-        lqg_marc_step(&p, &x, &u, &y);
-        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_all_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_all_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_all_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_all_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_all_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_all_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_all_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_all_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_all_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_all_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_all_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_all_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.5ca41c52702c9p+1 <= x.X_hat1 <= 0x1.5ca41c52702c9p+1; */
-        /*@ assert g_all_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0212f24c1f4a8p+9 <= x.X_hat2 <= 0x1.0212f24c1f4a8p+9; */
-        /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.5b2c350d8909cp+2 <= x.X_hat3 <= 0x1.5b2c350d8909cp+2; */
-        /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.8fbeb9439ee44p+8 <= x.X_hat4 <= 0x1.8fbeb9439ee44p+8; */
-        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.34ceb05113684p+24 <= x.x_f <= 0x1.34ceb05113684p+24; */
-        /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_all_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_all_inf_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert g_all_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_all_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_all_inf_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert g_all_inf_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_all_inf_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_all_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert g_all_inf_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert g_all_inf_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert g_all_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_all_inf_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_all_inf_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_all_inf_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert g_all_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert g_all_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.0c86b6629f755p+29 <= x.Omega_0 <= 0x1.0c86b6629f755p+29; */
-        /*@ assert g_all_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_all_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.60d9b00ce53b4p+58; */
-        /*@ assert g_all_inf_box_y_f: \is_finite(x.y_f) && -0x1.216c22be9e899p+29 <= x.y_f <= 0x1.216c22be9e899p+29; */
-        /*@ assert g_all_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert g_all_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert g_all_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert g_all_inf_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert g_all_inf_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert g_all_inf_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert g_all_inf_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
+    case_1();
+    case_2();
+    case_3();
+    case_4();
+    case_5();
+    case_6();
+    case_7();
+    case_8();
+    case_9();
+    case_10();
+    case_11();
+    case_12();
+    case_13();
+    case_14();
+    case_15();
+    case_16();
+    case_17();
+    case_18();
+    case_19();
+    case_20();
+    case_21();
     return 0;
 }

@@ -82,6 +82,33 @@ static void state_in_box(void)
     x.D = Frama_C_double_interval(-0x1.a2589f6e59f7cp+37, 0x1.a2589f6e59f7cp+37);
 }
 
+/* case 1: the whole box */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    {
+        int f_started = Frama_C_interval(0, 1);
+        /*@ split f_started; */
+        x.started = f_started ? 1U : 0U;
+    }
+    lqg_pd_step(&p, &x, &u, &y);
+    Frama_C_show_each_X_hat1(x.X_hat1);
+    Frama_C_show_each_X_hat2(x.X_hat2);
+    Frama_C_show_each_X_hat3(x.X_hat3);
+    Frama_C_show_each_X_hat4(x.X_hat4);
+    Frama_C_show_each_started(x.started);
+    Frama_C_show_each_e_prev(x.e_prev);
+    Frama_C_show_each_D(x.D);
+    /*@ assert c1_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert c1_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert c1_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
 int main(void)
 {
     {
@@ -90,29 +117,6 @@ int main(void)
         lqg_pd_init(&q, &xq);
     }
     load_params();
-    {   /* the whole box */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        lqg_pd_step(&p, &x, &u, &y);
-        Frama_C_show_each_X_hat1(x.X_hat1);
-        Frama_C_show_each_X_hat2(x.X_hat2);
-        Frama_C_show_each_X_hat3(x.X_hat3);
-        Frama_C_show_each_X_hat4(x.X_hat4);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_e_prev(x.e_prev);
-        Frama_C_show_each_D(x.D);
-        /*@ assert c1_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert c1_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert c1_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert c1_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert c1_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
+    case_1();
     return 0;
 }

@@ -94,6 +94,719 @@ static void state_in_box(void)
     x.D = Frama_C_double_interval(-0x1.a2589f6e59f7cp+37, 0x1.a2589f6e59f7cp+37);
 }
 
+/* case 1: stroke: plus_inf */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0x1.3333333333334p-2);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_stroke_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 2: stroke: minus_inf */
+static void case_2(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(2, 0x1.3333333333334p-2);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_stroke_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 3: stroke: above */
+static void case_3(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(3, 0x1.3333333333334p-2);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_above_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_above_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_stroke_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 4: stroke: below */
+static void case_4(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(4, 0x1.3333333333334p-2);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
+    }
+    /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_stroke_below_out_e: \is_finite(y.e); */
+    /*@ assert g_stroke_below_out_de: \is_finite(y.de); */
+    /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_stroke_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_stroke_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_stroke_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_stroke_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_stroke_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_stroke_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 5: acc_w: plus_inf */
+static void case_5(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(1, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 6: acc_w: minus_inf */
+static void case_6(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(2, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 7: acc_w: above */
+static void case_7(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(3, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_above_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_above_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_w_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 8: acc_w: below */
+static void case_8(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_w = special(4, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
+    }
+    /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_w_below_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_w_below_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_w_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_w_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_w_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_w_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_w_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_w_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 9: acc_c: plus_inf */
+static void case_9(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(1, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 10: acc_c: minus_inf */
+static void case_10(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(2, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 11: acc_c: above */
+static void case_11(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(3, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_above_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_above_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_c_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 12: acc_c: below */
+static void case_12(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.acc_c = special(4, 0x1.2c00000000001p+8);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
+    }
+    /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_acc_c_below_out_e: \is_finite(y.e); */
+    /*@ assert g_acc_c_below_out_de: \is_finite(y.de); */
+    /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_acc_c_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_acc_c_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_acc_c_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_acc_c_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_acc_c_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_acc_c_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 13: F: plus_inf */
+static void case_13(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(1, 0x1.d4c0000000001p+13);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_F_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_F_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 14: F: minus_inf */
+static void case_14(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(2, 0x1.d4c0000000001p+13);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_F_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_F_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 15: F: above */
+static void case_15(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(3, 0x1.d4c0000000001p+13);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_above: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_above_out_e: \is_finite(y.e); */
+    /*@ assert g_F_above_out_de: \is_finite(y.de); */
+    /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_F_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 16: F: below */
+static void case_16(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(4, 0x1.d4c0000000001p+13);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_below: (fb & 8U) != 0; */
+    }
+    /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_below_out_e: \is_finite(y.e); */
+    /*@ assert g_F_below_out_de: \is_finite(y.de); */
+    /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_F_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_F_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_F_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_F_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_F_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 17: v_rel: plus_inf */
+static void case_17(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(1, 0x1.8000000000001p+1);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_plus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_plus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 18: v_rel: minus_inf */
+static void case_18(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(2, 0x1.8000000000001p+1);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_minus_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_minus_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 19: v_rel: above */
+static void case_19(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(3, 0x1.8000000000001p+1);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_above_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_above_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_above_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_above_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_above_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_above_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_v_rel_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 20: v_rel: below */
+static void case_20(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(4, 0x1.8000000000001p+1);
+    lqg_pd_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
+    }
+    /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_below_out_e: \is_finite(y.e); */
+    /*@ assert g_v_rel_below_out_de: \is_finite(y.de); */
+    /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_v_rel_below_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_v_rel_below_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_v_rel_below_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_v_rel_below_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_v_rel_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
+/* case 21: every input +inf */
+static void case_21(void)
+{
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.stroke = special(1, 0.0);
+    u.acc_w = special(1, 0.0);
+    u.acc_c = special(1, 0.0);
+    u.F = special(1, 0.0);
+    u.v_rel = special(1, 0.0);
+    lqg_pd_step(&p, &x, &u, &y);
+    /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_all_inf_out_e: \is_finite(y.e); */
+    /*@ assert g_all_inf_out_de: \is_finite(y.de); */
+    /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
+    /*@ assert g_all_inf_out_X_hat1: \is_finite(y.X_hat1); */
+    /*@ assert g_all_inf_out_X_hat2: \is_finite(y.X_hat2); */
+    /*@ assert g_all_inf_out_X_hat3: \is_finite(y.X_hat3); */
+    /*@ assert g_all_inf_out_X_hat4: \is_finite(y.X_hat4); */
+    /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_all_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
+    /*@ assert g_all_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
+    /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
+    /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
+    /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
+    /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
+}
+
 int main(void)
 {
     {
@@ -102,655 +815,26 @@ int main(void)
         lqg_pd_init(&q, &xq);
     }
     load_params();
-    {   /* stroke: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0x1.3333333333334p-2);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_plus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_stroke_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_stroke_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_stroke_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_stroke_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* stroke: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(2, 0x1.3333333333334p-2);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_minus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_stroke_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_stroke_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_stroke_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_stroke_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* stroke: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(3, 0x1.3333333333334p-2);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_above: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_above_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_above_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_stroke_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_stroke_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_stroke_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_stroke_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* stroke: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(4, 0x1.3333333333334p-2);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_stroke_below: (fb & 1U) != 0; */
-        }
-        /*@ assert g_stroke_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_stroke_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_stroke_below_out_e: \is_finite(y.e); */
-        /*@ assert g_stroke_below_out_de: \is_finite(y.de); */
-        /*@ assert g_stroke_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_stroke_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_stroke_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_stroke_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_stroke_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_stroke_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_stroke_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_stroke_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_stroke_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_stroke_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_stroke_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_stroke_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_stroke_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_stroke_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_stroke_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_stroke_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_w: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(1, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_plus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_w_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_w_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_w: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(2, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_minus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_w_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_w_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_w: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(3, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_above: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_above_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_above_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_w_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_w_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_w_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_w_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_w: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_w = special(4, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_w_below: (fb & 2U) != 0; */
-        }
-        /*@ assert g_acc_w_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_w_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_w_below_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_w_below_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_w_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_w_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_w_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_w_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_w_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_w_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_w_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_w_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_w_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_w_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_w_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_w_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_w_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_w_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_w_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_c: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(1, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_plus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_c_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_c_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_c: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(2, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_minus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_c_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_c_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_c: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(3, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_above: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_above_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_above_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_c_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_c_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_c_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_c_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* acc_c: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.acc_c = special(4, 0x1.2c00000000001p+8);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_acc_c_below: (fb & 4U) != 0; */
-        }
-        /*@ assert g_acc_c_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_acc_c_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_acc_c_below_out_e: \is_finite(y.e); */
-        /*@ assert g_acc_c_below_out_de: \is_finite(y.de); */
-        /*@ assert g_acc_c_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_acc_c_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_acc_c_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_acc_c_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_acc_c_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_acc_c_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_acc_c_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_acc_c_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_acc_c_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_acc_c_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_acc_c_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_acc_c_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_acc_c_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_acc_c_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_acc_c_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* F: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(1, 0x1.d4c0000000001p+13);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_plus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_F_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_F_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_F_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_F_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* F: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(2, 0x1.d4c0000000001p+13);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_minus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_F_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_F_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_F_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_F_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* F: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(3, 0x1.d4c0000000001p+13);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_above: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_above_out_e: \is_finite(y.e); */
-        /*@ assert g_F_above_out_de: \is_finite(y.de); */
-        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_F_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_F_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_F_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* F: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(4, 0x1.d4c0000000001p+13);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_below: (fb & 8U) != 0; */
-        }
-        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_below_out_e: \is_finite(y.e); */
-        /*@ assert g_F_below_out_de: \is_finite(y.de); */
-        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_F_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_F_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_F_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_F_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_F_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_F_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_F_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_F_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* v_rel: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(1, 0x1.8000000000001p+1);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_plus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_plus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_plus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_plus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_plus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_v_rel_plus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_plus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* v_rel: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(2, 0x1.8000000000001p+1);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_minus_inf: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_minus_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_minus_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_minus_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_minus_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_v_rel_minus_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_minus_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* v_rel: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(3, 0x1.8000000000001p+1);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_above: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_above_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_above_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_above_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_above_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_above_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_above_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_above_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_v_rel_above_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_v_rel_above_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_v_rel_above_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_above_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* v_rel: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(4, 0x1.8000000000001p+1);
-        lqg_pd_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_below: (fb & 16U) != 0; */
-        }
-        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_below_out_e: \is_finite(y.e); */
-        /*@ assert g_v_rel_below_out_de: \is_finite(y.de); */
-        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_below_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_v_rel_below_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_v_rel_below_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_v_rel_below_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_v_rel_below_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_v_rel_below_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_v_rel_below_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_v_rel_below_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_v_rel_below_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
-    {   /* every input +inf */
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.stroke = special(1, 0.0);
-        u.acc_w = special(1, 0.0);
-        u.acc_c = special(1, 0.0);
-        u.F = special(1, 0.0);
-        u.v_rel = special(1, 0.0);
-        lqg_pd_step(&p, &x, &u, &y);
-        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_all_inf_out_e: \is_finite(y.e); */
-        /*@ assert g_all_inf_out_de: \is_finite(y.de); */
-        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_all_inf_out_F_d: \is_finite(y.F_d); */
-        /*@ assert g_all_inf_out_X_hat1: \is_finite(y.X_hat1); */
-        /*@ assert g_all_inf_out_X_hat2: \is_finite(y.X_hat2); */
-        /*@ assert g_all_inf_out_X_hat3: \is_finite(y.X_hat3); */
-        /*@ assert g_all_inf_out_X_hat4: \is_finite(y.X_hat4); */
-        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_all_inf_box_X_hat1: \is_finite(x.X_hat1) && -0x1.4543999da7788p+4 <= x.X_hat1 <= 0x1.4543999da7788p+4; */
-        /*@ assert g_all_inf_box_X_hat2: \is_finite(x.X_hat2) && -0x1.0ae06fc29c707p+9 <= x.X_hat2 <= 0x1.0ae06fc29c707p+9; */
-        /*@ assert g_all_inf_box_X_hat3: \is_finite(x.X_hat3) && -0x1.707a22c095257p+4 <= x.X_hat3 <= 0x1.707a22c095257p+4; */
-        /*@ assert g_all_inf_box_X_hat4: \is_finite(x.X_hat4) && -0x1.a159b3e274423p+8 <= x.X_hat4 <= 0x1.a159b3e274423p+8; */
-        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_e_prev: \is_finite(x.e_prev) && -0x1.2319e294e75abp+24 <= x.e_prev <= 0x1.2319e294e75abp+24; */
-        /*@ assert g_all_inf_box_D: \is_finite(x.D) && -0x1.a2589f6e59f7cp+37 <= x.D <= 0x1.a2589f6e59f7cp+37; */
-    }
+    case_1();
+    case_2();
+    case_3();
+    case_4();
+    case_5();
+    case_6();
+    case_7();
+    case_8();
+    case_9();
+    case_10();
+    case_11();
+    case_12();
+    case_13();
+    case_14();
+    case_15();
+    case_16();
+    case_17();
+    case_18();
+    case_19();
+    case_20();
+    case_21();
     return 0;
 }

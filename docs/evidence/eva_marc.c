@@ -140,6 +140,77 @@ static void state_in_box(void)
     x.Ob_f = Frama_C_double_interval(-0x1.b80bc85ae81f1p+16, 0x1.b80bc85ae81f1p+16);
 }
 
+/* case 1: the whole box */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    {
+        int f_started = Frama_C_interval(0, 1);
+        /*@ split f_started; */
+        x.started = f_started ? 1U : 0U;
+    }
+    marc_step(&p, &x, &u, &y);
+    Frama_C_show_each_started(x.started);
+    Frama_C_show_each_x_f(x.x_f);
+    Frama_C_show_each_theta_hat(x.theta_hat);
+    Frama_C_show_each_k_f_hat(x.k_f_hat);
+    Frama_C_show_each_lam_hat(x.lam_hat);
+    Frama_C_show_each_mu_hat(x.mu_hat);
+    Frama_C_show_each_P11(x.P11);
+    Frama_C_show_each_P12(x.P12);
+    Frama_C_show_each_P13(x.P13);
+    Frama_C_show_each_P14(x.P14);
+    Frama_C_show_each_P22(x.P22);
+    Frama_C_show_each_P23(x.P23);
+    Frama_C_show_each_P24(x.P24);
+    Frama_C_show_each_P33(x.P33);
+    Frama_C_show_each_P34(x.P34);
+    Frama_C_show_each_P44(x.P44);
+    Frama_C_show_each_Omega(x.Omega);
+    Frama_C_show_each_Omega_t(x.Omega_t);
+    Frama_C_show_each_Omega_0(x.Omega_0);
+    Frama_C_show_each_x_m(x.x_m);
+    Frama_C_show_each_R_hat(x.R_hat);
+    Frama_C_show_each_y_f(x.y_f);
+    Frama_C_show_each_Om_f(x.Om_f);
+    Frama_C_show_each_Ot_f(x.Ot_f);
+    Frama_C_show_each_zf_f(x.zf_f);
+    Frama_C_show_each_psi(x.psi);
+    Frama_C_show_each_chi(x.chi);
+    Frama_C_show_each_Omega_b(x.Omega_b);
+    Frama_C_show_each_Ob_f(x.Ob_f);
+    /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert c1_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert c1_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
+    /*@ assert c1_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert c1_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert c1_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
+    /*@ assert c1_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert c1_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
+    /*@ assert c1_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
+    /*@ assert c1_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
+    /*@ assert c1_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
+    /*@ assert c1_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert c1_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
+    /*@ assert c1_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert c1_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
+    /*@ assert c1_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
+    /*@ assert c1_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert c1_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert c1_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.11cda5f03e3b8p+47; */
+    /*@ assert c1_box_y_f: \is_finite(x.y_f) && -0x1.c88b1a11575b3p+21 <= x.y_f <= 0x1.c88b1a11575b3p+21; */
+    /*@ assert c1_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
+    /*@ assert c1_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
+    /*@ assert c1_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
+    /*@ assert c1_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
+    /*@ assert c1_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
+    /*@ assert c1_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
+    /*@ assert c1_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
+}
+
 int main(void)
 {
     {
@@ -148,73 +219,6 @@ int main(void)
         marc_init(&q, &xq);
     }
     load_params();
-    {   /* the whole box */
-        inputs_in_box();
-        state_in_box();
-        {
-            int f_started = Frama_C_interval(0, 1);
-            /*@ split f_started; */
-            x.started = f_started ? 1U : 0U;
-        }
-        marc_step(&p, &x, &u, &y);
-        Frama_C_show_each_started(x.started);
-        Frama_C_show_each_x_f(x.x_f);
-        Frama_C_show_each_theta_hat(x.theta_hat);
-        Frama_C_show_each_k_f_hat(x.k_f_hat);
-        Frama_C_show_each_lam_hat(x.lam_hat);
-        Frama_C_show_each_mu_hat(x.mu_hat);
-        Frama_C_show_each_P11(x.P11);
-        Frama_C_show_each_P12(x.P12);
-        Frama_C_show_each_P13(x.P13);
-        Frama_C_show_each_P14(x.P14);
-        Frama_C_show_each_P22(x.P22);
-        Frama_C_show_each_P23(x.P23);
-        Frama_C_show_each_P24(x.P24);
-        Frama_C_show_each_P33(x.P33);
-        Frama_C_show_each_P34(x.P34);
-        Frama_C_show_each_P44(x.P44);
-        Frama_C_show_each_Omega(x.Omega);
-        Frama_C_show_each_Omega_t(x.Omega_t);
-        Frama_C_show_each_Omega_0(x.Omega_0);
-        Frama_C_show_each_x_m(x.x_m);
-        Frama_C_show_each_R_hat(x.R_hat);
-        Frama_C_show_each_y_f(x.y_f);
-        Frama_C_show_each_Om_f(x.Om_f);
-        Frama_C_show_each_Ot_f(x.Ot_f);
-        Frama_C_show_each_zf_f(x.zf_f);
-        Frama_C_show_each_psi(x.psi);
-        Frama_C_show_each_chi(x.chi);
-        Frama_C_show_each_Omega_b(x.Omega_b);
-        Frama_C_show_each_Ob_f(x.Ob_f);
-        /*@ assert c1_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert c1_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert c1_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert c1_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert c1_box_lam_hat: \is_finite(x.lam_hat) && -0x1.3ae147ae22010p-1 <= x.lam_hat <= 0x1.3ae147ae22010p-1; */
-        /*@ assert c1_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert c1_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert c1_box_P12: \is_finite(x.P12) && -0x1.851eb851fc3b9p-4 <= x.P12 <= 0x1.851eb851fc3b9p-4; */
-        /*@ assert c1_box_P13: \is_finite(x.P13) && -0x1.ca3a4b557c966p-12 <= x.P13 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert c1_box_P14: \is_finite(x.P14) && -0x1.28e000000cc03p+12 <= x.P14 <= 0x1.28e000000cc03p+12; */
-        /*@ assert c1_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.eb851eb87c242p-6; */
-        /*@ assert c1_box_P23: \is_finite(x.P23) && -0x1.21682f944eafdp-13 <= x.P23 <= 0x1.21682f944eafdp-13; */
-        /*@ assert c1_box_P24: \is_finite(x.P24) && -0x1.77000000101b3p+10 <= x.P24 <= 0x1.77000000101b3p+10; */
-        /*@ assert c1_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert c1_box_P34: \is_finite(x.P34) && -0x1.b9999999ac911p+2 <= x.P34 <= 0x1.b9999999ac911p+2; */
-        /*@ assert c1_box_P44: \is_finite(x.P44) && 0x0.0p+0 <= x.P44 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert c1_box_Omega: \is_finite(x.Omega) && -0x1.71b9d27eb9f11p+15 <= x.Omega <= 0x1.71b9d27eb9f11p+15; */
-        /*@ assert c1_box_Omega_t: \is_finite(x.Omega_t) && -0x1.eb58d7b5628b1p+23 <= x.Omega_t <= 0x1.eb58d7b5628b1p+23; */
-        /*@ assert c1_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert c1_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert c1_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.11cda5f03e3b8p+47; */
-        /*@ assert c1_box_y_f: \is_finite(x.y_f) && -0x1.c88b1a11575b3p+21 <= x.y_f <= 0x1.c88b1a11575b3p+21; */
-        /*@ assert c1_box_Om_f: \is_finite(x.Om_f) && -0x1.154b5ddf177c9p+17 <= x.Om_f <= 0x1.154b5ddf177c9p+17; */
-        /*@ assert c1_box_Ot_f: \is_finite(x.Ot_f) && -0x1.f42ac4e0e8820p+23 <= x.Ot_f <= 0x1.f42ac4e0e8820p+23; */
-        /*@ assert c1_box_zf_f: \is_finite(x.zf_f) && -0x1.04ec92a1978edp+8 <= x.zf_f <= 0x1.04ec92a1978edp+8; */
-        /*@ assert c1_box_psi: \is_finite(x.psi) && -0x1.3bb1f5a935a27p+6 <= x.psi <= 0x1.3bb1f5a935a27p+6; */
-        /*@ assert c1_box_chi: \is_finite(x.chi) && -0x1.3c71da17bad3cp+5 <= x.chi <= 0x1.3c71da17bad3cp+5; */
-        /*@ assert c1_box_Omega_b: \is_finite(x.Omega_b) && -0x1.255d303c8e1ebp+15 <= x.Omega_b <= 0x1.255d303c8e1ebp+15; */
-        /*@ assert c1_box_Ob_f: \is_finite(x.Ob_f) && -0x1.b80bc85ae81f1p+16 <= x.Ob_f <= 0x1.b80bc85ae81f1p+16; */
-    }
+    case_1();
     return 0;
 }

@@ -133,6 +133,854 @@ static void state_in_box(void)
     x.zf_f = Frama_C_double_interval(-0x1.80000000107e2p+1, 0x1.80000000107e2p+1);
 }
 
+/* case 1: F_d: plus_inf */
+static void case_1(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(1, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_plus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_d_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_d_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_d_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_d_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_d_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_d_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_d_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_d_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_d_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_d_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_d_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_d_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_d_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_d_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_d_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_d_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_d_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_d_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_d_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_d_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_d_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_d_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_d_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 2: F_d: minus_inf */
+static void case_2(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(2, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_minus_inf: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_d_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_d_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_d_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_d_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_d_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_d_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_d_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_d_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_d_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_d_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_d_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_d_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_d_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_d_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_d_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_d_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_d_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_d_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_d_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_d_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_d_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_d_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_d_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 3: F_d: above */
+static void case_3(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(3, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_above: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_d_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_d_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_d_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_d_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_d_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_d_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_d_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_d_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_d_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_d_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_d_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_d_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_d_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_d_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_d_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_d_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_d_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_d_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_d_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_d_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_d_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_d_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_d_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 4: F_d: below */
+static void case_4(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(4, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_d_below: (fb & 1U) != 0; */
+    }
+    /*@ assert g_F_d_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_d_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_d_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_d_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_d_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_d_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_d_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_d_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_d_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_d_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_d_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_d_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_d_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_d_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_d_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_d_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_d_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_d_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_d_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_d_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_d_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_d_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_d_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_d_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_d_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_d_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_d_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_d_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_d_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_d_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_d_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_d_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_d_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_d_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_d_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 5: F: plus_inf */
+static void case_5(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(1, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_plus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 6: F: minus_inf */
+static void case_6(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(2, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_minus_inf: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 7: F: above */
+static void case_7(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(3, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_above: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 8: F: below */
+static void case_8(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F = special(4, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_below: (fb & 2U) != 0; */
+    }
+    /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 9: F_m: plus_inf */
+static void case_9(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_m = special(1, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_m_plus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_F_m_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_m_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_m_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_m_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_m_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_m_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_m_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_m_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_m_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_m_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_m_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_m_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_m_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_m_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_m_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_m_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_m_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_m_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_m_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_m_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_m_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_m_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_m_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_m_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_m_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_m_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_m_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_m_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_m_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_m_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_m_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_m_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_m_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_m_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_m_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_m_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 10: F_m: minus_inf */
+static void case_10(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_m = special(2, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_m_minus_inf: (fb & 4U) != 0; */
+    }
+    /*@ assert g_F_m_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_m_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_m_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_F_m_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_m_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_m_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_m_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_m_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_m_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_m_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_m_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_m_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_m_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_m_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_m_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_m_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_m_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_m_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_m_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_m_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_m_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_m_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_m_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_m_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_m_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_m_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_m_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_m_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_m_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_m_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_m_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_m_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_m_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_m_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_m_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_m_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 11: F_m: above */
+static void case_11(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_m = special(3, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_m_above: (fb & 4U) != 0; */
+    }
+    /*@ assert g_F_m_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_m_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_m_above_out_u: \is_finite(y.u); */
+    /*@ assert g_F_m_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_m_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_m_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_m_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_m_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_m_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_m_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_m_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_m_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_m_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_m_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_m_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_m_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_m_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_m_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_m_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_m_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_m_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_m_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_m_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_m_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_m_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_m_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_m_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_m_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_m_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_m_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_m_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_m_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_m_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_m_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_m_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_m_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 12: F_m: below */
+static void case_12(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_m = special(4, 0x1.d4c0000000001p+13);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_F_m_below: (fb & 4U) != 0; */
+    }
+    /*@ assert g_F_m_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_F_m_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_F_m_below_out_u: \is_finite(y.u); */
+    /*@ assert g_F_m_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_F_m_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_F_m_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_F_m_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_F_m_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_F_m_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_F_m_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_F_m_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_F_m_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_F_m_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_F_m_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_F_m_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_F_m_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_F_m_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_F_m_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_F_m_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_F_m_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_F_m_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_F_m_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_F_m_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_F_m_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_F_m_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_F_m_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_F_m_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_F_m_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_F_m_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_F_m_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_F_m_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_F_m_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_F_m_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_F_m_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_F_m_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_F_m_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 13: v_rel: plus_inf */
+static void case_13(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(1, 0x1.8000000000001p+1);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_plus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_plus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_plus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_v_rel_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_v_rel_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_v_rel_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_v_rel_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_v_rel_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_v_rel_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_v_rel_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 14: v_rel: minus_inf */
+static void case_14(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(2, 0x1.8000000000001p+1);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_minus_inf: (fb & 8U) != 0; */
+    }
+    /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_minus_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_minus_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_v_rel_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_v_rel_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_v_rel_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_v_rel_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_v_rel_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_v_rel_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_v_rel_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 15: v_rel: above */
+static void case_15(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(3, 0x1.8000000000001p+1);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_above: (fb & 8U) != 0; */
+    }
+    /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_above_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_above_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_above_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_above_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_above_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_above_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_v_rel_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_v_rel_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_v_rel_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_v_rel_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_v_rel_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_v_rel_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_v_rel_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 16: v_rel: below */
+static void case_16(void)
+{
+    inputs_in_box();
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.v_rel = special(4, 0x1.8000000000001p+1);
+    marc_pf_step(&p, &x, &u, &y);
+    {
+        uint32_t fb = y.fault;
+        /*@ assert g_fault_v_rel_below: (fb & 8U) != 0; */
+    }
+    /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
+    /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
+    /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_v_rel_below_out_e1: \is_finite(y.e1); */
+    /*@ assert g_v_rel_below_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_v_rel_below_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_v_rel_below_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_v_rel_below_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_v_rel_below_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_v_rel_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_v_rel_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_v_rel_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_v_rel_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_v_rel_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_v_rel_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_v_rel_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_v_rel_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_v_rel_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_v_rel_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_v_rel_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_v_rel_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_v_rel_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_v_rel_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_v_rel_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_v_rel_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_v_rel_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
+/* case 17: every input +inf */
+static void case_17(void)
+{
+    state_in_box();
+    x.started = Frama_C_interval(0, 1) ? 1U : 0U;
+    u.F_d = special(1, 0.0);
+    u.F = special(1, 0.0);
+    u.F_m = special(1, 0.0);
+    u.v_rel = special(1, 0.0);
+    marc_pf_step(&p, &x, &u, &y);
+    /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
+    /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
+    /*@ assert g_all_inf_out_u: \is_finite(y.u); */
+    /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
+    /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
+    /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
+    /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
+    /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
+    /*@ assert g_all_inf_out_e1: \is_finite(y.e1); */
+    /*@ assert g_all_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
+    /*@ assert g_all_inf_out_lam_hat: \is_finite(y.lam_hat); */
+    /*@ assert g_all_inf_out_tau_hat: \is_finite(y.tau_hat); */
+    /*@ assert g_all_inf_out_theta_sd: \is_finite(y.theta_sd); */
+    /*@ assert g_all_inf_out_zeta: \is_finite(y.zeta); */
+    /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
+    /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
+    /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
+    /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
+    /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
+    /*@ assert g_all_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
+    /*@ assert g_all_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
+    /*@ assert g_all_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
+    /*@ assert g_all_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
+    /*@ assert g_all_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
+    /*@ assert g_all_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
+    /*@ assert g_all_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
+    /*@ assert g_all_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
+    /*@ assert g_all_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
+    /*@ assert g_all_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
+    /*@ assert g_all_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
+    /*@ assert g_all_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
+    /*@ assert g_all_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
+    /*@ assert g_all_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
+    /*@ assert g_all_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
+    /*@ assert g_all_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
+    /*@ assert g_all_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
+}
+
 int main(void)
 {
     {
@@ -141,802 +989,22 @@ int main(void)
         marc_pf_init(&q, &xq);
     }
     load_params();
-    {   /* F_d: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(1, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_plus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_d_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_d_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_d_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_d_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_d_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_d_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_d_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_d_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_d_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_d_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_d_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_d_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_d_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_d_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_d_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_d_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_d_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_d_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_d_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_d_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_d_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_d_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_d_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_d: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(2, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_minus_inf: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_d_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_d_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_d_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_d_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_d_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_d_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_d_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_d_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_d_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_d_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_d_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_d_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_d_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_d_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_d_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_d_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_d_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_d_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_d_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_d_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_d_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_d_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_d_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_d: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(3, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_above: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_d_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_d_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_d_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_d_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_d_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_d_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_d_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_d_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_d_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_d_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_d_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_d_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_d_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_d_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_d_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_d_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_d_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_d_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_d_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_d_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_d_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_d_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_d_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_d: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(4, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_d_below: (fb & 1U) != 0; */
-        }
-        /*@ assert g_F_d_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_d_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_d_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_d_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_d_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_d_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_d_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_d_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_d_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_d_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_d_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_d_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_d_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_d_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_d_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_d_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_d_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_d_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_d_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_d_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_d_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_d_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_d_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_d_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_d_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_d_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_d_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_d_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_d_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_d_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_d_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_d_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_d_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_d_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_d_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_d_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(1, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_plus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(2, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_minus_inf: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(3, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_above: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F = special(4, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_below: (fb & 2U) != 0; */
-        }
-        /*@ assert g_F_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_m: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_m = special(1, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_m_plus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_F_m_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_m_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_m_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_m_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_m_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_m_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_m_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_m_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_m_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_m_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_m_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_m_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_m_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_m_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_m_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_m_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_m_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_m_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_m_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_m_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_m_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_m_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_m_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_m_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_m_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_m_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_m_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_m_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_m_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_m_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_m_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_m_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_m_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_m_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_m_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_m_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_m: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_m = special(2, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_m_minus_inf: (fb & 4U) != 0; */
-        }
-        /*@ assert g_F_m_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_m_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_m_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_F_m_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_m_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_m_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_m_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_m_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_m_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_m_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_m_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_m_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_m_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_m_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_m_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_m_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_m_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_m_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_m_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_m_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_m_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_m_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_m_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_m_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_m_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_m_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_m_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_m_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_m_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_m_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_m_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_m_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_m_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_m_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_m_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_m_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_m: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_m = special(3, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_m_above: (fb & 4U) != 0; */
-        }
-        /*@ assert g_F_m_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_m_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_m_above_out_u: \is_finite(y.u); */
-        /*@ assert g_F_m_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_m_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_m_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_m_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_m_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_m_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_m_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_m_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_m_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_m_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_m_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_m_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_m_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_m_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_m_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_m_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_m_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_m_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_m_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_m_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_m_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_m_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_m_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_m_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_m_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_m_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_m_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_m_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_m_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_m_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_m_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_m_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_m_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* F_m: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_m = special(4, 0x1.d4c0000000001p+13);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_F_m_below: (fb & 4U) != 0; */
-        }
-        /*@ assert g_F_m_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_F_m_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_F_m_below_out_u: \is_finite(y.u); */
-        /*@ assert g_F_m_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_F_m_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_F_m_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_F_m_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_F_m_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_F_m_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_F_m_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_F_m_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_F_m_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_F_m_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_F_m_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_F_m_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_F_m_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_F_m_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_F_m_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_F_m_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_F_m_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_F_m_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_F_m_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_F_m_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_F_m_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_F_m_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_F_m_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_F_m_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_F_m_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_F_m_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_F_m_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_F_m_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_F_m_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_F_m_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_F_m_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_F_m_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_F_m_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* v_rel: plus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(1, 0x1.8000000000001p+1);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_plus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_v_rel_plus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_plus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_plus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_plus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_plus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_plus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_plus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_plus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_plus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_plus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_plus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_plus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_plus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_plus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_plus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_plus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_plus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_plus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_plus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_plus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_plus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_plus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_plus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_plus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_plus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_plus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_v_rel_plus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_v_rel_plus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_v_rel_plus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_plus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_v_rel_plus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_v_rel_plus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_v_rel_plus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_v_rel_plus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* v_rel: minus_inf */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(2, 0x1.8000000000001p+1);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_minus_inf: (fb & 8U) != 0; */
-        }
-        /*@ assert g_v_rel_minus_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_minus_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_minus_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_minus_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_minus_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_minus_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_minus_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_minus_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_minus_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_minus_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_minus_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_minus_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_minus_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_minus_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_minus_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_minus_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_minus_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_minus_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_minus_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_minus_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_minus_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_minus_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_minus_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_minus_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_minus_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_minus_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_v_rel_minus_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_v_rel_minus_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_v_rel_minus_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_minus_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_v_rel_minus_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_v_rel_minus_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_v_rel_minus_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_v_rel_minus_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* v_rel: above */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(3, 0x1.8000000000001p+1);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_above: (fb & 8U) != 0; */
-        }
-        /*@ assert g_v_rel_above_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_above_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_above_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_above_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_above_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_above_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_above_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_above_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_above_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_above_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_above_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_above_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_above_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_above_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_above_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_above_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_above_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_above_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_above_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_above_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_above_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_above_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_above_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_above_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_above_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_above_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_above_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_v_rel_above_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_v_rel_above_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_v_rel_above_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_above_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_v_rel_above_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_v_rel_above_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_v_rel_above_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_v_rel_above_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* v_rel: below */
-        inputs_in_box();
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.v_rel = special(4, 0x1.8000000000001p+1);
-        marc_pf_step(&p, &x, &u, &y);
-        {
-            uint32_t fb = y.fault;
-            /*@ assert g_fault_v_rel_below: (fb & 8U) != 0; */
-        }
-        /*@ assert g_v_rel_below_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_v_rel_below_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_v_rel_below_out_u: \is_finite(y.u); */
-        /*@ assert g_v_rel_below_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_v_rel_below_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_v_rel_below_out_z1: \is_finite(y.z1); */
-        /*@ assert g_v_rel_below_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_v_rel_below_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_v_rel_below_out_e1: \is_finite(y.e1); */
-        /*@ assert g_v_rel_below_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_v_rel_below_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_v_rel_below_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_v_rel_below_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_v_rel_below_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_v_rel_below_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_v_rel_below_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_v_rel_below_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_v_rel_below_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_v_rel_below_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_v_rel_below_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_v_rel_below_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_v_rel_below_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_v_rel_below_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_v_rel_below_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_v_rel_below_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_v_rel_below_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_v_rel_below_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_v_rel_below_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_v_rel_below_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_v_rel_below_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_v_rel_below_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_v_rel_below_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_v_rel_below_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_v_rel_below_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_v_rel_below_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
-    {   /* every input +inf */
-        state_in_box();
-        x.started = Frama_C_interval(0, 1) ? 1U : 0U;
-        u.F_d = special(1, 0.0);
-        u.F = special(1, 0.0);
-        u.F_m = special(1, 0.0);
-        u.v_rel = special(1, 0.0);
-        marc_pf_step(&p, &x, &u, &y);
-        /*@ assert g_all_inf_out_x_sp: \is_finite(y.x_sp); */
-        /*@ assert g_all_inf_out_i_sv: \is_finite(y.i_sv); */
-        /*@ assert g_all_inf_out_u: \is_finite(y.u); */
-        /*@ assert g_all_inf_out_F_df: \is_finite(y.F_df); */
-        /*@ assert g_all_inf_out_dF_df: \is_finite(y.dF_df); */
-        /*@ assert g_all_inf_out_z1: \is_finite(y.z1); */
-        /*@ assert g_all_inf_out_theta_hat: \is_finite(y.theta_hat); */
-        /*@ assert g_all_inf_out_theta_hat_pi: \is_finite(y.theta_hat_pi); */
-        /*@ assert g_all_inf_out_e1: \is_finite(y.e1); */
-        /*@ assert g_all_inf_out_k_f_hat: \is_finite(y.k_f_hat); */
-        /*@ assert g_all_inf_out_lam_hat: \is_finite(y.lam_hat); */
-        /*@ assert g_all_inf_out_tau_hat: \is_finite(y.tau_hat); */
-        /*@ assert g_all_inf_out_theta_sd: \is_finite(y.theta_sd); */
-        /*@ assert g_all_inf_out_zeta: \is_finite(y.zeta); */
-        /*@ assert g_all_inf_hold_x_sp: y.x_sp == 0x0.0p+0; */
-        /*@ assert g_all_inf_hold_i_sv: y.i_sv == 0x0.0p+0; */
-        /*@ assert g_all_inf_box_started: x.started == 0 || x.started == 1; */
-        /*@ assert g_all_inf_box_x_f: \is_finite(x.x_f) && -0x1.d4c000001421fp+13 <= x.x_f <= 0x1.d4c000001421fp+13; */
-        /*@ assert g_all_inf_box_theta_hat: \is_finite(x.theta_hat) && 0x1.9999999988020p-5 <= x.theta_hat <= 0x1.0666666671ab8p+1; */
-        /*@ assert g_all_inf_box_k_f_hat: \is_finite(x.k_f_hat) && 0x0.0p+0 <= x.k_f_hat <= 0x1.d4c000001421fp+14; */
-        /*@ assert g_all_inf_box_mu_hat: \is_finite(x.mu_hat) && -0x1.72cd7cf604d14p-9 <= x.mu_hat <= 0x1.72cd7cf604d14p-9; */
-        /*@ assert g_all_inf_box_P11: \is_finite(x.P11) && 0x0.0p+0 <= x.P11 <= 0x1.340da740e637dp-2; */
-        /*@ assert g_all_inf_box_P12: \is_finite(x.P12) && -0x1.ca3a4b557c966p-12 <= x.P12 <= 0x1.ca3a4b557c966p-12; */
-        /*@ assert g_all_inf_box_P13: \is_finite(x.P13) && -0x1.28e000000cc03p+12 <= x.P13 <= 0x1.28e000000cc03p+12; */
-        /*@ assert g_all_inf_box_P22: \is_finite(x.P22) && 0x0.0p+0 <= x.P22 <= 0x1.54ce3f66f77d9p-21; */
-        /*@ assert g_all_inf_box_P23: \is_finite(x.P23) && -0x1.b9999999ac911p+2 <= x.P23 <= 0x1.b9999999ac911p+2; */
-        /*@ assert g_all_inf_box_P33: \is_finite(x.P33) && 0x0.0p+0 <= x.P33 <= 0x1.1e1a30000c49cp+26; */
-        /*@ assert g_all_inf_box_Omega: \is_finite(x.Omega) && -0x1.a01e9f1980152p+14 <= x.Omega <= 0x1.a01e9f1980152p+14; */
-        /*@ assert g_all_inf_box_Omega_t: \is_finite(x.Omega_t) && -0x1.b7fdcfdcc32e4p+22 <= x.Omega_t <= 0x1.b7fdcfdcc32e4p+22; */
-        /*@ assert g_all_inf_box_Omega_0: \is_finite(x.Omega_0) && -0x1.8a7bab414ddebp+19 <= x.Omega_0 <= 0x1.8a7bab414ddebp+19; */
-        /*@ assert g_all_inf_box_x_m: \is_finite(x.x_m) && -0x1.0a8f0ddf45fc0p-10 <= x.x_m <= 0x1.0a8f0ddf45fc0p-10; */
-        /*@ assert g_all_inf_box_R_hat: \is_finite(x.R_hat) && 0x0.0p+0 <= x.R_hat <= 0x1.266af41a00e41p+40; */
-        /*@ assert g_all_inf_box_y_f: \is_finite(x.y_f) && -0x1.b6813d550f47ap+19 <= x.y_f <= 0x1.b6813d550f47ap+19; */
-        /*@ assert g_all_inf_box_Om_f: \is_finite(x.Om_f) && -0x1.502a7027641fep+15 <= x.Om_f <= 0x1.502a7027641fep+15; */
-        /*@ assert g_all_inf_box_Ot_f: \is_finite(x.Ot_f) && -0x1.cac97e520477cp+22 <= x.Ot_f <= 0x1.cac97e520477cp+22; */
-        /*@ assert g_all_inf_box_zf_f: \is_finite(x.zf_f) && -0x1.80000000107e2p+1 <= x.zf_f <= 0x1.80000000107e2p+1; */
-    }
+    case_1();
+    case_2();
+    case_3();
+    case_4();
+    case_5();
+    case_6();
+    case_7();
+    case_8();
+    case_9();
+    case_10();
+    case_11();
+    case_12();
+    case_13();
+    case_14();
+    case_15();
+    case_16();
+    case_17();
     return 0;
 }
