@@ -137,11 +137,14 @@ def cmd_replay(args) -> int:
     from . import config, extension, generate
     from .replay import replay
     cfg = _load_config(args)
-    model = generate.build_model(cfg)
-    known = [c.name for c in model.controllers]
+    systems = generate.default_systems(cfg)
+    known = [s.name for s in systems]
     if args.controller not in known:
         raise config.ConfigError(f"--controller: unknown controller {config.show(args.controller)} "
                                  f"(known: {', '.join(known)})")
+    # the one controller's model: its C is the same file as in the whole build, and
+    # neither the other blocks nor the main-loop designs of other systems are made
+    model = generate.build_model(cfg, selection=[s for s in systems if s.name == args.controller])
     ext = extension.load(model)
     n = replay(ext, args.controller, Path(args.input), Path(args.output), resample=args.resample)
     print(f"replayed {n} samples through the generated {args.controller} controller -> {args.output}")
