@@ -68,11 +68,21 @@ def remember(k: str, d: str) -> None:
     prune(MAX_ENTRIES)
 
 
+def _mtime(p: Path) -> float:
+    try:
+        return p.stat().st_mtime
+    except OSError:          # removed by another process's prune meanwhile
+        return -1.0
+
+
 def entries() -> list[Path]:
+    """The kept digests, oldest first."""
     f = folder()
-    if not f.is_dir():
+    try:
+        names = [p for p in f.iterdir() if not p.name.startswith(".")]
+    except OSError:          # no cache folder yet (or not a folder)
         return []
-    return sorted((p for p in f.iterdir() if not p.name.startswith(".")), key=lambda p: p.stat().st_mtime)
+    return sorted(names, key=_mtime)
 
 
 def prune(keep: int) -> int:

@@ -74,6 +74,7 @@ def test_a_case_is_its_grid_point_and_its_own_draws(small):
         x[f"{c}.beta"] for x in v for c in CORNERS]
 
 
+@pytest.mark.slow      # a worker pool (CI runs it in the serial pass)
 def test_serial_and_two_processes_give_the_same_rows(small, tmp_path):
     from codegen.study.engine import executor_for
     serial = car_study.run(small, out=tmp_path / "s")
