@@ -49,6 +49,14 @@ def have(tool: str) -> bool:
     return shutil.which(tool) is not None
 
 
+def need(*tools: str) -> None:
+    """Skip the test unless every tool is on PATH (CI installs them all: a skip there fails
+    the run unless .ci/allowed_skips.txt lists it)."""
+    for t in tools:
+        if not have(t):
+            pytest.skip(f"{t} not installed")
+
+
 STRICT_GCC = ["gcc", "-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion",
               "-Wdouble-promotion", "-Wshadow", "-Werror"]
 STRICT_CLANG = ["clang", "-std=c99", "-Wall", "-Wextra", "-Werror"]

@@ -13,15 +13,10 @@ from pathlib import Path
 import pytest
 
 from codegen import a2l, cli, config, generate, systems
+from conftest import need
 
 pytest.importorskip("elftools")
 pytest.importorskip("pya2l")
-
-
-def _need(*tools):
-    for t in tools:
-        if shutil.which(t) is None:
-            pytest.skip(f"{t} not installed")
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +34,7 @@ def folders(model, tmp_path_factory):
 @pytest.fixture(scope="module")
 def elves(folders):
     """example_main built by the generated Makefile: host (double), Cortex-M4F (float)."""
-    _need("make", "cc")
+    need("make", "cc")
     gen_d, _ = folders["double"]
     subprocess.run(["make", "-s", "-C", str(gen_d), "example"], check=True, capture_output=True)
     out = {"host": gen_d.parent / "gen_double-build" / "host" / "example_main"}

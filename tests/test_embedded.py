@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from codegen import binding, config, emit_c, generate, pil, sample_check, verify
+from conftest import need
 
 STRICT = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wdouble-promotion",
           "-Wfloat-conversion", "-Wshadow", "-Werror"]
@@ -39,11 +40,6 @@ def float_dir(model, tmp_path_factory):
     for n, t in files.items():
         (out / n).write_text(t)
     return files, out
-
-
-def _need(tool):
-    if shutil.which(tool) is None:
-        pytest.skip(f"{tool} not installed")
 
 
 def _strip_comments(text: str) -> str:
@@ -84,7 +80,7 @@ def test_literal_float_suffix_roundtrip():
 
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
 def test_strict_warnings_clean(rendered, cc):
-    _need(cc)
+    need(cc)
     prec, files, out = rendered
     srcs = sorted(n for n in files if n.endswith(".c"))
     r = subprocess.run([cc, *STRICT, "-c", *srcs], cwd=out, capture_output=True, text=True)
@@ -92,7 +88,7 @@ def test_strict_warnings_clean(rendered, cc):
 
 
 def test_cortex_m4f_object_has_no_soft_double(float_dir):
-    _need("arm-none-eabi-gcc")
+    need("arm-none-eabi-gcc")
     files, out = float_dir
     objs = []
     for c in ("arc.c", "marc.c", "example_main.c"):
@@ -160,7 +156,7 @@ def test_ulp_distance():
 # --- generated build file and example main loop -------------------------------------------
 
 def test_generated_makefile_host_and_cortex_m4f(float_dir):
-    _need("make")
+    need("make")
     files, out = float_dir
     assert {"Makefile", "example_main.c"} <= set(files)
     warn = "WARN=-Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Werror"
@@ -169,7 +165,7 @@ def test_generated_makefile_host_and_cortex_m4f(float_dir):
         r = subprocess.run(["make", warn, "all"], cwd=out, capture_output=True, text=True)
         assert r.returncode == 0, r.stdout + r.stderr
         assert subprocess.run([str(build / "host/example_main")]).returncode == 0
-    _need("arm-none-eabi-gcc")
+    need("arm-none-eabi-gcc")
     r = subprocess.run(["make", "TARGET=cortex-m4f", warn, "all", "check-single-precision"], cwd=out,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -239,7 +235,7 @@ def _suppressed_ids() -> set[str]:
 
 
 def test_cppcheck_misra_only_listed_findings(float_dir):
-    _need("cppcheck")
+    need("cppcheck")
     files, out = float_dir
     r = subprocess.run(["cppcheck", "--enable=all", "--std=c99", "--addon=misra",
                         "--suppress=missingIncludeSystem", "-q", "--template={severity}:{id}",

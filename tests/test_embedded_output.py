@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from codegen import binding, cli, config, extension, generate, toolchain
+from conftest import need
 
 try:
     import tomllib
@@ -19,12 +20,6 @@ except ModuleNotFoundError:
     import tomli as tomllib
 
 M4F_TOOLCHAIN = "toolchain-arm-none-eabi-cortex-m4f.cmake"
-
-
-def _need(*tools):
-    for t in tools:
-        if shutil.which(t) is None:
-            pytest.skip(f"{t} not installed")
 
 
 def _write(files, folder: Path) -> Path:
@@ -112,7 +107,7 @@ def test_config_copy_carries_a_users_values(tmp_path):
 # --- symbol prefix ---------------------------------------------------------------
 
 def test_prefix_reaches_every_external_symbol_and_block_file(tmp_path, model):
-    _need("gcc", "nm")
+    need("gcc", "nm")
     files = generate.render_files(generate.with_prefix(model, "acme_"))
     assert "acme_marc.h" in files and "marc.h" not in files
     gen = _write(files, tmp_path / "gen")
@@ -166,7 +161,7 @@ def test_bad_prefix_is_one_line_exit_2_nothing_written(tmp_path, capsys, value):
 # --- Makefile: out of tree only, precision known -----------------------------------
 
 def test_makefile_builds_beside_the_folder_and_never_inside(tmp_path, double_files):
-    _need("make", "cc")
+    need("make", "cc")
     gen = _write(double_files, tmp_path / "gen")
     before = _listing(gen)
     r = subprocess.run(["make", "-C", str(gen)], capture_output=True, text=True)
@@ -185,7 +180,7 @@ def test_makefile_builds_beside_the_folder_and_never_inside(tmp_path, double_fil
 
 
 def test_makefile_refuses_cortex_m4f_on_a_double_folder(tmp_path, double_files, float_files):
-    _need("make")
+    need("make")
     gen = _write(double_files, tmp_path / "gen")
     r = subprocess.run(["make", "-C", str(gen), "TARGET=cortex-m4f"], capture_output=True, text=True)
     assert r.returncode != 0
@@ -207,7 +202,7 @@ def _cmake(src: Path, build: Path, toolchain_file: str, *extra):
 
 
 def test_cmake_host_configures_builds_and_runs_out_of_tree(tmp_path, double_files, model):
-    _need("cmake", "cc")
+    need("cmake", "cc")
     gen = _write(double_files, tmp_path / "gen")
     before = _listing(gen)
     build = tmp_path / "build"
@@ -226,14 +221,14 @@ def test_cmake_host_configures_builds_and_runs_out_of_tree(tmp_path, double_file
 
 
 def test_cmake_refuses_an_in_tree_build(tmp_path, double_files):
-    _need("cmake", "cc")
+    need("cmake", "cc")
     gen = _write(double_files, tmp_path / "gen")
     r = _cmake(gen, gen / "build", "toolchain-host.cmake")
     assert r.returncode != 0 and "out-of-tree builds only" in r.stderr
 
 
 def test_cmake_cortex_m4f_float_builds_and_double_is_refused(tmp_path, double_files, float_files):
-    _need("cmake", "arm-none-eabi-gcc")
+    need("cmake", "arm-none-eabi-gcc")
     gen = _write(double_files, tmp_path / "gen")
     r = _cmake(gen, tmp_path / "b_double", M4F_TOOLCHAIN)
     assert r.returncode != 0 and "generated with double precision" in r.stderr
@@ -270,7 +265,7 @@ def test_every_build_reads_the_toolchain_module(double_files, float_files):
 
 def test_bare_metal_build_reads_the_runtime_and_writes_only_the_build_folder(tmp_path, float_files):
     from codegen import baremetal
-    _need(*baremetal.TOOLS)
+    need(*baremetal.TOOLS)
     before = _listing(baremetal.RUNTIME)
     gen = _write(float_files, tmp_path / "gen")
     main = tmp_path / "main.c"

@@ -12,12 +12,7 @@ import pytest
 
 from codegen import cli, eva, extension, generate
 from codegen.evidence import coverage, differences, misra, trace
-
-
-def _need(*tools):
-    for t in tools:
-        if shutil.which(t) is None:
-            pytest.skip(f"{t} not installed")
+from conftest import need
 
 
 @pytest.fixture(scope="module")
@@ -30,7 +25,7 @@ def _derived(b):
 
 
 def test_eva_proves_the_pd_step_and_its_guards(files, model, tmp_path):
-    _need("frama-c", "cc")
+    need("frama-c", "cc")
     b = model.block("pd")
     r = eva.analyse(files, b, _derived(b), "double", tmp_path)
     assert r.alarms == [] and r.unproven == [], (r.alarms, r.unproven)
@@ -48,7 +43,7 @@ def test_eva_finds_an_alarm_in_a_broken_step_and_an_open_box(files, model, tmp_p
     """The check can fail: the step with a division by an input (zero is in its box)
     gives an alarm naming that statement; a stated box smaller than one step needs is
     left open when the search may not grow it."""
-    _need("frama-c", "cc")
+    need("frama-c", "cc")
     b = model.block("pd")
     text = files["pd.c"]
     import re
@@ -66,7 +61,7 @@ def test_eva_finds_an_alarm_in_a_broken_step_and_an_open_box(files, model, tmp_p
 
 
 def test_eva_nan_probe_is_what_the_report_says(tmp_path):
-    _need("frama-c")
+    need("frama-c")
     assert eva.nan_probe(tmp_path) == "{0}, {0; 1}"
 
 
@@ -93,7 +88,7 @@ def test_the_lqg_observer_has_no_one_step_box_but_a_reachable_bound(model):
 
 
 def test_coverage_takes_every_fault_guard_branch_and_can_fail(files, model, tmp_path, monkeypatch):
-    _need("cc")
+    need("cc")
     gcovr = shutil.which("gcovr") or str(__import__("pathlib").Path(__import__("sys").executable).parent / "gcovr")
     ext = extension.load(model, files=files)
     r = coverage.measure(ext, files, "marc", tmp_path / "a", gcovr)
@@ -107,7 +102,7 @@ def test_coverage_takes_every_fault_guard_branch_and_can_fail(files, model, tmp_
 
 
 def test_misra_counts_and_the_unchanged_check(files, tmp_path):
-    _need("cppcheck")
+    need("cppcheck")
     for n in ("pd.c", "pd.h", "marc_real.h"):
         (tmp_path / n).write_text(files[n])
     counts = misra.count(tmp_path)

@@ -3,18 +3,12 @@ every header (the example refuses to build against another generation's header),
 NAME_defaults, the configured parameters as a linkable symbol."""
 from __future__ import annotations
 
-import shutil
 import subprocess
 
 import pytest
 
 from codegen import __version__, config, generate
-
-
-def _need(*tools):
-    for t in tools:
-        if shutil.which(t) is None:
-            pytest.skip(f"{t} not installed")
+from conftest import need
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +40,7 @@ def _firmware_digest(cfg) -> str:
 
 
 def test_the_example_does_not_build_against_another_generation(files, tmp_path):
-    _need("cc")
+    need("cc")
     for n, t in files.items():
         (tmp_path / n).write_text(t)
     ok = subprocess.run(["cc", "-std=c99", "-c", "example_main.c", "-o", "ex.o"], cwd=tmp_path,
@@ -61,7 +55,7 @@ def test_the_example_does_not_build_against_another_generation(files, tmp_path):
 
 
 def test_the_defaults_are_a_linkable_const_symbol(files, ext, model, tmp_path):
-    _need("cc", "nm")
+    need("cc", "nm")
     for n, t in files.items():
         (tmp_path / n).write_text(t)
     subprocess.run(["cc", "-std=c99", "-O2", "-c", "marc.c", "-o", "marc.o"], cwd=tmp_path, check=True)
