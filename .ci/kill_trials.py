@@ -7,9 +7,10 @@ run must clean what the killed one left.
 
 Build: an output folder from a good build; each trial starts a build of another
 valid configuration (a different output), SIGKILLs it after a random delay in
-[0, 1.3 x build time] (some finish first), then checks that the folder's files match its manifest and are
+[0, 1.3 x a warm build's time] (some finish first), then checks that the folder's files match its manifest and are
 all old or all new, and after a complete build, that no hidden stage is left.
-Replay: a log of 2e5 rows; each trial SIGKILLs a replay to an existing output,
+Replay: a log of 2e5 rows; each trial SIGKILLs a replay to an existing output (after a
+random delay in [0, a warm replay's time]),
 checks that the output is the old or the new complete file, and that the next
 replay leaves no temporary behind.
 """
@@ -57,11 +58,14 @@ def build_trials(n: int, rng: random.Random, tmp: Path) -> tuple[int, dict]:
     out = tmp / "gen"
     assert _run(["build", "--out", str(out)], tmp).returncode == 0
     old = _state(out)
-    t0 = time.perf_counter()
     assert _run(["build", "--config", "b.toml", "--out", str(out)], tmp).returncode == 0
-    duration = time.perf_counter() - t0
     new = _state(out)
+    # the delays from a warm build's time (both extensions compiled, the reference runs'
+    # digests kept), as every trial's build is: a cold first build's would let most
+    # trials finish before the kill
+    t0 = time.perf_counter()
     assert _run(["build", "--out", str(out)], tmp).returncode == 0        # back to old
+    duration = time.perf_counter() - t0
     outcome = {"old": 0, "new": 0, "finished": 0}
     for _ in range(n):
         cfg = rng.choice([[], ["--config", "b.toml"]])
@@ -87,10 +91,12 @@ def replay_trials(n: int, rng: random.Random, tmp: Path) -> tuple[int, dict]:
             fh.write("".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
     args = ["replay", "--controller", "arc", "--input", "log.csv", "--output", "out.csv"]
     (tmp / "out.csv").write_text("old\n")
+    assert _run(args[:-1] + ["ref.csv"], tmp).returncode == 0          # compiles the extension
     t0 = time.perf_counter()
-    assert _run(args[:-1] + ["ref.csv"], tmp).returncode == 0
+    assert _run(args[:-1] + ["ref2.csv"], tmp).returncode == 0         # a warm run's time
     duration = time.perf_counter() - t0
     ref = (tmp / "ref.csv").read_bytes()
+    assert (tmp / "ref2.csv").read_bytes() == ref
     outcome = {"old": 0, "new": 0}
     for _ in range(n):
         (tmp / "out.csv").write_text("old\n")
