@@ -269,6 +269,7 @@ void arc_step(const arc_params_t *p, arc_state_t *x, const arc_inputs_t *u_in, a
         y->i_sv = 0.0;
     }
 }
+
 void arc_cal_init(arc_cal_t *c)
 {
     arc_state_t scratch;

@@ -317,6 +317,7 @@ void lq_arc_step(const lq_arc_params_t *p, lq_arc_state_t *x, const lq_arc_input
         y->i_sv = 0.0;
     }
 }
+
 void lq_arc_cal_init(lq_arc_cal_t *c)
 {
     lq_arc_state_t scratch;

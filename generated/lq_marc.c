@@ -905,6 +905,7 @@ void lq_marc_step(const lq_marc_params_t *p, lq_marc_state_t *x, const lq_marc_i
         y->i_sv = 0.0;
     }
 }
+
 void lq_marc_cal_init(lq_marc_cal_t *c)
 {
     lq_marc_state_t scratch;

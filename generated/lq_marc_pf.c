@@ -725,6 +725,7 @@ void lq_marc_pf_step(const lq_marc_pf_params_t *p, lq_marc_pf_state_t *x, const 
         y->i_sv = 0.0;
     }
 }
+
 void lq_marc_pf_cal_init(lq_marc_pf_cal_t *c)
 {
     lq_marc_pf_state_t scratch;

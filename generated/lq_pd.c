@@ -186,6 +186,7 @@ void lq_pd_step(const lq_pd_params_t *p, lq_pd_state_t *x, const lq_pd_inputs_t 
         y->i_sv = 0.0;
     }
 }
+
 void lq_pd_cal_init(lq_pd_cal_t *c)
 {
     lq_pd_state_t scratch;

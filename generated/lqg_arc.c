@@ -437,6 +437,7 @@ void lqg_arc_step(const lqg_arc_params_t *p, lqg_arc_state_t *x, const lqg_arc_i
         y->i_sv = 0.0;
     }
 }
+
 void lqg_arc_cal_init(lqg_arc_cal_t *c)
 {
     lqg_arc_state_t scratch;

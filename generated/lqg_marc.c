@@ -1025,6 +1025,7 @@ void lqg_marc_step(const lqg_marc_params_t *p, lqg_marc_state_t *x, const lqg_ma
         y->i_sv = 0.0;
     }
 }
+
 void lqg_marc_cal_init(lqg_marc_cal_t *c)
 {
     lqg_marc_state_t scratch;

@@ -845,6 +845,7 @@ void lqg_marc_pf_step(const lqg_marc_pf_params_t *p, lqg_marc_pf_state_t *x, con
         y->i_sv = 0.0;
     }
 }
+
 void lqg_marc_pf_cal_init(lqg_marc_pf_cal_t *c)
 {
     lqg_marc_pf_state_t scratch;

@@ -306,6 +306,7 @@ void lqg_pd_step(const lqg_pd_params_t *p, lqg_pd_state_t *x, const lqg_pd_input
         y->i_sv = 0.0;
     }
 }
+
 void lqg_pd_cal_init(lqg_pd_cal_t *c)
 {
     lqg_pd_state_t scratch;

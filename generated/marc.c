@@ -857,6 +857,7 @@ void marc_step(const marc_params_t *p, marc_state_t *x, const marc_inputs_t *u_i
         y->i_sv = 0.0;
     }
 }
+
 void marc_cal_init(marc_cal_t *c)
 {
     marc_state_t scratch;

@@ -677,6 +677,7 @@ void marc_pf_step(const marc_pf_params_t *p, marc_pf_state_t *x, const marc_pf_i
         y->i_sv = 0.0;
     }
 }
+
 void marc_pf_cal_init(marc_pf_cal_t *c)
 {
     marc_pf_state_t scratch;

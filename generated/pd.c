@@ -134,6 +134,7 @@ void pd_step(const pd_params_t *p, pd_state_t *x, const pd_inputs_t *u_in, pd_ou
         y->i_sv = 0.0;
     }
 }
+
 void pd_cal_init(pd_cal_t *c)
 {
     pd_state_t scratch;

@@ -967,7 +967,9 @@ void plant_step(const plant_params_t *p, plant_state_t *x, const plant_inputs_t 
     y->v_w = x->v_w;
     y->v_c = x->v_c;
     *x = xn;
-}void plant_run(const plant_params_t *p, plant_state_t *x, const plant_inputs_t *u, plant_outputs_t *y, size_t count)
+}
+
+void plant_run(const plant_params_t *p, plant_state_t *x, const plant_inputs_t *u, plant_outputs_t *y, size_t count)
 {
     size_t k;
     for (k = 0U; k < count; ++k) {

@@ -161,3 +161,17 @@ def test_build_model_designs_the_main_loop_once_for_all_full_systems(monkeypatch
     from codegen.mainloop import stability
     generate.build_model(config.load(), designs=stability.gate(config.load()))
     assert sorted(calls) == ["codegen.mainloop.kalman", "codegen.mainloop.lq"]
+
+
+def test_top_level_definitions_are_set_apart(files):
+    """A definition's closing brace at column 0 ends its line and is followed by a blank
+    line or the end of the file (a template's whitespace control once glued `}void f(`)."""
+    for name, text in files.items():
+        if not name.endswith((".c", ".h")):
+            continue
+        lines = text.splitlines()
+        for i, line in enumerate(lines):
+            if line.startswith("}"):
+                assert re.fullmatch(r"\}( \w+)?;?", line), f"{name}:{i + 1}: {line!r}"
+                after = lines[i + 1] if i + 1 < len(lines) else ""
+                assert after == "" or after.startswith("#endif"), f"{name}:{i + 2}: {after!r}"
