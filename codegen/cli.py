@@ -179,8 +179,9 @@ def cmd_sample_study(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    from . import bench, readme
+    from . import bench, publish, readme
     from .bench.casadi_paths import JIT_QUICK
+    publish.check_out(Path(args.out), "--out")           # before the minutes of measuring
     if args.readme:
         readme.check(Path(args.readme), "bench")
     res = bench.run(Path(args.out), quick=args.quick, cfg=_load_config(args))
@@ -220,7 +221,8 @@ def cmd_design(args) -> int:
 
 
 def cmd_experiments(args) -> int:
-    from . import config, extras, progress, readme
+    from . import config, extras, progress, publish, readme
+    publish.check_out(Path(args.out), "--out")           # before the seconds to minutes of running
     seed = args.seed.strip()
     if not seed.isdigit() or int(seed) > 2 ** 32 - 6:
         raise config.ConfigError(f"--seed: must be an integer 0..{2 ** 32 - 6}, got {config.show(args.seed)}")

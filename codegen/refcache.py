@@ -13,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import os
 import tempfile
+import time
 from pathlib import Path
 
 import casadi as ca
@@ -85,11 +86,22 @@ def entries() -> list[Path]:
     return sorted(names, key=_mtime)
 
 
+STALE_TMP_S = 3600.0     # a write takes microseconds: an older .tmp- file's writer was killed
+
+
 def prune(keep: int) -> int:
-    """Remove the oldest entries beyond keep; how many went."""
+    """Remove the oldest entries beyond keep, and the .tmp- files of writers killed
+    mid-write (all of them when keep is 0: a live writer's replace then fails, and it
+    skips); how many entries went."""
     es = entries()
     gone = es[:-keep] if keep else es
-    for p in gone:
+    try:
+        tmps = [p for p in folder().iterdir() if p.name.startswith(".tmp-")]
+    except OSError:
+        tmps = []
+    now = time.time()
+    stale = [p for p in tmps if not keep or 0 <= _mtime(p) < now - STALE_TMP_S]
+    for p in gone + stale:
         try:
             p.unlink()
         except OSError:

@@ -6,13 +6,16 @@ docs/evidence/.)"""
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import subprocess
+import sys
 
 import pytest
 
 from codegen import cli, eva, extension, generate
 from codegen.evidence import coverage, differences, misra, trace
-from conftest import need
+from conftest import ROOT, need
 
 
 @pytest.fixture(scope="module")
@@ -192,3 +195,23 @@ def test_the_box_search_reaches_a_contracting_filters_box_in_few_rounds():
     for _ in range(5):
         plain = a * plain + U
     assert plain < 0.1 * star
+
+
+def test_static_analysis_script_fails_on_a_finding_the_list_does_not_accept(files, tmp_path):
+    """.ci/static_analysis.sh (codegen.evidence.misra) passes on a generated block and
+    fails, naming the file, line and id, on a C file with a null dereference."""
+    need("cppcheck")
+    ok, bad = tmp_path / "ok", tmp_path / "bad"
+    ok.mkdir()
+    bad.mkdir()
+    for n in ("pd.c", "pd.h", "marc_real.h"):
+        (ok / n).write_text(files[n])
+    (bad / "f.c").write_text("int f(void);\nint f(void)\n{\n    int *p = 0;\n    return *p;\n}\n")
+    script = ROOT / ".ci" / "static_analysis.sh"
+    env = {**os.environ, "PYTHON": sys.executable}
+    r = subprocess.run(["sh", str(script), str(ok)], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "0 not accepted" in r.stdout and "static analysis OK" in r.stdout
+    r = subprocess.run(["sh", str(script), str(ok), str(bad)], capture_output=True, text=True, env=env)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "not accepted: f.c:5: error: nullPointer" in r.stdout, r.stdout

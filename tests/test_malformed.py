@@ -175,6 +175,16 @@ def test_output_is_a_file(tmp_path):
     assert (tmp_path / "gen").read_text() == "x"
 
 
+@pytest.mark.parametrize("command", ["bench --quick", "experiments --quick --no-plots", "build", "evidence"])
+def test_every_out_command_makes_no_parent_folders(tmp_path, command):
+    """A typo in --out's folder fails at once (exit 2, one line naming it and the rule),
+    before any work, and creates nothing: the same rule for every command with --out."""
+    r = _cli([*command.split(), "--out", str(tmp_path / "typo" / "out")], tmp_path)
+    assert r.returncode == 2, r.stderr
+    _one_error_line(r.stderr, str(tmp_path / "typo"), "makes no parent folders")
+    assert not (tmp_path / "typo").exists()
+
+
 def test_read_only_output_parent():
     """Run as a user whom mode bits bind (as root in CI: setpriv, conftest.unprivileged)."""
     import tempfile

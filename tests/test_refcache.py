@@ -80,3 +80,21 @@ def test_a_damaged_entry_is_no_entry(ext, counted):
     assert np.array_equal(verify.reference(loop, E, pp, pc, c), c) and len(counted) == 1
     assert refcache.known(k) == refcache.digest(c)
     assert refcache.prune(0) == 1 and refcache.known(k) is None
+
+
+def test_prune_keeps_the_newest_and_removes_a_killed_writers_tmp_files(monkeypatch, tmp_path):
+    import os
+    import time
+    monkeypatch.setattr(refcache, "folder", lambda: tmp_path / "reference")
+    for i in range(3):
+        refcache.remember(f"{i:064x}", f"{i + 10:064x}")
+        p = refcache.folder() / f"{i:064x}"
+        os.utime(p, (1000.0 + i, 1000.0 + i))        # the order of writing, whatever the clock
+    old, new = refcache.folder() / ".tmp-old", refcache.folder() / ".tmp-new"
+    old.write_text("0" * 64)
+    new.write_text("1" * 64)
+    os.utime(old, (time.time() - 2 * refcache.STALE_TMP_S,) * 2)
+    assert refcache.prune(2) == 1
+    assert [p.name for p in refcache.entries()] == [f"{1:064x}", f"{2:064x}"]
+    assert not old.exists() and new.exists()           # a live writer's file stays
+    assert refcache.prune(0) == 2 and not new.exists() and refcache.entries() == []

@@ -1,6 +1,11 @@
 """MISRA C:2012 with cppcheck's addon over the generated C (every .c of a build):
 findings per rule, each with the justification of .ci/misra_suppressions.txt (the
-list CI accepts; .ci/static_analysis.sh fails on any other finding)."""
+list CI accepts: any other finding fails `evidence --against` and this module's check).
+
+    python -m codegen.evidence.misra [FOLDER]     (.ci/static_analysis.sh)
+
+checks FOLDER (default generated/, double) and a float render of the default
+configuration side by side: exit 1 on any finding the list does not accept."""
 from __future__ import annotations
 
 import re
@@ -34,20 +39,25 @@ def justifications(path: Path = JUSTIFICATIONS) -> dict[str, str]:
     return out
 
 
-def count(folder: Path) -> dict[str, int]:
-    """{finding id: count} of cppcheck + MISRA over folder/*.c."""
+def findings(folder: Path) -> list[tuple[str, str, str, str]]:
+    """[(file:line, severity, finding id, message)] of cppcheck + MISRA over folder/*.c."""
     exe = shutil.which("cppcheck")
     if exe is None:
         raise RuntimeError("cppcheck not found (Debian: apt install cppcheck)")
     srcs = sorted(str(p) for p in Path(folder).glob("*.c"))
     r = subprocess.run([exe, *ARGS, f"--template={TEMPLATE}", *srcs], capture_output=True, text=True,
                        timeout=1800)
-    ids = Counter()
+    out = []
     for line in r.stderr.splitlines():
-        parts = line.split(":")
-        if len(parts) >= 5 and re.fullmatch(r"[\w.-]+", parts[3]):
-            ids[parts[3]] += 1
-    return dict(sorted(ids.items()))
+        parts = line.split(":", 4)
+        if len(parts) == 5 and re.fullmatch(r"[\w.-]+", parts[3]):
+            out.append((f"{Path(parts[0]).name}:{parts[1]}", parts[2], parts[3], parts[4]))
+    return out
+
+
+def count(folder: Path) -> dict[str, int]:
+    """{finding id: count} of cppcheck + MISRA over folder/*.c."""
+    return dict(sorted(Counter(f[2] for f in findings(folder)).items()))
 
 
 def table(counts: dict[str, dict[str, int]], why: dict[str, str]) -> list[dict]:
@@ -55,3 +65,46 @@ def table(counts: dict[str, dict[str, int]], why: dict[str, str]) -> list[dict]:
     ids = sorted({i for c in counts.values() for i in c})
     return [dict(id=i, counts={p: c.get(i, 0) for p, c in counts.items()}, accepted=i in why,
                  justification=why.get(i, "")) for i in ids]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The check of .ci/static_analysis.sh over each FOLDER given, or over generated/
+    (double) and a float render of the default configuration: counts per finding id,
+    then every finding the list does not accept (exit 1 if any)."""
+    import sys
+    import tempfile
+    from concurrent.futures import ThreadPoolExecutor
+
+    args = sys.argv[1:] if argv is None else argv
+    with tempfile.TemporaryDirectory(prefix="marc-misra-") as tmp:
+        folders = {f"{a}": Path(a) for a in args}
+        if not folders:
+            from .. import config, generate
+            folders = {"generated (double)": Path(__file__).resolve().parents[2] / "generated",
+                       "float render": Path(tmp)}
+            files = generate.render_files(generate.build_model(config.load()), generate.CBackend("float"))
+            for n, t in files.items():
+                if n.endswith((".c", ".h")):
+                    (Path(tmp) / n).write_text(t, encoding="utf-8")
+        for name, d in folders.items():
+            if not any(d.glob("*.c")):
+                print(f"static analysis: {name}: no .c files there", file=sys.stderr)
+                return 2
+        with ThreadPoolExecutor(2) as ex:          # cppcheck is single-threaded: one per folder
+            found = dict(zip(folders, ex.map(findings, folders.values())))
+    why = justifications()
+    status = 0
+    for name, fs in found.items():
+        left = [f for f in fs if f[2] not in why]
+        print(f"cppcheck {name}: {len(fs)} findings, {len(left)} not accepted by .ci/misra_suppressions.txt")
+        for (sev, fid), n in sorted(Counter((f[1], f[2]) for f in fs).items(), key=lambda x: (-x[1], x[0])):
+            print(f"    {n:5d} {sev}:{fid}")
+        for f in left:
+            print(f"  not accepted: {f[0]}: {f[1]}: {f[2]}: {f[3]}")
+        status |= bool(left)
+    print("static analysis OK" if status == 0 else "static analysis FAILED")
+    return status
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
