@@ -8,4 +8,5 @@
 #   .ci/static_analysis.sh [FOLDER ...]          (env PYTHON)
 set -eu
 cd "$(dirname "$0")/.."
-exec "${PYTHON:-python3}" -m codegen.evidence.misra "$@"
+# (not `-m codegen.evidence.misra`: the package imports the module first, and runpy warns)
+exec "${PYTHON:-python3}" -c 'import sys; from codegen.evidence.misra import main; sys.exit(main(sys.argv[1:]))' "$@"

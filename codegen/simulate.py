@@ -75,8 +75,9 @@ def initial_state(block: Block, params: dict[str, float]) -> np.ndarray:
 CHUNK = 250
 
 
-def _reference_inputs(loop: Loop, E, plant_params, ctrl_params):
-    """(step, plant parameters, controller parameters, initial state, record) of a run."""
+def reference_inputs(loop: Loop, E, plant_params=None, ctrl_params=None) -> tuple:
+    """(step, plant parameters, controller parameters, initial state, record) of a run:
+    all that determines reference_run's log (refcache.key hashes them)."""
     P, C = loop.plant, loop.controller
     pp = P.defaults() | (plant_params or {})
     pc = C.defaults() | (ctrl_params or {})
@@ -90,14 +91,16 @@ def reference_key(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | No
                   ctrl_params: dict[str, float] | None = None) -> str:
     """What determines reference_run's log, hashed (refcache.key)."""
     from . import refcache
-    return refcache.key(*_reference_inputs(loop, E, plant_params, ctrl_params))
+    return refcache.key(*reference_inputs(loop, E, plant_params, ctrl_params))
 
 
 def reference_run(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
-                  ctrl_params: dict[str, float] | None = None, chunk: int = CHUNK) -> np.ndarray:
+                  ctrl_params: dict[str, float] | None = None, chunk: int = CHUNK,
+                  inputs: tuple | None = None) -> np.ndarray:
     """The closed loop over the record E (rows: samples, columns: loop.exo), evaluated
-    by CasADi; returns rows of loop.log_names()."""
-    step, ppv, pcv, x0, E = _reference_inputs(loop, E, plant_params, ctrl_params)
+    by CasADi; returns rows of loop.log_names().  inputs: reference_inputs of the same
+    arguments, when the caller has them (the loop's function is then not made again)."""
+    step, ppv, pcv, x0, E = inputs or reference_inputs(loop, E, plant_params, ctrl_params)
     n = E.shape[0]
     log = np.empty((n, len(loop.log_names())))
     x = x0

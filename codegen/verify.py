@@ -110,10 +110,11 @@ def reference(loop: Loop, E: np.ndarray, pp: dict, pc: dict, c: np.ndarray) -> n
     CasADi's run of this very function and input (refcache): then c is that log, bit for
     bit.  Any other c gets CasADi's run, whose digest is then kept."""
     from . import refcache
-    k = simulate.reference_key(loop, E, pp, pc)
+    inputs = simulate.reference_inputs(loop, E, pp, pc)
+    k = refcache.key(*inputs)
     if c.dtype == np.float64 and refcache.known(k) == refcache.digest(c):
         return c
-    ref = simulate.reference_run(loop, E, pp, pc)
+    ref = simulate.reference_run(loop, E, pp, pc, inputs=inputs)
     refcache.remember(k, refcache.digest(ref))
     return ref
 

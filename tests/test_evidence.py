@@ -210,8 +210,10 @@ def test_static_analysis_script_fails_on_a_finding_the_list_does_not_accept(file
     script = ROOT / ".ci" / "static_analysis.sh"
     env = {**os.environ, "PYTHON": sys.executable}
     r = subprocess.run(["sh", str(script), str(ok)], capture_output=True, text=True, env=env)
-    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.returncode == 0 and r.stderr == "", r.stdout + r.stderr
     assert "0 not accepted" in r.stdout and "static analysis OK" in r.stdout
     r = subprocess.run(["sh", str(script), str(ok), str(bad)], capture_output=True, text=True, env=env)
     assert r.returncode == 1, r.stdout + r.stderr
     assert "not accepted: f.c:5: error: nullPointer" in r.stdout, r.stdout
+    # analysed in copies: cppcheck's .dump and .ctu-info files never land in a user's folder
+    assert sorted(p.name for p in ok.iterdir()) == ["marc_real.h", "pd.c", "pd.h"]

@@ -2,9 +2,9 @@
 findings per rule, each with the justification of .ci/misra_suppressions.txt (the
 list CI accepts: any other finding fails `evidence --against` and this module's check).
 
-    python -m codegen.evidence.misra [FOLDER]     (.ci/static_analysis.sh)
+    .ci/static_analysis.sh [FOLDER ...]     (main())
 
-checks FOLDER (default generated/, double) and a float render of the default
+checks each FOLDER, or generated/ (double) and a float render of the default
 configuration side by side: exit 1 on any finding the list does not accept."""
 from __future__ import annotations
 
@@ -67,6 +67,14 @@ def table(counts: dict[str, dict[str, int]], why: dict[str, str]) -> list[dict]:
                  justification=why.get(i, "")) for i in ids]
 
 
+def _written(d: Path, files: dict[str, str]) -> Path:
+    d.mkdir()
+    for n, t in files.items():
+        if n.endswith((".c", ".h")):
+            (d / n).write_text(t, encoding="utf-8")
+    return d
+
+
 def main(argv: list[str] | None = None) -> int:
     """The check of .ci/static_analysis.sh over each FOLDER given, or over generated/
     (double) and a float render of the default configuration: counts per finding id,
@@ -76,20 +84,20 @@ def main(argv: list[str] | None = None) -> int:
     from concurrent.futures import ThreadPoolExecutor
 
     args = sys.argv[1:] if argv is None else argv
+    given = {a: Path(a) for a in args} or {"generated (double)": Path(__file__).resolve().parents[2] / "generated"}
     with tempfile.TemporaryDirectory(prefix="marc-misra-") as tmp:
-        folders = {f"{a}": Path(a) for a in args}
-        if not folders:
-            from .. import config, generate
-            folders = {"generated (double)": Path(__file__).resolve().parents[2] / "generated",
-                       "float render": Path(tmp)}
-            files = generate.render_files(generate.build_model(config.load()), generate.CBackend("float"))
-            for n, t in files.items():
-                if n.endswith((".c", ".h")):
-                    (Path(tmp) / n).write_text(t, encoding="utf-8")
-        for name, d in folders.items():
-            if not any(d.glob("*.c")):
+        # each folder analysed in a copy: cppcheck leaves .dump and .ctu-info files beside its sources
+        folders = {}
+        for i, (name, d) in enumerate(given.items()):
+            files = {p.name: p.read_text(encoding="utf-8") for p in sorted(d.glob("*.[ch]"))} if d.is_dir() else {}
+            if not any(n.endswith(".c") for n in files):
                 print(f"static analysis: {name}: no .c files there", file=sys.stderr)
                 return 2
+            folders[name] = _written(Path(tmp) / str(i), files)
+        if not args:
+            from .. import config, generate
+            files = generate.render_files(generate.build_model(config.load()), generate.CBackend("float"))
+            folders["float render"] = _written(Path(tmp) / "float", files)
         with ThreadPoolExecutor(2) as ex:          # cppcheck is single-threaded: one per folder
             found = dict(zip(folders, ex.map(findings, folders.values())))
     why = justifications()
