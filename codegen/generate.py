@@ -227,17 +227,18 @@ def block_functions(b: Block, precision: str, split: bool) -> dict[str, _Fn]:
 
     def to(ptr, sigs):
         return [(f"{ptr}{s.name}", s) for s in sigs]
-    fns = {
-        "reset": _emit_fn(b.reset, [("p", P)], to("x->", X), precision),
-        # parameter-only terms of a controller's step are computed by NAME_prepare
-        "step": _emit_fn(b.printed_step, [("p", P), ("x", X), ("u", U)],
-                         to("y->", Y) + to("xn.", X), precision,
-                         hoist_first=0 if split else len(P),
-                         held_from=len(Y) if b.guarded else None, state_type=f"{b.name}_state_t"),
-    }
+    fns = {"reset": _emit_fn(b.reset, [("p", P)], to("x->", X), precision)}
     if split:
+        # the step is output then update (block.c.jinja): each printed once.  The same
+        # expressions as b.step, so the same values; the verification compares them.
         fns["output"] = _emit_fn(b.output, [("p", P), ("x", X), ("u", U)], to("y->", Y), precision)
         fns["update"] = _emit_fn(b.update, [("p", P), ("x", X), ("u", U)], to("xn.", X), precision)
+        fns["prepare"] = _Fn()                     # nothing derived: the rig's terms stay in place
+    else:
+        # parameter-only terms of a controller's step are computed by NAME_prepare
+        fns["step"] = fns["prepare"] = _emit_fn(
+            b.printed_step, [("p", P), ("x", X), ("u", U)], to("y->", Y) + to("xn.", X), precision,
+            hoist_first=len(P), held_from=len(Y) if b.guarded else None, state_type=f"{b.name}_state_t")
     return fns
 
 
