@@ -178,9 +178,15 @@ def cmd_sample_study(args) -> int:
     return 0
 
 
+BENCH_OUT = "bench/results"
+
+
 def cmd_bench(args) -> int:
     from . import bench, publish, readme
     from .bench.casadi_paths import JIT_QUICK
+    if args.out == BENCH_OUT:
+        # the default (the repository's bench/results) is no typo: its folder is made
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     publish.check_out(Path(args.out), "--out")           # before the minutes of measuring
     if args.readme:
         readme.check(Path(args.readme), "bench")
@@ -409,8 +415,9 @@ def parser() -> argparse.ArgumentParser:
     be = with_config(command("bench", "loop-timing benchmark: host C, cffi, CasADi, callgrind and "
                                       "Cortex-M4F counts",
                              [f"{PROG} bench --quick --out /tmp/bench", f"{PROG} bench --readme docs/results.md"]))
-    be.add_argument("--out", default="bench/results", metavar="DIR",
-                    help="folder for bench.json and bench.md (default: bench/results)")
+    be.add_argument("--out", default=BENCH_OUT, metavar="DIR",
+                    help=f"folder for bench.json and bench.md (default: {BENCH_OUT}, its folder made if missing; "
+                         "a folder given must be in one that exists)")
     be.add_argument("--quick", action="store_true", help="small records and fewer samples (the sizes are in bench.json), "
                          "the Cortex-M4F builds and counts on two threads beside the timed jobs, "
                          "the CasADi JIT rows not measured (the full bench measures them); "

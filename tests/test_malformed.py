@@ -6,6 +6,7 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -263,3 +264,22 @@ def test_closed_stdout_pipe_is_quiet(tmp_path):
     err = p.stderr.read().decode()
     assert p.wait(timeout=600) == 1
     assert err == "", err
+
+
+def test_bench_default_out_makes_its_folder_and_a_given_one_must_exist(tmp_path, monkeypatch):
+    """`bench` with no --out writes bench/results, making bench/ from a folder that lacks it
+    (the default is no typo); a given --out in a missing folder is refused before running."""
+    import codegen.bench
+
+    ran = []
+
+    def stop(out, **kw):
+        ran.append(out)
+        raise RuntimeError("stopped before measuring")
+    monkeypatch.setattr(codegen.bench, "run", stop)
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(RuntimeError, match="stopped before measuring"):
+        cli.main(["bench", "--quick"])
+    assert ran == [Path("bench/results")] and (tmp_path / "bench").is_dir()
+    assert cli.main(["bench", "--quick", "--out", "typo/results"]) == 2
+    assert len(ran) == 1 and not (tmp_path / "typo").exists()
