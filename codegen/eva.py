@@ -43,7 +43,6 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -458,7 +457,7 @@ def harness(b: Block, precision: str, params: dict[str, str], boxes: dict[str, B
             titles.append(f"{s.name}: its box in {PIECES} pieces")
             blk = ["    inputs_in_box();", "    state_in_box();"]
             blk += flags_split("    ")
-            blk += [f"    {{", f"        static const {real} e[{PIECES + 1}] = {{"
+            blk += ["    {", f"        static const {real} e[{PIECES + 1}] = {{"
                     + ", ".join(_fmt(v) + suffix for v in edges) + "};",
                     f"        int k = Frama_C_interval(0, {PIECES - 1});", "        /*@ split k; */",
                     f"        x.{s.name} = {interval}(e[k], e[k + 1]);", "    }",

@@ -76,14 +76,17 @@ def _mtime(p: Path) -> float:
         return -1.0
 
 
-def entries() -> list[Path]:
-    """The kept digests, oldest first."""
-    f = folder()
+def _listing() -> list[Path]:
     try:
-        names = [p for p in f.iterdir() if not p.name.startswith(".")]
+        return list(folder().iterdir())
     except OSError:          # no cache folder yet (or not a folder)
         return []
-    return sorted(names, key=_mtime)
+
+
+def entries(listing: list[Path] | None = None) -> list[Path]:
+    """The kept digests, oldest first (of `listing`, the folder's, when given)."""
+    names = _listing() if listing is None else listing
+    return sorted((p for p in names if not p.name.startswith(".")), key=_mtime)
 
 
 STALE_TMP_S = 3600.0     # a write takes microseconds: an older .tmp- file's writer was killed
@@ -93,14 +96,12 @@ def prune(keep: int) -> int:
     """Remove the oldest entries beyond keep, and the .tmp- files of writers killed
     mid-write (all of them when keep is 0: a live writer's replace then fails, and it
     skips); how many entries went."""
-    es = entries()
+    listing = _listing()
+    es = entries(listing)
     gone = es[:-keep] if keep else es
-    try:
-        tmps = [p for p in folder().iterdir() if p.name.startswith(".tmp-")]
-    except OSError:
-        tmps = []
     now = time.time()
-    stale = [p for p in tmps if not keep or 0 <= _mtime(p) < now - STALE_TMP_S]
+    stale = [p for p in listing if p.name.startswith(".tmp-")
+             and (not keep or 0 <= _mtime(p) < now - STALE_TMP_S)]
     for p in gone + stale:
         try:
             p.unlink()

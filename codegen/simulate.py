@@ -87,13 +87,6 @@ def reference_inputs(loop: Loop, E, plant_params=None, ctrl_params=None) -> tupl
     return loop_step(loop), ppv, pcv, x0, np.asarray(E, dtype=float)
 
 
-def reference_key(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
-                  ctrl_params: dict[str, float] | None = None) -> str:
-    """What determines reference_run's log, hashed (refcache.key)."""
-    from . import refcache
-    return refcache.key(*reference_inputs(loop, E, plant_params, ctrl_params))
-
-
 def reference_run(loop: Loop, E: np.ndarray, plant_params: dict[str, float] | None = None,
                   ctrl_params: dict[str, float] | None = None, chunk: int = CHUNK,
                   inputs: tuple | None = None) -> np.ndarray:

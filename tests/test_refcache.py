@@ -24,6 +24,10 @@ def counted(monkeypatch, tmp_path):
     return runs
 
 
+def _key(loop, E, pp, pc) -> str:
+    return refcache.key(*simulate.reference_inputs(loop, E, pp, pc))
+
+
 def _inputs(ext, name):
     sim = ClosedLoop(ext, name)
     E = verify.scenario(sim.loop, sim.loop.controller.defaults()["T"], 0.2)
@@ -53,27 +57,27 @@ def test_a_log_that_differs_by_one_ulp_gets_casadis_run(ext, counted):
 
 def test_the_key_follows_casadi_the_function_the_parameters_and_the_record(ext, monkeypatch):
     loop, E, pp, pc, _ = _inputs(ext, "pd")
-    k = simulate.reference_key(loop, E, pp, pc)
-    assert simulate.reference_key(loop, E, pp, pc) == k
-    assert simulate.reference_key(loop, E, pp, {**pc, "kp": pc["kp"] * (1 + 2 ** -52)}) != k
+    k = _key(loop, E, pp, pc)
+    assert _key(loop, E, pp, pc) == k
+    assert _key(loop, E, pp, {**pc, "kp": pc["kp"] * (1 + 2 ** -52)}) != k
     E2 = E.copy()
     E2[-1, 0] += 1e-9
-    assert simulate.reference_key(loop, E2, pp, pc) != k
+    assert _key(loop, E2, pp, pc) != k
     # the same signature and inputs, another function (its last state changed)
     f = simulate.loop_step(loop)
     ins = [f.mx_in(i) for i in range(f.n_in())]
     outs = f(*ins)
     g = ca.Function("g", ins, [outs[0], outs[1] + 1e-300, *outs[2:]])
     monkeypatch.setattr(simulate, "loop_step", lambda _loop: g)
-    assert simulate.reference_key(loop, E, pp, pc) != k
+    assert _key(loop, E, pp, pc) != k
     monkeypatch.undo()
     monkeypatch.setattr(refcache.ca, "__version__", "0.0.0")
-    assert simulate.reference_key(loop, E, pp, pc) != k
+    assert _key(loop, E, pp, pc) != k
 
 
 def test_a_damaged_entry_is_no_entry(ext, counted):
     loop, E, pp, pc, c = _inputs(ext, "pd")
-    k = simulate.reference_key(loop, E, pp, pc)
+    k = _key(loop, E, pp, pc)
     refcache.folder().mkdir(parents=True)
     (refcache.folder() / k).write_text("not a digest\n")
     assert refcache.known(k) is None
